@@ -1,0 +1,137 @@
+/**
+ * @file   vtkPolySmoothLocalFit.h
+ * @brief  Local polynomial fit at a mesh vertex, shared by the PolySmooth filters (private).
+ *
+ * The paper's section 5 in three pieces:
+ *  - LocalFrame: w = the vertex's median normal, u = w x e / |w x e| for the incident edge e
+ *    that is most nearly perpendicular to w (robust when an edge is near-parallel to w),
+ *    v = w x u. Local coordinates are u_j = Q (x_j - x_i): translate, then rotate (eqs. 11-12).
+ *  - FitPolynomial(): least squares fit of the complete bivariate polynomial of total order M,
+ *    h(u, v) = sum_{p+q<=M} a_pq u^p v^q, through the normal equations solved with Eigen's
+ *    LDLT on fixed-size matrices (one instantiation per order 1..6). The tangential coordinates
+ *    are divided by the neighbourhood radius (the largest tangential distance) so that every
+ *    order stays well conditioned; the heights are not scaled, so a00 is the height in world
+ *    units. A fit is refused when there are fewer points than coefficients, when LDLT fails,
+ *    or when its smallest pivot is below 1e-12 of its largest.
+ *  - VertexFitter: the whole per-vertex recipe: l-ring neighbourhood, erosion of neighbours
+ *    whose normal deviates from the median normal by more than the threshold angle (vertex i
+ *    itself is never eroded and enters once), fit; when the fit is refused, grow by one ring and
+ *    erode again; still refused, lower the order step by step down to 1.
+ *
+ * Coefficients are stored by total degree, then by falling power of u:
+ * a00, a10, a01, a20, a11, a02, a30, a21, a12, a03, ... (CoefficientIndex()).
+ */
+#ifndef vtkPolySmoothLocalFit_h
+#define vtkPolySmoothLocalFit_h
+
+#include "vtkPolySmoothTopology.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace polysmooth
+{
+
+constexpr int MaximumOrder = 6;
+constexpr int MaximumCoefficients = (MaximumOrder + 1) * (MaximumOrder + 2) / 2;
+
+constexpr int NumberOfCoefficients(int order)
+{
+  return (order + 1) * (order + 2) / 2;
+}
+
+/// Index of the coefficient of u^p v^q.
+constexpr int CoefficientIndex(int p, int q)
+{
+  return (p + q) * (p + q + 1) / 2 + q;
+}
+
+struct LocalFrame
+{
+  double Origin[3];
+  double U[3];
+  double V[3];
+  double W[3];
+
+  /// W = unit @p normal, U from @p edge (any vector not parallel to it). False if degenerate.
+  bool Set(const double origin[3], const double normal[3], const double edge[3]);
+  void ToLocal(const double x[3], double uvw[3]) const;
+  void ToGlobal(const double uvw[3], double x[3]) const;
+  /// A direction given in local (u, v, w) components, in world components.
+  void DirectionToGlobal(const double d[3], double out[3]) const;
+};
+
+struct PolynomialFit
+{
+  int Order = 0;
+  int NumberOfPoints = 0;
+  double Radius = 1.0;      // tangential scale: the coefficients are in (u, v) / Radius
+  double RMSResidual = 0.0; // sqrt(sum of squared height residuals / NumberOfPoints)
+  double Coefficients[MaximumCoefficients] = {};
+
+  /// h(0, 0): the height of the polynomial above the origin.
+  double Height() const { return this->Coefficients[0]; }
+  /// h(u, v) in local world units.
+  double Evaluate(double u, double v) const;
+  /// First and second partial derivatives at the origin, in local world units.
+  void Derivatives(double& hu, double& hv, double& huu, double& huv, double& hvv) const;
+};
+
+/**
+ * Fit the polynomial of total order @p order (1..6) to @p n points given in local coordinates
+ * (3 doubles each). Returns false, leaving @p fit unchanged, when the fit is refused.
+ */
+bool FitPolynomial(int order, const double* uvw, int n, PolynomialFit& fit);
+
+/**
+ * Differential geometry of the fitted surface at (0, 0, h(0, 0)).
+ * Signs: curvatures are positive where the surface bends away from the frame's w axis, so a
+ * sphere whose normals point outwards has H = 1/R, as with vtkCurvatures.
+ */
+struct SurfaceDifferentials
+{
+  double Normal[3];     // unit normal of the fitted surface, on the side of W
+  double Mean;          // (k1 + k2) / 2
+  double Gauss;         // k1 k2
+  double Maximum;       // k1 >= k2
+  double Minimum;       // k2
+  double MaximumDirection[3];
+  double MinimumDirection[3];
+};
+void ComputeDifferentials(
+  const PolynomialFit& fit, const LocalFrame& frame, SurfaceDifferentials& out);
+
+struct FitSettings
+{
+  int Order = 3;
+  int Width = 2;               // rings
+  double ErosionAngle = 5.0;   // degrees; >= 180 keeps every neighbour
+};
+
+/**
+ * The per-vertex recipe. One instance a thread: it keeps its scratch between calls.
+ */
+class VertexFitter
+{
+public:
+  void Initialize(vtkIdType numberOfPoints);
+
+  /**
+   * Fit at vertex @p i from positions @p points, vertex normals (used for erosion) and median
+   * normals (the frame). Returns false when no fit could be made at any order.
+   */
+  bool Fit(const MeshTopology& topology, const double* points, const double* vertexNormals,
+    const double* medianNormals, vtkIdType i, const FitSettings& settings, LocalFrame& frame,
+    PolynomialFit& fit);
+
+private:
+  void AppendKept(const double* points, const double* vertexNormals, const LocalFrame& frame,
+    std::size_t from, double cosine, bool erode);
+
+  NeighborhoodCollector Collector;
+  std::vector<double> Local; // kept points in local coordinates, vertex i first
+};
+
+} // namespace polysmooth
+
+#endif

@@ -1,0 +1,156 @@
+/**
+ * @file   vtkPolySmoothTopology.h
+ * @brief  Mesh topology shared by the PolySmooth filters (private, not installed).
+ *
+ * polysmooth::MeshTopology turns a vtkPolyData's polygons and triangle strips into flat
+ * arrays the filters read in their hot loops:
+ *  - faces (polygons as they are, strips split into triangles), each remembering its input cell;
+ *  - point -> incident faces;
+ *  - point -> 1-ring neighbours (points joined by a polygon edge; quads add no diagonals);
+ *  - per-point flags: on a boundary edge, on a non-manifold edge, non-finite, used by no face.
+ *
+ * Faces that use a non-finite point and faces repeating another face's vertex set are left out,
+ * so that a bad cell does not bias normals or neighbourhoods; the counts say how many.
+ *
+ * polysmooth::NeighborhoodCollector gathers l-ring neighbourhoods N_l(i) breadth first, one
+ * ring at a time, with per-thread scratch (no allocation once warm).
+ */
+#ifndef vtkPolySmoothTopology_h
+#define vtkPolySmoothTopology_h
+
+#include "vtkType.h"
+
+#include <cstddef>
+#include <vector>
+
+class vtkPolyData;
+
+namespace polysmooth
+{
+
+enum PointFlag : unsigned char
+{
+  OnBoundary = 1,    // on an edge used by exactly one face
+  OnNonManifold = 2, // on an edge used by more than two faces
+  NonFinite = 4,     // NaN or Inf coordinate
+  Referenced = 8     // used by at least one face
+};
+
+/// Double-precision copy of a data set's points, 3 values a point (float and double inputs alike).
+std::vector<double> CopyPoints(vtkPolyData* input);
+
+class MeshTopology
+{
+public:
+  /**
+   * Build from the polygons and strips of @p input with positions @p points (3 values a point).
+   * Verts and lines are ignored. Returns false when there is no usable face at all.
+   */
+  bool Build(vtkPolyData* input, const double* points);
+
+  vtkIdType GetNumberOfPoints() const { return this->NumberOfPoints; }
+  vtkIdType GetNumberOfFaces() const
+  {
+    return static_cast<vtkIdType>(this->FaceOffsets.size()) - 1;
+  }
+
+  /// Vertices of face f.
+  const vtkIdType* FaceBegin(vtkIdType f) const
+  {
+    return this->FaceConnectivity.data() + this->FaceOffsets[f];
+  }
+  vtkIdType FaceSize(vtkIdType f) const
+  {
+    return this->FaceOffsets[f + 1] - this->FaceOffsets[f];
+  }
+  /// Input cell id face f came from (a strip gives several faces).
+  vtkIdType FaceCell(vtkIdType f) const { return this->FaceSourceCell[f]; }
+
+  /// Faces incident to point p, in increasing face id.
+  const vtkIdType* PointFacesBegin(vtkIdType p) const
+  {
+    return this->PointFaces.data() + this->PointFaceOffsets[p];
+  }
+  vtkIdType PointFaceCount(vtkIdType p) const
+  {
+    return this->PointFaceOffsets[p + 1] - this->PointFaceOffsets[p];
+  }
+
+  /// 1-ring neighbours of point p, in increasing point id.
+  const vtkIdType* NeighborsBegin(vtkIdType p) const
+  {
+    return this->PointNeighbors.data() + this->PointNeighborOffsets[p];
+  }
+  vtkIdType NeighborCount(vtkIdType p) const
+  {
+    return this->PointNeighborOffsets[p + 1] - this->PointNeighborOffsets[p];
+  }
+
+  unsigned char Flags(vtkIdType p) const { return this->PointFlags[p]; }
+  bool IsBoundary(vtkIdType p) const { return (this->PointFlags[p] & OnBoundary) != 0; }
+  bool IsNonManifold(vtkIdType p) const { return (this->PointFlags[p] & OnNonManifold) != 0; }
+  bool IsReferenced(vtkIdType p) const { return (this->PointFlags[p] & Referenced) != 0; }
+
+  /// Mean length of the distinct edges (0 when there is none).
+  double GetMeanEdgeLength() const { return this->MeanEdgeLength; }
+
+  // What Build() found, for the filters' warnings.
+  vtkIdType NumberOfStripTriangles = 0;
+  vtkIdType NumberOfNonPolygonalFaces = 0; // polygons with more than 3 vertices
+  vtkIdType NumberOfSkippedCells = 0;      // polygons with fewer than 3 vertices
+  vtkIdType NumberOfNonFinitePoints = 0;
+  vtkIdType NumberOfNonFiniteFaces = 0; // faces left out: they use a non-finite point
+  vtkIdType NumberOfDuplicateFaces = 0; // faces left out: same vertex set as an earlier face
+  vtkIdType NumberOfBoundaryEdges = 0;
+  vtkIdType NumberOfNonManifoldEdges = 0;
+  vtkIdType NumberOfUnreferencedPoints = 0;
+  vtkIdType NumberOfEdges = 0;
+
+private:
+  void BuildPointFaces();
+  void BuildNeighbors(const double* points);
+
+  vtkIdType NumberOfPoints = 0;
+  std::vector<vtkIdType> FaceOffsets{ 0 };
+  std::vector<vtkIdType> FaceConnectivity;
+  std::vector<vtkIdType> FaceSourceCell;
+  std::vector<vtkIdType> PointFaceOffsets;
+  std::vector<vtkIdType> PointFaces;
+  std::vector<vtkIdType> PointNeighborOffsets;
+  std::vector<vtkIdType> PointNeighbors;
+  std::vector<unsigned char> PointFlags;
+  double MeanEdgeLength = 0.0;
+};
+
+/**
+ * Breadth-first l-ring neighbourhoods. One instance a thread; Initialize() once, then Collect()
+ * and Grow() as often as needed. Points() excludes the centre and lists ring 1 first, then
+ * ring 2, and so on.
+ */
+class NeighborhoodCollector
+{
+public:
+  void Initialize(vtkIdType numberOfPoints);
+
+  /// N_rings(center), replacing what was collected before.
+  void Collect(const MeshTopology& topology, vtkIdType center, int rings);
+
+  /// Adds the next ring; returns false when the component has no more points.
+  bool Grow(const MeshTopology& topology);
+
+  const std::vector<vtkIdType>& Points() const { return this->Collected; }
+  int GetNumberOfRings() const { return static_cast<int>(this->RingEnds.size()); }
+
+private:
+  void NextStamp();
+
+  std::vector<unsigned int> Stamp;
+  unsigned int CurrentStamp = 0;
+  std::vector<vtkIdType> Collected;
+  std::vector<std::size_t> RingEnds; // Collected[RingEnds[k-1] .. RingEnds[k]) is ring k+1
+  vtkIdType Center = -1;
+};
+
+} // namespace polysmooth
+
+#endif

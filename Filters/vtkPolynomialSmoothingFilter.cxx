@@ -1,0 +1,558 @@
+#include "vtkPolynomialSmoothingFilter.h"
+
+#include "vtkPolySmoothLocalFit.h"
+#include "vtkPolySmoothNormals.h"
+#include "vtkPolySmoothTopology.h"
+
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkTable.h"
+#include "vtkVersionMacros.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+vtkStandardNewMacro(vtkPolynomialSmoothingFilter);
+
+namespace
+{
+using polysmooth::MeshTopology;
+
+// Jacobi: every vertex from the previous positions, any number of threads, same result.
+struct JacobiUpdate
+{
+  const MeshTopology& Topology;
+  const double* Current;
+  double* Next;
+  const double* VertexNormals;
+  const double* MedianNormals;
+  const unsigned char* Movable;
+  polysmooth::FitSettings Settings;
+  double* Residual;
+  int* NeighborhoodSize;
+  unsigned char* Failed;
+  vtkSMPThreadLocal<polysmooth::VertexFitter> Fitters;
+
+  JacobiUpdate(const MeshTopology& topology, const double* current, double* next,
+    const double* vertexNormals, const double* medianNormals, const unsigned char* movable,
+    const polysmooth::FitSettings& settings, double* residual, int* size, unsigned char* failed)
+    : Topology(topology)
+    , Current(current)
+    , Next(next)
+    , VertexNormals(vertexNormals)
+    , MedianNormals(medianNormals)
+    , Movable(movable)
+    , Settings(settings)
+    , Residual(residual)
+    , NeighborhoodSize(size)
+    , Failed(failed)
+  {
+  }
+
+  void Initialize() { this->Fitters.Local().Initialize(this->Topology.GetNumberOfPoints()); }
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    polysmooth::VertexFitter& fitter = this->Fitters.Local();
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double x[3];
+      UpdateVertex(fitter, this->Topology, this->Current, this->VertexNormals,
+        this->MedianNormals, this->Movable, this->Settings, i, x, this->Residual[i],
+        this->NeighborhoodSize[i], this->Failed[i]);
+      std::copy(x, x + 3, this->Next + 3 * i);
+    }
+  }
+
+  void Reduce() {}
+
+  // The position vertex i moves to; the only place the paper's step 7 is written.
+  static void UpdateVertex(polysmooth::VertexFitter& fitter, const MeshTopology& topology,
+    const double* points, const double* vertexNormals, const double* medianNormals,
+    const unsigned char* movable, const polysmooth::FitSettings& settings, vtkIdType i,
+    double x[3], double& residual, int& size, unsigned char& failed)
+  {
+    const double* xi = points + 3 * i;
+    std::copy(xi, xi + 3, x);
+    residual = 0.0;
+    size = 0;
+    failed = 0;
+    if (!movable[i])
+    {
+      return;
+    }
+    polysmooth::LocalFrame frame;
+    polysmooth::PolynomialFit fit;
+    if (!fitter.Fit(topology, points, vertexNormals, medianNormals, i, settings, frame, fit))
+    {
+      failed = 1;
+      return;
+    }
+    const double* m = medianNormals + 3 * i;
+    const double a00 = fit.Height();
+    x[0] += a00 * m[0];
+    x[1] += a00 * m[1];
+    x[2] += a00 * m[2];
+    residual = fit.RMSResidual;
+    size = fit.NumberOfPoints;
+  }
+};
+
+double Distance(const double* a, const double* b)
+{
+  return std::sqrt(
+    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// Number of referenced points sharing their exact coordinates with another referenced point.
+vtkIdType CountCoincidentPoints(const MeshTopology& topology, const std::vector<double>& xyz)
+{
+  std::vector<vtkIdType> order;
+  order.reserve(static_cast<size_t>(topology.GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < topology.GetNumberOfPoints(); ++p)
+  {
+    if (topology.IsReferenced(p))
+    {
+      order.push_back(p);
+    }
+  }
+  auto less = [&](vtkIdType a, vtkIdType b) {
+    return std::lexicographical_compare(
+      xyz.begin() + 3 * a, xyz.begin() + 3 * a + 3, xyz.begin() + 3 * b, xyz.begin() + 3 * b + 3);
+  };
+  vtkSMPTools::Sort(order.begin(), order.end(), less);
+  vtkIdType count = 0;
+  for (size_t k = 1; k < order.size(); ++k)
+  {
+    if (std::equal(xyz.begin() + 3 * order[k], xyz.begin() + 3 * order[k] + 3,
+          xyz.begin() + 3 * order[k - 1]))
+    {
+      ++count;
+    }
+  }
+  return count;
+}
+
+vtkSmartPointer<vtkDataArray> MakeNormalsLike(vtkDataArray* like, vtkIdType tuples)
+{
+  vtkSmartPointer<vtkDataArray> normals = vtk::TakeSmartPointer(like->NewInstance());
+  normals->SetName(like->GetName());
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(tuples);
+  return normals;
+}
+void ReportTopology(vtkPolynomialSmoothingFilter* self, const polysmooth::MeshTopology& topology,
+  const std::vector<double>& points)
+{
+  if (topology.NumberOfStripTriangles > 0)
+  {
+    vtkDebugWithObjectMacro(self, << "Triangle strips are smoothed as their " << topology.NumberOfStripTriangles
+                  << " triangles; the output keeps the strips.");
+  }
+  if (topology.NumberOfSkippedCells > 0)
+  {
+    vtkWarningWithObjectMacro(self, << topology.NumberOfSkippedCells
+                    << " polygons or strips have fewer than 3 points and were ignored.");
+  }
+  if (topology.NumberOfNonFinitePoints > 0)
+  {
+    vtkWarningWithObjectMacro(self, << topology.NumberOfNonFinitePoints << " points have NaN or Inf coordinates; "
+                    << topology.NumberOfNonFiniteFaces
+                    << " faces using them were left out, and those points are not moved.");
+  }
+  if (topology.NumberOfDuplicateFaces > 0)
+  {
+    vtkWarningWithObjectMacro(self, << topology.NumberOfDuplicateFaces
+                    << " faces repeat the vertices of another face and were left out of the "
+                       "computation (they stay in the output). vtkCleanPolyData removes them.");
+  }
+  if (topology.NumberOfNonManifoldEdges > 0)
+  {
+    vtkWarningWithObjectMacro(self, << topology.NumberOfNonManifoldEdges
+                    << " edges are shared by more than two faces (non-manifold); their vertices "
+                       "are treated as boundary vertices"
+                    << (self->GetBoundarySmoothing() ? "." : " and stay fixed."));
+  }
+  if (topology.NumberOfUnreferencedPoints > 0)
+  {
+    vtkWarningWithObjectMacro(self, << topology.NumberOfUnreferencedPoints
+                    << " points are used by no polygon; they are passed through unmoved.");
+  }
+  const vtkIdType coincident = CountCoincidentPoints(topology, points);
+  if (coincident > 0)
+  {
+    vtkWarningWithObjectMacro(self, << coincident
+                    << " points have exactly the coordinates of another point, so the mesh is cut "
+                       "open along them and they act as boundary vertices. Merge them first "
+                       "(vtkCleanPolyData) to smooth across.");
+  }
+}
+
+void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPolyData* output,
+  const polysmooth::MeshTopology& topology, const std::vector<double>& original,
+  const std::vector<double>& current, const std::vector<double>& residual,
+  const std::vector<int>& neighborhoodSize)
+{
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  vtkNew<vtkPoints> points;
+  if (self->GetOutputPointsPrecision() == vtkAlgorithm::SINGLE_PRECISION)
+  {
+    points->SetDataType(VTK_FLOAT);
+  }
+  else if (self->GetOutputPointsPrecision() == vtkAlgorithm::DOUBLE_PRECISION)
+  {
+    points->SetDataType(VTK_DOUBLE);
+  }
+  else
+  {
+    points->SetDataType(input->GetPoints()->GetDataType());
+  }
+  points->SetNumberOfPoints(numPoints);
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    points->SetPoint(p, current.data() + 3 * p);
+  }
+  output->SetPoints(points);
+
+  vtkPointData* pd = output->GetPointData();
+  if (self->GetGenerateDisplacement())
+  {
+    vtkNew<vtkDoubleArray> displacement;
+    displacement->SetName("Displacement");
+    displacement->SetNumberOfComponents(3);
+    displacement->SetNumberOfTuples(numPoints);
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      const double d[3] = { current[3 * p] - original[3 * p],
+        current[3 * p + 1] - original[3 * p + 1], current[3 * p + 2] - original[3 * p + 2] };
+      displacement->SetTypedTuple(p, d);
+    }
+    pd->AddArray(displacement);
+  }
+  if (self->GetGenerateFitResidual())
+  {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName("FitResidual");
+    array->SetNumberOfTuples(numPoints);
+    std::copy(residual.begin(), residual.end(), array->GetPointer(0));
+    pd->AddArray(array);
+  }
+  if (self->GetGenerateNeighborhoodSize())
+  {
+    vtkNew<vtkIntArray> array;
+    array->SetName("NeighborhoodSize");
+    array->SetNumberOfTuples(numPoints);
+    std::copy(neighborhoodSize.begin(), neighborhoodSize.end(), array->GetPointer(0));
+    pd->AddArray(array);
+  }
+
+  // Normals of the input describe the input's positions: recompute them for the new ones.
+  std::vector<double> faceNormals, vertexNormals;
+  polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals);
+  if (vtkDataArray* inputNormals = input->GetPointData()->GetNormals())
+  {
+    polysmooth::ComputeVertexNormals(topology, current.data(), faceNormals.data(), vertexNormals);
+    vtkSmartPointer<vtkDataArray> normals = MakeNormalsLike(inputNormals, numPoints);
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      if (topology.IsReferenced(p))
+      {
+        normals->SetTuple(p, vertexNormals.data() + 3 * p);
+      }
+      else
+      {
+        normals->SetTuple(p, inputNormals->GetTuple(p));
+      }
+    }
+    pd->SetNormals(normals);
+  }
+  if (vtkDataArray* inputNormals = input->GetCellData()->GetNormals())
+  {
+    const vtkIdType numCells = input->GetNumberOfCells();
+    std::vector<double> sums(3 * static_cast<size_t>(numCells), 0.0);
+    for (vtkIdType f = 0; f < topology.GetNumberOfFaces(); ++f)
+    {
+      const vtkIdType cell = topology.FaceCell(f);
+      for (int c = 0; c < 3; ++c)
+      {
+        sums[3 * cell + c] += faceNormals[3 * f + c];
+      }
+    }
+    vtkSmartPointer<vtkDataArray> normals = MakeNormalsLike(inputNormals, numCells);
+    for (vtkIdType cell = 0; cell < numCells; ++cell)
+    {
+      double* n = sums.data() + 3 * cell;
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (len > 0.0)
+      {
+        const double unit[3] = { n[0] / len, n[1] / len, n[2] / len };
+        normals->SetTuple(cell, unit);
+      }
+      else
+      {
+        normals->SetTuple(cell, inputNormals->GetTuple(cell));
+      }
+    }
+    output->GetCellData()->SetNormals(normals);
+  }
+
+  vtkNew<vtkIdTypeArray> unmoved;
+  unmoved->SetName("NumberOfUnmovedVertices");
+  unmoved->InsertNextValue(self->GetNumberOfUnmovedVertices());
+  output->GetFieldData()->AddArray(unmoved);
+  vtkNew<vtkDoubleArray> meanEdge;
+  meanEdge->SetName("MeanEdgeLength");
+  meanEdge->InsertNextValue(topology.GetMeanEdgeLength());
+  output->GetFieldData()->AddArray(meanEdge);
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkPolynomialSmoothingFilter::vtkPolynomialSmoothingFilter()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+void vtkPolynomialSmoothingFilter::SetWidth(int width)
+{
+  this->SetStartWidth(width);
+  this->SetEndWidth(width);
+}
+
+//------------------------------------------------------------------------------
+int vtkPolynomialSmoothingFilter::GetWidthOfIteration(int iteration) const
+{
+  if (this->NumberOfIterations <= 1)
+  {
+    return this->StartWidth;
+  }
+  const double t = static_cast<double>(iteration) / (this->NumberOfIterations - 1);
+  const double width = this->StartWidth + (this->EndWidth - this->StartWidth) * t;
+  return std::max(1, static_cast<int>(std::lround(width)));
+}
+
+//------------------------------------------------------------------------------
+vtkTable* vtkPolynomialSmoothingFilter::GetConvergenceTable()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+//------------------------------------------------------------------------------
+int vtkPolynomialSmoothingFilter::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+//------------------------------------------------------------------------------
+int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
+  if (!input || !output || !table)
+  {
+    vtkErrorMacro("Missing input or output.");
+    return 0;
+  }
+
+  this->NumberOfIterationsRun = 0;
+  this->NumberOfUnmovedVertices = 0;
+
+  // The convergence table always has its columns, even when nothing runs.
+  const char* columnNames[] = { "Iteration", "Width", "MeanDisplacement", "MaxDisplacement",
+    "MaxMove", "UnmovedVertices" };
+  std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
+  for (const char* name : columnNames)
+  {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(name);
+    table->AddColumn(column);
+    columns.emplace_back(column.GetPointer());
+  }
+
+  output->CopyStructure(input);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData());
+
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  if (numPoints == 0)
+  {
+    vtkWarningMacro("The input has no points: nothing to smooth.");
+    return 1;
+  }
+
+  // Topology once per execution; positions in double whatever the input precision.
+  const std::vector<double> original = polysmooth::CopyPoints(input);
+  polysmooth::MeshTopology topology;
+  if (!topology.Build(input, original.data()))
+  {
+    if (topology.NumberOfNonFiniteFaces > 0)
+    {
+      vtkWarningMacro("Every polygon uses a point with NaN or Inf coordinates: nothing to smooth; "
+                      "the output is the input.");
+    }
+    else
+    {
+      vtkWarningMacro("The input has no polygons or triangle strips (only "
+        << input->GetNumberOfVerts() << " verts and " << input->GetNumberOfLines()
+        << " lines): nothing to smooth; the output is the input.");
+    }
+    return 1;
+  }
+  ReportTopology(this, topology, original);
+
+  std::vector<unsigned char> movable(static_cast<size_t>(numPoints), 0);
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    const unsigned char flags = topology.Flags(p);
+    const bool fixedEdge = (flags & (polysmooth::OnBoundary | polysmooth::OnNonManifold)) != 0;
+    movable[p] = (flags & polysmooth::Referenced) && !(flags & polysmooth::NonFinite) &&
+      (this->BoundarySmoothing || !fixedEdge);
+  }
+
+  std::vector<double> current = original;
+  std::vector<double> next = original;
+  std::vector<double> faceNormals, vertexNormals, medianNormals;
+  std::vector<double> residual(static_cast<size_t>(numPoints), 0.0);
+  std::vector<int> neighborhoodSize(static_cast<size_t>(numPoints), 0);
+  std::vector<unsigned char> failed(static_cast<size_t>(numPoints), 0);
+  const double meanEdge = topology.GetMeanEdgeLength();
+
+  for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
+  {
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+    if (this->CheckAbort())
+#else
+    if (this->GetAbortExecute())
+#endif
+    {
+      break;
+    }
+    polysmooth::FitSettings settings;
+    settings.Order = this->PolynomialOrder;
+    settings.Width = this->GetWidthOfIteration(iteration);
+    settings.ErosionAngle = this->ErosionAngle;
+
+    const vtkIdType degenerate =
+      polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals);
+    if (iteration == 0 && degenerate > 0)
+    {
+      vtkWarningMacro(<< degenerate
+                      << " faces have zero area; they are left out of the normals (their "
+                         "vertices still take part through their other faces).");
+    }
+    polysmooth::ComputeVertexNormals(topology, current.data(), faceNormals.data(), vertexNormals);
+    polysmooth::ComputeMedianNormals(
+      topology, faceNormals.data(), vertexNormals.data(), medianNormals);
+
+    if (this->UpdateScheme == JACOBI)
+    {
+      JacobiUpdate update(topology, current.data(), next.data(), vertexNormals.data(),
+        medianNormals.data(), movable.data(), settings, residual.data(), neighborhoodSize.data(),
+        failed.data());
+      vtkSMPTools::For(0, numPoints, update);
+    }
+    else
+    {
+      // In place, in point order: vertex i sees the new positions of 0..i-1.
+      next = current;
+      polysmooth::VertexFitter fitter;
+      fitter.Initialize(numPoints);
+      for (vtkIdType i = 0; i < numPoints; ++i)
+      {
+        JacobiUpdate::UpdateVertex(fitter, topology, next.data(), vertexNormals.data(),
+          medianNormals.data(), movable.data(), settings, i, next.data() + 3 * i, residual[i],
+          neighborhoodSize[i], failed[i]);
+      }
+    }
+
+    // Figures over the points with finite coordinates, in a fixed order (thread independent).
+    double maxMove = 0.0, maxDisplacement = 0.0, sumDisplacement = 0.0;
+    vtkIdType counted = 0;
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      if (topology.Flags(p) & polysmooth::NonFinite)
+      {
+        continue;
+      }
+      maxMove = std::max(maxMove, Distance(next.data() + 3 * p, current.data() + 3 * p));
+      const double d = Distance(next.data() + 3 * p, original.data() + 3 * p);
+      maxDisplacement = std::max(maxDisplacement, d);
+      sumDisplacement += d;
+      ++counted;
+    }
+    current.swap(next);
+    const vtkIdType unmoved = std::count(failed.begin(), failed.end(), 1);
+    this->NumberOfUnmovedVertices = unmoved;
+    ++this->NumberOfIterationsRun;
+
+    const double row[] = { static_cast<double>(iteration + 1),
+      static_cast<double>(settings.Width), counted ? sumDisplacement / counted : 0.0,
+      maxDisplacement, maxMove, static_cast<double>(unmoved) };
+    for (size_t c = 0; c < columns.size(); ++c)
+    {
+      columns[c]->InsertNextValue(row[c]);
+    }
+    this->UpdateProgress(static_cast<double>(iteration + 1) / this->NumberOfIterations);
+
+    if (this->ConvergenceTolerance > 0.0 && maxMove < this->ConvergenceTolerance * meanEdge)
+    {
+      break;
+    }
+  }
+  if (this->NumberOfUnmovedVertices > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfUnmovedVertices
+                    << " vertices could not be fitted at any order (too few neighbours left "
+                       "after erosion, or a degenerate neighbourhood) and were left where they "
+                       "were. A larger ErosionAngle or width, or a lower PolynomialOrder, helps.");
+  }
+
+  WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkPolynomialSmoothingFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PolynomialOrder: " << this->PolynomialOrder << "\n";
+  os << indent << "ErosionAngle: " << this->ErosionAngle << "\n";
+  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "StartWidth: " << this->StartWidth << "\n";
+  os << indent << "EndWidth: " << this->EndWidth << "\n";
+  os << indent << "BoundarySmoothing: " << (this->BoundarySmoothing ? "On" : "Off") << "\n";
+  os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
+  os << indent << "UpdateScheme: "
+     << (this->UpdateScheme == JACOBI ? "Jacobi" : "Gauss-Seidel") << "\n";
+  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "GenerateDisplacement: " << (this->GenerateDisplacement ? "On" : "Off") << "\n";
+  os << indent << "GenerateFitResidual: " << (this->GenerateFitResidual ? "On" : "Off") << "\n";
+  os << indent << "GenerateNeighborhoodSize: " << (this->GenerateNeighborhoodSize ? "On" : "Off")
+     << "\n";
+  os << indent << "NumberOfIterationsRun: " << this->NumberOfIterationsRun << "\n";
+  os << indent << "NumberOfUnmovedVertices: " << this->NumberOfUnmovedVertices << "\n";
+}
