@@ -287,8 +287,10 @@ void VertexFitter::AppendKept(const double* points, const double* vertexNormals,
   {
     const vtkIdType j = ids[k];
     const double* nj = vertexNormals + 3 * j;
-    // Eroded when the angle to m_i is strictly greater than the threshold.
-    if (erode && (!IsDefined(nj) || Dot(nj, frame.W) < cosine))
+    // Eroded when the angle to m_i is strictly greater than the threshold; back-facing
+    // neighbours never fit a height field over the tangent plane.
+    const double c = Dot(nj, frame.W);
+    if ((erode && (!IsDefined(nj) || c < cosine)) || c < 0.0)
     {
       continue;
     }
@@ -302,6 +304,7 @@ bool VertexFitter::Fit(const MeshTopology& topology, const double* points,
   const double* vertexNormals, const double* medianNormals, vtkIdType i,
   const FitSettings& settings, LocalFrame& frame, PolynomialFit& fit)
 {
+  this->Covered = false;
   const double* m = medianNormals + 3 * i;
   if (!IsDefined(m))
   {
@@ -338,6 +341,7 @@ bool VertexFitter::Fit(const MeshTopology& topology, const double* points,
   const bool erode = settings.ErosionAngle < 180.0;
   const double cosine = std::cos(settings.ErosionAngle * 3.14159265358979323846 / 180.0);
   this->Collector.Collect(topology, i, settings.Width);
+  this->Covered = this->Collector.GetNumberOfRings() < settings.Width;
   this->Local.clear();
   const double origin[3] = { 0.0, 0.0, 0.0 };
   this->Local.insert(this->Local.end(), origin, origin + 3);

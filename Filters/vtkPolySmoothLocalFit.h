@@ -16,7 +16,10 @@
  *  - VertexFitter: the whole per-vertex recipe: l-ring neighbourhood, erosion of neighbours
  *    whose normal deviates from the median normal by more than the threshold angle (vertex i
  *    itself is never eroded and enters once), fit; when the fit is refused, grow by one ring and
- *    erode again; still refused, lower the order step by step down to 1.
+ *    erode again; still refused, lower the order step by step down to 1. Neighbours whose normal
+ *    faces away from the median normal (more than 90 degrees) cannot lie on a height field over
+ *    the tangent plane and are always left out, even with erosion disabled: this is what keeps
+ *    a neighbourhood that wraps around a small closed part from folding the fit.
  *
  * Coefficients are stored by total degree, then by falling power of u:
  * a00, a10, a01, a20, a11, a02, a30, a21, a12, a03, ... (CoefficientIndex()).
@@ -116,6 +119,9 @@ class VertexFitter
 public:
   void Initialize(vtkIdType numberOfPoints);
 
+  /// True when the last Fit() collected every point of the vertex's connected component.
+  bool CoveredComponent() const { return this->Covered; }
+
   /**
    * Fit at vertex @p i from positions @p points, vertex normals (used for erosion) and median
    * normals (the frame). Returns false when no fit could be made at any order.
@@ -130,6 +136,7 @@ private:
 
   NeighborhoodCollector Collector;
   std::vector<double> Local; // kept points in local coordinates, vertex i first
+  bool Covered = false;
 };
 
 } // namespace polysmooth

@@ -32,6 +32,13 @@ namespace
 {
 using polysmooth::MeshTopology;
 
+// Per-vertex outcome bits.
+enum VertexOutcome : unsigned char
+{
+  NotFitted = 1,       // no fit at any order: the vertex stays
+  CoveredComponent = 2 // the neighbourhood is the vertex's whole connected component
+};
+
 // Jacobi: every vertex from the previous positions, any number of threads, same result.
 struct JacobiUpdate
 {
@@ -97,9 +104,11 @@ struct JacobiUpdate
     }
     polysmooth::LocalFrame frame;
     polysmooth::PolynomialFit fit;
-    if (!fitter.Fit(topology, points, vertexNormals, medianNormals, i, settings, frame, fit))
+    const bool fitted =
+      fitter.Fit(topology, points, vertexNormals, medianNormals, i, settings, frame, fit);
+    failed = (fitted ? 0 : NotFitted) | (fitter.CoveredComponent() ? CoveredComponent : 0);
+    if (!fitted)
     {
-      failed = 1;
       return;
     }
     const double* m = medianNormals + 3 * i;
@@ -440,6 +449,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   std::vector<int> neighborhoodSize(static_cast<size_t>(numPoints), 0);
   std::vector<unsigned char> failed(static_cast<size_t>(numPoints), 0);
   const double meanEdge = topology.GetMeanEdgeLength();
+  vtkIdType covered = 0;
 
   for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
   {
@@ -505,7 +515,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       ++counted;
     }
     current.swap(next);
-    const vtkIdType unmoved = std::count(failed.begin(), failed.end(), 1);
+    const vtkIdType unmoved = std::count_if(
+      failed.begin(), failed.end(), [](unsigned char f) { return (f & NotFitted) != 0; });
+    covered = std::max<vtkIdType>(covered, std::count_if(failed.begin(), failed.end(),
+      [](unsigned char f) { return (f & CoveredComponent) != 0; }));
     this->NumberOfUnmovedVertices = unmoved;
     ++this->NumberOfIterationsRun;
 
@@ -522,6 +535,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       break;
     }
+  }
+  if (covered > 0)
+  {
+    vtkWarningMacro(<< covered
+                    << " vertices have neighbourhoods that cover their whole connected component: "
+                       "the width is larger than the part. On a small closed part the fit then "
+                       "sees it from one side only; lower the width.");
   }
   if (this->NumberOfUnmovedVertices > 0)
   {
