@@ -38,6 +38,10 @@ set(POLYSMOOTH_SHARED_DATA_DIR "${_polysmooth_shared}" CACHE PATH "Folder of the
 set(POLYSMOOTH_TEST_OUTPUT_DIR "${PROJECT_BINARY_DIR}/Testing/Temporary" CACHE PATH
   "Where tests write what they produce (images of failing image tests among it)")
 file(MAKE_DIRECTORY "${POLYSMOOTH_TEST_OUTPUT_DIR}")
+# Debian's interpreter is the one that sees Debian's vtkmodules (a pyenv python3 on PATH does not).
+if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif ()
 find_package(Python3 COMPONENTS Interpreter Development)
 
 set(POLYSMOOTH_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
@@ -60,6 +64,7 @@ vtk_module_build(
   CMAKE_DESTINATION     "${CMAKE_INSTALL_LIBDIR}/cmake/PolySmooth"
   VERSION               "${PROJECT_VERSION}"
   TEST_DIRECTORY_NAME   "Testing")
+add_subdirectory(Data)
 
 # Python: `import polysmooth` (a package around the wrapped module).
 if (Python3_FOUND)

@@ -391,7 +391,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
 
   // The convergence table always has its columns, even when nothing runs.
   const char* columnNames[] = { "Iteration", "Width", "MeanDisplacement", "MaxDisplacement",
-    "MaxMove", "UnmovedVertices" };
+    "MeanMove", "MaxMove", "UnmovedVertices" };
   std::vector<vtkSmartPointer<vtkDoubleArray>> columns;
   for (const char* name : columnNames)
   {
@@ -500,7 +500,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     }
 
     // Figures over the points with finite coordinates, in a fixed order (thread independent).
-    double maxMove = 0.0, maxDisplacement = 0.0, sumDisplacement = 0.0;
+    double maxMove = 0.0, sumMove = 0.0, maxDisplacement = 0.0, sumDisplacement = 0.0;
     vtkIdType counted = 0;
     for (vtkIdType p = 0; p < numPoints; ++p)
     {
@@ -508,7 +508,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       {
         continue;
       }
-      maxMove = std::max(maxMove, Distance(next.data() + 3 * p, current.data() + 3 * p));
+      const double move = Distance(next.data() + 3 * p, current.data() + 3 * p);
+      maxMove = std::max(maxMove, move);
+      sumMove += move;
       const double d = Distance(next.data() + 3 * p, original.data() + 3 * p);
       maxDisplacement = std::max(maxDisplacement, d);
       sumDisplacement += d;
@@ -524,7 +526,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
 
     const double row[] = { static_cast<double>(iteration + 1),
       static_cast<double>(settings.Width), counted ? sumDisplacement / counted : 0.0,
-      maxDisplacement, maxMove, static_cast<double>(unmoved) };
+      maxDisplacement, counted ? sumMove / counted : 0.0, maxMove, static_cast<double>(unmoved) };
     for (size_t c = 0; c < columns.size(); ++c)
     {
       columns[c]->InsertNextValue(row[c]);

@@ -57,8 +57,9 @@
  * made at any order in the last iteration run) and "MeanEdgeLength" of the input.
  *
  * Output port 1: a vtkTable with one row per iteration run (the paper's Fig. 7): "Iteration"
- * (1-based), "Width", "MeanDisplacement" and "MaxDisplacement" from the input, "MaxMove" (the
- * largest move within that iteration) and "UnmovedVertices".
+ * (1-based), "Width", "MeanDisplacement" and "MaxDisplacement" from the input, "MeanMove" and
+ * "MaxMove" (the mean and largest move within that iteration) and "UnmovedVertices" (vertices
+ * no fit could be made for in that iteration).
  *
  * The vertex loop runs with vtkSMPTools; Jacobi results do not depend on the number of threads.
  * Gauss-Seidel updates, where each vertex sees the newest positions of the vertices before it,

@@ -1,4 +1,4 @@
 add_subdirectory(Cxx)
-if (TARGET PolySmooth::Python)
+if (Python3_FOUND)
   add_subdirectory(Python)
 endif ()
