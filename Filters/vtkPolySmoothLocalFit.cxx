@@ -26,54 +26,64 @@ double Dot(const double a[3], const double b[3])
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-// Monomials s^p t^q in CoefficientIndex order.
-template <int M>
-inline void Monomials(double s, double t, double* phi)
-{
-  double sp[M + 1], tp[M + 1];
-  sp[0] = tp[0] = 1.0;
-  for (int k = 1; k <= M; ++k)
-  {
-    sp[k] = sp[k - 1] * s;
-    tp[k] = tp[k - 1] * t;
-  }
-  int index = 0;
-  for (int d = 0; d <= M; ++d)
-  {
-    for (int q = 0; q <= d; ++q)
-    {
-      phi[index++] = sp[d - q] * tp[q];
-    }
-  }
-}
-
 template <int M>
 bool FitFixed(const double* uvw, int n, double radius, PolynomialFit& fit)
 {
   constexpr int K = NumberOfCoefficients(M);
+  // (A^T A)(a, b) = sum s^(pa+pb) t^(qa+qb) depends only on the summed exponents, so the
+  // normal equations need just the moments of order <= 2M: 28 sums for a cubic instead of 55.
+  constexpr int Moments = NumberOfCoefficients(2 * M);
   using MatrixK = Eigen::Matrix<double, K, K>;
   using VectorK = Eigen::Matrix<double, K, 1>;
-  MatrixK ata = MatrixK::Zero();
+  double moments[Moments] = {};
   VectorK atb = VectorK::Zero();
   double btb = 0.0;
   const double inverseRadius = 1.0 / radius;
-  double phi[K];
   for (int k = 0; k < n; ++k)
   {
     const double* x = uvw + 3 * k;
-    Monomials<M>(x[0] * inverseRadius, x[1] * inverseRadius, phi);
-    const double h = x[2];
-    // Lower triangle only: LDLT<..., Lower> reads no more.
-    for (int a = 0; a < K; ++a)
+    double sp[2 * M + 1], tp[2 * M + 1];
+    sp[0] = tp[0] = 1.0;
+    sp[1] = x[0] * inverseRadius;
+    tp[1] = x[1] * inverseRadius;
+    for (int e = 2; e <= 2 * M; ++e)
     {
-      const double pa = phi[a];
-      atb[a] += pa * h;
-      for (int b = 0; b <= a; ++b)
+      sp[e] = sp[e - 1] * sp[1];
+      tp[e] = tp[e - 1] * tp[1];
+    }
+    int index = 0;
+    for (int d = 0; d <= 2 * M; ++d)
+    {
+      for (int q = 0; q <= d; ++q)
       {
-        ata(a, b) += pa * phi[b];
+        moments[index++] += sp[d - q] * tp[q];
+      }
+    }
+    const double h = x[2];
+    index = 0;
+    for (int d = 0; d <= M; ++d)
+    {
+      for (int q = 0; q <= d; ++q)
+      {
+        atb[index++] += h * sp[d - q] * tp[q];
       }
     }
     btb += h * h;
+  }
+  // Lower triangle only: LDLT<..., Lower> reads no more.
+  MatrixK ata;
+  for (int da = 0, a = 0; da <= M; ++da)
+  {
+    for (int qa = 0; qa <= da; ++qa, ++a)
+    {
+      for (int db = 0, b = 0; db <= da && b <= a; ++db)
+      {
+        for (int qb = 0; qb <= db && b <= a; ++qb, ++b)
+        {
+          ata(a, b) = moments[CoefficientIndex(da - qa + db - qb, qa + qb)];
+        }
+      }
+    }
   }
   Eigen::LDLT<MatrixK, Eigen::Lower> ldlt(ata);
   if (ldlt.info() != Eigen::Success)
@@ -296,7 +306,9 @@ void VertexFitter::AppendKept(const double* points, const double* vertexNormals,
     }
     double uvw[3];
     frame.ToLocal(points + 3 * j, uvw);
-    this->Local.insert(this->Local.end(), uvw, uvw + 3);
+    this->Local.push_back(uvw[0]);
+    this->Local.push_back(uvw[1]);
+    this->Local.push_back(uvw[2]);
   }
 }
 
@@ -343,8 +355,7 @@ bool VertexFitter::Fit(const MeshTopology& topology, const double* points,
   this->Collector.Collect(topology, i, settings.Width);
   this->Covered = this->Collector.GetNumberOfRings() < settings.Width;
   this->Local.clear();
-  const double origin[3] = { 0.0, 0.0, 0.0 };
-  this->Local.insert(this->Local.end(), origin, origin + 3);
+  this->Local.resize(3, 0.0);
   this->AppendKept(points, vertexNormals, frame, 0, cosine, erode);
   auto count = [this]() { return static_cast<int>(this->Local.size() / 3); };
 
