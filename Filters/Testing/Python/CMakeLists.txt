@@ -30,3 +30,11 @@ foreach (script IN LISTS python_tests)
       ENVIRONMENT "PYTHONPATH=${polysmooth_python_path};VTK_SMP_BACKEND_IN_USE=STDThread")
   endforeach ()
 endforeach ()
+
+# The example script of Applications/Python runs as it is documented.
+add_test(NAME "PolySmooth::Python::ExampleSmoothAndInspect"
+  COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/Applications/Python/smooth_and_inspect.py"
+          "${POLYSMOOTH_TEST_OUTPUT_DIR}/smooth_and_inspect")
+set_tests_properties("PolySmooth::Python::ExampleSmoothAndInspect" PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${polysmooth_python_path};VTK_SMP_BACKEND_IN_USE=STDThread"
+  PASS_REGULAR_EXPRESSION "wrote .*displacement.vtp")
