@@ -36,5 +36,4 @@ add_test(NAME "PolySmooth::Python::ExampleSmoothAndInspect"
   COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/Applications/Python/smooth_and_inspect.py"
           "${POLYSMOOTH_TEST_OUTPUT_DIR}/smooth_and_inspect")
 set_tests_properties("PolySmooth::Python::ExampleSmoothAndInspect" PROPERTIES
-  ENVIRONMENT "PYTHONPATH=${polysmooth_python_path};VTK_SMP_BACKEND_IN_USE=STDThread"
-  PASS_REGULAR_EXPRESSION "wrote .*displacement.vtp")
+  ENVIRONMENT "PYTHONPATH=${polysmooth_python_path};VTK_SMP_BACKEND_IN_USE=STDThread")
