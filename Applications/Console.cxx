@@ -1,0 +1,197 @@
+#include "Console.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <regex>
+
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+namespace polysmooth_cli
+{
+namespace
+{
+
+// VTK formats its messages as "ERROR: In /path/file.cxx, line 12\nvtkClass (0x1234): text\n\n".
+// The user needs the text; the source location and the object address are noise.
+std::string CleanVTKMessage(const std::string& message)
+{
+  std::string text = message;
+  static const std::regex location(R"(^\s*(ERROR|Warning|Generic Warning|Debug): In [^\n]*\n)");
+  text = std::regex_replace(text, location, "", std::regex_constants::format_first_only);
+  static const std::regex object(R"(^\s*\w+ \(0x[0-9a-fA-F]+\): )");
+  text = std::regex_replace(text, object, "", std::regex_constants::format_first_only);
+  const auto last = text.find_last_not_of(" \t\r\n");
+  const auto first = text.find_first_not_of(" \t\r\n");
+  return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+}
+
+class ConsoleOutputWindow : public vtkOutputWindow
+{
+public:
+  static ConsoleOutputWindow* New();
+  vtkTypeMacro(ConsoleOutputWindow, vtkOutputWindow);
+
+  void DisplayText(const char* text) override
+  {
+    Console::Get().VTKWarning(CleanVTKMessage(text ? text : ""));
+  }
+  void DisplayErrorText(const char* text) override
+  {
+    Console::Get().VTKError(CleanVTKMessage(text ? text : ""));
+  }
+  void DisplayWarningText(const char* text) override
+  {
+    Console::Get().VTKWarning(CleanVTKMessage(text ? text : ""));
+  }
+  void DisplayGenericWarningText(const char* text) override
+  {
+    Console::Get().VTKWarning(CleanVTKMessage(text ? text : ""));
+  }
+  void DisplayDebugText(const char*) override {}
+
+protected:
+  ConsoleOutputWindow() = default;
+  ~ConsoleOutputWindow() override = default;
+
+private:
+  ConsoleOutputWindow(const ConsoleOutputWindow&) = delete;
+  void operator=(const ConsoleOutputWindow&) = delete;
+};
+vtkStandardNewMacro(ConsoleOutputWindow);
+
+int TerminalColumns()
+{
+  winsize size{};
+  if (ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 20)
+  {
+    return size.ws_col;
+  }
+  return 80;
+}
+
+}
+
+Console& Console::Get()
+{
+  static Console console;
+  return console;
+}
+
+void Console::InstallVTKOutputWindow()
+{
+  vtkOutputWindow::SetInstance(vtkSmartPointer<ConsoleOutputWindow>::New());
+}
+
+bool Console::ShowsProgress() const
+{
+  return !this->Quiet && isatty(STDERR_FILENO);
+}
+
+void Console::Error(const std::string& text)
+{
+  this->EndProgress();
+  std::cout.flush();
+  std::cerr << "polysmooth: error: " << text << std::endl;
+}
+
+void Console::Warning(const std::string& text)
+{
+  if (text.empty())
+  {
+    return;
+  }
+  this->EndProgress();
+  std::cout.flush();
+  std::cerr << "polysmooth: warning: " << text << std::endl;
+}
+
+void Console::Print(const std::string& text)
+{
+  if (this->Quiet)
+  {
+    return;
+  }
+  this->EndProgress();
+  std::cout << text << std::endl;
+}
+
+void Console::Progress(const std::string& line)
+{
+  if (!this->ShowsProgress())
+  {
+    return;
+  }
+  const auto columns = static_cast<std::string::size_type>(TerminalColumns() - 1);
+  std::string shown = line.substr(0, columns);
+  shown.resize(columns, ' ');
+  std::cerr << '\r' << shown << '\r' << std::flush;
+  this->ProgressShown = true;
+}
+
+void Console::EndProgress()
+{
+  if (!this->ProgressShown)
+  {
+    return;
+  }
+  const auto columns = static_cast<std::string::size_type>(TerminalColumns() - 1);
+  std::cerr << '\r' << std::string(columns, ' ') << '\r' << std::flush;
+  this->ProgressShown = false;
+}
+
+void Console::BeginCapture()
+{
+  if (this->Capturing++ == 0)
+  {
+    this->Captured.clear();
+  }
+}
+
+std::string Console::EndCapture()
+{
+  std::string text;
+  if (this->Capturing > 0 && --this->Capturing == 0)
+  {
+    for (const auto& message : this->Captured)
+    {
+      text += (text.empty() ? "" : "; ") + message;
+    }
+    this->Captured.clear();
+  }
+  return text;
+}
+
+void Console::VTKError(const std::string& text)
+{
+  // The executive's "Algorithm X returned failure for request: <information dump>" repeats,
+  // less clearly, what the algorithm has just said.
+  if (text.empty() || text.find("returned failure for request") != std::string::npos)
+  {
+    return;
+  }
+  if (this->Capturing > 0)
+  {
+    if (std::find(this->Captured.begin(), this->Captured.end(), text) == this->Captured.end())
+    {
+      this->Captured.push_back(text);
+    }
+    return;
+  }
+  this->Error(text);
+}
+
+void Console::VTKWarning(const std::string& text)
+{
+  if (this->Muted == 0)
+  {
+    this->Warning(text);
+  }
+}
+
+}

@@ -1,0 +1,48 @@
+// Reading and writing surface meshes by file extension for the `polysmooth` command.
+#ifndef polysmooth_cli_MeshIO_h
+#define polysmooth_cli_MeshIO_h
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkPolyData;
+
+namespace polysmooth_cli
+{
+
+enum class MeshFormat
+{
+  Unknown,
+  PLY,
+  STL,
+  OBJ,
+  VTP,
+  LegacyVTK
+};
+
+/// The format named by the extension of @p path, case-insensitive.
+MeshFormat FormatOfPath(const std::string& path);
+
+/// ".ply, .stl, .obj, .vtp or .vtk", for messages.
+const char* KnownExtensions();
+
+/**
+ * Reads the surface mesh in @p path. Returns nullptr with a one-line @p error when the
+ * extension is unknown, the file is missing, unreadable, empty or malformed, or it holds no
+ * surface: no points, no polygons (only lines or vertices), or volume cells. A legacy file
+ * with another dataset type made of polygons only (an unstructured grid of triangles, say)
+ * is converted to polydata keeping its points in order.
+ */
+vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& error);
+
+/**
+ * Writes @p mesh to @p path in the format of its extension (binary unless @p ascii; OBJ is
+ * text always). The file is written under a temporary name beside @p path and renamed, so
+ * a failed write leaves no partial file. Returns false with a one-line @p error.
+ */
+bool WriteSurface(vtkPolyData* mesh, const std::string& path, bool ascii, std::string& error);
+
+}
+
+#endif

@@ -1,0 +1,52 @@
+// The inspection report of the `polysmooth` command: PNG images rendered off-screen in the
+// spirit of the paper's Figs. 6-9 (mean curvature and reflection lines before and after, the
+// displacement map, the convergence graph) and a report.html that shows them with the
+// parameters and figures.
+#ifndef polysmooth_cli_Report_h
+#define polysmooth_cli_Report_h
+
+#include "CommandLine.h"
+
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+class vtkTable;
+
+namespace polysmooth_cli
+{
+
+/// What the report shows, besides the options.
+struct ReportData
+{
+  vtkPolyData* Input = nullptr;     // as read
+  vtkPolyData* Smoothed = nullptr;  // the filter's output port 0
+  vtkTable* Convergence = nullptr;  // the filter's output port 1
+  vtkPolyData* Reference = nullptr; // optional noise-free twin of the input
+  std::string InputPath;
+  std::string OutputPath;
+  std::string ReferencePath;
+  int IterationsRun = 0;
+  vtkIdType UnmovedVertices = 0;
+  double MeanEdgeLength = 0.0;
+  double Seconds = 0.0;
+  int Threads = 1;
+  std::string Backend;
+};
+
+/// Whether off-screen rendering can work here; otherwise @p error says why.
+bool CanRender(std::string& error);
+
+/**
+ * Writes the report into @p directory (created if needed): curvature.png, reflection.png,
+ * displacement.png, convergence.png, convergence.csv and report.html. Returns false with a
+ * one-line @p error. @p files receives the paths written.
+ */
+bool WriteReport(const std::string& directory, const Options& options, const ReportData& data,
+  std::vector<std::string>& files, std::string& error);
+
+}
+
+#endif

@@ -1,0 +1,438 @@
+// polysmooth: smooth a noisy surface mesh with vtkPolynomialSmoothingFilter from the command
+// line, and optionally write an inspection report. `polysmooth --help` lists the options.
+#include "CommandLine.h"
+#include "Console.h"
+#include "MeshIO.h"
+#include "Report.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkLogger.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkPolynomialSmoothingFilter.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#ifndef POLYSMOOTH_VERSION
+#define POLYSMOOTH_VERSION "unknown"
+#endif
+
+namespace
+{
+namespace fs = std::filesystem;
+using polysmooth_cli::Console;
+using polysmooth_cli::Options;
+
+enum ExitCode
+{
+  Success = 0,
+  Failure = 1,   // bad input, failure to write
+  BadCommand = 2 // bad option or value
+};
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The bundled sample: the installed copy in <prefix>/share/polysmooth beside the command's
+// <prefix>/bin, then the source tree's Data/ compiled in for the build tree.
+std::string FindSample(const char* name)
+{
+  std::vector<fs::path> candidates;
+  std::error_code code;
+  const fs::path executable = fs::read_symlink("/proc/self/exe", code);
+  if (!code)
+  {
+    candidates.push_back(executable.parent_path().parent_path() / "share" / "polysmooth" / name);
+  }
+#ifdef POLYSMOOTH_SOURCE_DATA_DIR
+  candidates.push_back(fs::path(POLYSMOOTH_SOURCE_DATA_DIR) / name);
+#endif
+  for (const auto& candidate : candidates)
+  {
+    if (fs::is_regular_file(candidate, code))
+    {
+      return candidate.string();
+    }
+  }
+  return std::string();
+}
+
+std::string DefaultOutput(const std::string& input)
+{
+  const fs::path path(input);
+  return (path.parent_path() / (path.stem().string() + "_smoothed" + path.extension().string()))
+    .string();
+}
+
+bool SameFile(const std::string& a, const std::string& b)
+{
+  std::error_code code;
+  return fs::exists(a, code) && fs::exists(b, code) && fs::equivalent(a, b, code);
+}
+
+std::string Format(double value, int digits = 4)
+{
+  std::ostringstream text;
+  text << std::setprecision(digits) << value;
+  return text.str();
+}
+
+// The progress line, once per iteration (vtkPolynomialSmoothingFilter reports progress at
+// the end of each).
+struct ProgressState
+{
+  vtkPolynomialSmoothingFilter* Filter;
+  Clock::time_point Start;
+  vtkIdType Points;
+};
+
+void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  const auto* state = static_cast<ProgressState*>(clientData);
+  const int total = state->Filter->GetNumberOfIterations();
+  if (!callData || total <= 0)
+  {
+    return;
+  }
+  const double progress = *static_cast<double*>(callData);
+  const int done = std::max(0, std::min(total, static_cast<int>(std::lround(progress * total))));
+  const double elapsed = SecondsSince(state->Start);
+  const int barWidth = 20;
+  const int filled = done * barWidth / total;
+  std::ostringstream line;
+  line << "smoothing [" << std::string(filled, '#') << std::string(barWidth - filled, '.') << "] "
+       << done << '/' << total << " iterations";
+  if (done < total)
+  {
+    line << ", width " << state->Filter->GetWidthOfIteration(done);
+  }
+  if (done > 0 && elapsed > 0.0)
+  {
+    line << ", " << std::setprecision(3) << done * state->Points / elapsed << " vertices/s";
+  }
+  line << ", " << std::fixed << std::setprecision(1) << elapsed << " s";
+  Console::Get().Progress(line.str());
+}
+
+std::string ConvergenceText(vtkTable* table)
+{
+  std::ostringstream text;
+  const int width = 17;
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+  {
+    text << std::setw(c == 0 ? 9 : width) << table->GetColumnName(c);
+  }
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+  {
+    text << '\n';
+    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+    {
+      const double value = table->GetValue(r, c).ToDouble();
+      text << std::setw(c == 0 ? 9 : width);
+      if (value == std::floor(value) && std::abs(value) < 1e9)
+      {
+        text << static_cast<long long>(value);
+      }
+      else
+      {
+        text << std::setprecision(6) << value;
+      }
+    }
+  }
+  return text.str();
+}
+
+// Where everything goes. Resolved and checked before anything is read or written, so that a
+// bad command leaves no trace.
+struct Plan
+{
+  std::string Input;
+  std::string Output;
+  std::string ReportFolder;
+  std::string Reference;
+  bool MakeSampleFolder = false; // polysmooth-output/ of the sample run
+};
+
+bool MakePlan(const Options& options, Plan& plan, std::string& error)
+{
+  const bool sample = options.Input.empty();
+  const fs::path sampleFolder = "polysmooth-output";
+  plan.Input = sample ? FindSample("panel_noisy.vtp") : options.Input;
+  if (plan.Input.empty())
+  {
+    error = "no INPUT given and the bundled sample panel_noisy.vtp was found neither in "
+            "<prefix>/share/polysmooth nor in the source tree; give an INPUT mesh";
+    return false;
+  }
+  plan.MakeSampleFolder = sample && options.Output.empty();
+  plan.Output = !options.Output.empty() ? options.Output
+    : sample                            ? (sampleFolder / "panel_smoothed.vtp").string()
+                                        : DefaultOutput(plan.Input);
+  plan.ReportFolder = options.ReportDirectory;
+  if (plan.ReportFolder.empty() && sample && !options.NoReport)
+  {
+    plan.ReportFolder = sampleFolder.string();
+  }
+  plan.Reference = options.Reference;
+  if (plan.Reference.empty() && sample && !plan.ReportFolder.empty())
+  {
+    plan.Reference = FindSample("panel_clean.vtp"); // optional: only for the error figures
+  }
+
+  std::error_code code;
+  if (polysmooth_cli::FormatOfPath(plan.Input) == polysmooth_cli::MeshFormat::Unknown)
+  {
+    error = "the input '" + plan.Input + "' has an unknown extension: polysmooth reads " +
+      polysmooth_cli::KnownExtensions() + " files";
+    return false;
+  }
+  if (fs::is_directory(plan.Output, code))
+  {
+    error = "cannot write '" + plan.Output + "': it is a folder; give a file name";
+    return false;
+  }
+  if (polysmooth_cli::FormatOfPath(plan.Output) == polysmooth_cli::MeshFormat::Unknown)
+  {
+    error = "the output '" + plan.Output + "' has an unknown extension: polysmooth writes " +
+      polysmooth_cli::KnownExtensions() + " files";
+    return false;
+  }
+  if (SameFile(plan.Input, plan.Output) && !options.OverwriteInput)
+  {
+    error = "the output '" + plan.Output + "' is the input: pass --overwrite-input (or --force) " +
+      "to replace it, or choose another name with -o";
+    return false;
+  }
+  const fs::path outputFolder = fs::path(plan.Output).parent_path();
+  if (!plan.MakeSampleFolder && !outputFolder.empty() && !fs::is_directory(outputFolder, code))
+  {
+    error = "cannot write '" + plan.Output + "': the folder '" + outputFolder.string() +
+      "' does not exist";
+    return false;
+  }
+  if (!plan.ReportFolder.empty())
+  {
+    if (fs::exists(plan.ReportFolder, code) && !fs::is_directory(plan.ReportFolder, code))
+    {
+      error = "the report folder '" + plan.ReportFolder + "' exists and is not a folder";
+      return false;
+    }
+    if (!polysmooth_cli::CanRender(error))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+void Configure(vtkPolynomialSmoothingFilter* smoother, const Options& options)
+{
+  smoother->SetPolynomialOrder(options.Order);
+  smoother->SetStartWidth(options.StartWidth);
+  smoother->SetEndWidth(options.EndWidth);
+  smoother->SetErosionAngle(options.ErosionAngle);
+  smoother->SetNumberOfIterations(options.Iterations);
+  smoother->SetBoundarySmoothing(options.BoundarySmoothing);
+  smoother->SetConvergenceTolerance(options.Tolerance);
+  smoother->SetUpdateScheme(options.GaussSeidel ? vtkPolynomialSmoothingFilter::GAUSS_SEIDEL
+                                                : vtkPolynomialSmoothingFilter::JACOBI);
+  smoother->SetOutputPointsPrecision(options.Precision);
+}
+
+// Runs the filter with the progress line; returns false with @p error when VTK reported one.
+bool Smooth(vtkPolynomialSmoothingFilter* smoother, double& seconds, std::string& error)
+{
+  Console& console = Console::Get();
+  vtkPolyData* input = vtkPolyData::SafeDownCast(smoother->GetInputDataObject(0, 0));
+  ProgressState progress{ smoother, Clock::now(), input ? input->GetNumberOfPoints() : 0 };
+  vtkNew<vtkCallbackCommand> progressCommand;
+  progressCommand->SetCallback(OnProgress);
+  progressCommand->SetClientData(&progress);
+  if (console.ShowsProgress())
+  {
+    smoother->AddObserver(vtkCommand::ProgressEvent, progressCommand);
+  }
+  console.BeginCapture();
+  smoother->Update();
+  const std::string messages = console.EndCapture();
+  seconds = SecondsSince(progress.Start);
+  smoother->RemoveObserver(progressCommand);
+  console.EndProgress();
+  if (!messages.empty())
+  {
+    error = "smoothing failed: " + messages;
+    return false;
+  }
+  return true;
+}
+
+double MeanEdgeLength(vtkPolyData* smoothed)
+{
+  vtkDataArray* edge = smoothed->GetFieldData()->GetArray("MeanEdgeLength");
+  return edge ? edge->GetComponent(0, 0) : 0.0;
+}
+
+// The one-line summary: iterations, displacement, unmoved vertices, time.
+std::string Summary(vtkPolynomialSmoothingFilter* smoother, double seconds, const Plan& plan)
+{
+  vtkTable* convergence = smoother->GetConvergenceTable();
+  double meanDisplacement = 0.0, maxDisplacement = 0.0;
+  if (convergence && convergence->GetNumberOfRows() > 0)
+  {
+    const vtkIdType last = convergence->GetNumberOfRows() - 1;
+    meanDisplacement = convergence->GetValueByName(last, "MeanDisplacement").ToDouble();
+    maxDisplacement = convergence->GetValueByName(last, "MaxDisplacement").ToDouble();
+  }
+  const double meanEdge = MeanEdgeLength(smoother->GetOutput());
+  std::ostringstream summary;
+  summary << "polysmooth: " << smoother->GetNumberOfIterationsRun() << " iterations in "
+          << Format(seconds, 3) << " s: mean displacement " << Format(meanDisplacement) << ", max "
+          << Format(maxDisplacement);
+  if (meanEdge > 0.0)
+  {
+    summary << " (" << Format(meanDisplacement / meanEdge, 3) << " and "
+            << Format(maxDisplacement / meanEdge, 3) << " mean edge lengths)";
+  }
+  summary << ", " << smoother->GetNumberOfUnmovedVertices() << " of "
+          << smoother->GetOutput()->GetNumberOfPoints() << " vertices unmoved; wrote "
+          << plan.Output;
+  return summary.str();
+}
+
+bool Report(const Options& options, const Plan& plan, vtkPolyData* input, vtkPolyData* reference,
+  vtkPolynomialSmoothingFilter* smoother, double seconds, int threads, std::string& error)
+{
+  polysmooth_cli::ReportData data;
+  data.Input = input;
+  data.Smoothed = smoother->GetOutput();
+  data.Convergence = smoother->GetConvergenceTable();
+  data.Reference = reference;
+  data.InputPath = plan.Input;
+  data.OutputPath = plan.Output;
+  data.ReferencePath = plan.Reference;
+  data.IterationsRun = smoother->GetNumberOfIterationsRun();
+  data.UnmovedVertices = smoother->GetNumberOfUnmovedVertices();
+  data.MeanEdgeLength = MeanEdgeLength(smoother->GetOutput());
+  data.Seconds = seconds;
+  data.Threads = threads;
+  data.Backend = vtkSMPTools::GetBackend();
+  std::vector<std::string> files;
+  const Clock::time_point start = Clock::now();
+  if (!polysmooth_cli::WriteReport(plan.ReportFolder, options, data, files, error))
+  {
+    error = "report: " + error;
+    return false;
+  }
+  Console::Get().Print("report: " + (fs::path(plan.ReportFolder) / "report.html").string() + " (" +
+    std::to_string(files.size()) + " files, " + Format(SecondsSince(start), 3) + " s)");
+  return true;
+}
+
+int Run(int argc, char* argv[])
+{
+  Console& console = Console::Get();
+  Options options;
+  std::string error;
+  if (!polysmooth_cli::ParseCommandLine(argc, argv, options, error))
+  {
+    console.Error(error);
+    return BadCommand;
+  }
+  if (options.Help || options.Version)
+  {
+    std::cout << (options.Help ? polysmooth_cli::HelpText()
+                               : std::string("polysmooth ") + POLYSMOOTH_VERSION + "\n");
+    return Success;
+  }
+  console.SetQuiet(options.Quiet);
+  Plan plan;
+  if (!MakePlan(options, plan, error))
+  {
+    console.Error(error);
+    return Failure;
+  }
+
+  vtkSmartPointer<vtkPolyData> mesh = polysmooth_cli::ReadSurface(plan.Input, error);
+  if (!mesh)
+  {
+    console.Error(error);
+    return Failure;
+  }
+  vtkSmartPointer<vtkPolyData> reference;
+  if (!plan.Reference.empty() && !(reference = polysmooth_cli::ReadSurface(plan.Reference, error)))
+  {
+    console.Error("reference: " + error);
+    return Failure;
+  }
+
+  vtkSMPTools::Initialize(options.Threads);
+  const int threads = options.GaussSeidel ? 1 : vtkSMPTools::GetEstimatedNumberOfThreads();
+  console.Print("polysmooth: " + plan.Input + ": " + std::to_string(mesh->GetNumberOfPoints()) +
+    " points, " + std::to_string(mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips()) +
+    " polygons and strips");
+  console.Print("smoothing: " + polysmooth_cli::DescribeSmoothing(options) + "; " +
+    std::to_string(threads) + " threads (" + vtkSMPTools::GetBackend() + ")");
+  vtkNew<vtkPolynomialSmoothingFilter> smoother;
+  smoother->SetInputData(mesh);
+  Configure(smoother, options);
+  double seconds = 0.0;
+  if (!Smooth(smoother, seconds, error))
+  {
+    console.Error(error);
+    return Failure;
+  }
+  vtkTable* convergence = smoother->GetConvergenceTable();
+  if (convergence && convergence->GetNumberOfRows() > 0)
+  {
+    console.Print(ConvergenceText(convergence));
+  }
+
+  std::error_code code;
+  if (plan.MakeSampleFolder)
+  {
+    fs::create_directories(fs::path(plan.Output).parent_path(), code);
+  }
+  if (!polysmooth_cli::WriteSurface(smoother->GetOutput(), plan.Output, options.ASCII, error))
+  {
+    console.Error(error);
+    return Failure;
+  }
+  console.Print(Summary(smoother, seconds, plan));
+
+  if (!plan.ReportFolder.empty() &&
+    !Report(options, plan, mesh, reference, smoother, seconds, threads, error))
+  {
+    console.Error(error);
+    return Failure;
+  }
+  return Success;
+}
+
+}
+
+int main(int argc, char* argv[])
+{
+  // All cores through the STDThread backend, unless the user chose a backend; this must come
+  // before the first use of vtkSMPTools.
+  setenv("VTK_SMP_BACKEND_IN_USE", "STDThread", 0);
+  // VTK's messages reach the user once, through the console (not also through vtkLogger).
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  Console::Get().InstallVTKOutputWindow();
+  return Run(argc, argv);
+}

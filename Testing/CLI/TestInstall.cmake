@@ -1,0 +1,46 @@
+# The installed command: `cmake --install` into a fresh prefix, then <prefix>/bin/polysmooth,
+# run without INPUT in an empty folder, finds the sample installed in <prefix>/share/polysmooth
+# (not the source tree's) and smooths it. Run as
+#   cmake -DBUILD_DIR=<build> -DWORK=<folder> -P TestInstall.cmake
+foreach (variable IN ITEMS BUILD_DIR WORK)
+  if (NOT DEFINED ${variable})
+    message(FATAL_ERROR "pass -D${variable}=...")
+  endif ()
+endforeach ()
+file(REMOVE_RECURSE "${WORK}")
+set(prefix "${WORK}/prefix")
+set(run "${WORK}/run")
+file(MAKE_DIRECTORY "${run}")
+
+execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${prefix}"
+  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT code EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed (${code}):\n${out}${err}")
+endif ()
+foreach (file IN ITEMS bin/polysmooth share/polysmooth/panel_noisy.vtp share/polysmooth/panel_clean.vtp)
+  if (NOT EXISTS "${prefix}/${file}")
+    message(FATAL_ERROR "not installed: ${prefix}/${file}")
+  endif ()
+endforeach ()
+
+execute_process(COMMAND "${prefix}/bin/polysmooth" --no-report --iterations 1 --width 2
+  WORKING_DIRECTORY "${run}" RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT code EQUAL 0)
+  message(FATAL_ERROR "the installed polysmooth failed (${code}):\n${out}${err}")
+endif ()
+file(REAL_PATH "${prefix}" real_prefix)
+string(FIND "${out}" "polysmooth: ${real_prefix}/share/polysmooth/panel_noisy.vtp:" found)
+if (found EQUAL -1)
+  message(FATAL_ERROR "the installed polysmooth did not smooth the installed sample:\n${out}")
+endif ()
+if (NOT EXISTS "${run}/polysmooth-output/panel_smoothed.vtp")
+  message(FATAL_ERROR "the installed polysmooth wrote no polysmooth-output/panel_smoothed.vtp")
+endif ()
+
+execute_process(COMMAND "${prefix}/bin/polysmooth" --version
+  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT code EQUAL 0 OR NOT out MATCHES "^polysmooth [0-9]")
+  message(FATAL_ERROR "polysmooth --version: (${code}) ${out}${err}")
+endif ()
+file(REMOVE_RECURSE "${prefix}")
+message(STATUS "the installed polysmooth smoothed the installed sample")

@@ -1,0 +1,101 @@
+"""Shared helpers of the tests of the `polysmooth` command (Testing/CLI/Test*.py).
+
+Each test is run by CTest as
+    python3 TestXxx.py --polysmooth <exe> --sample-dir <repo>/Data --work <folder> [...]
+with a Python that has VTK (Debian's /usr/bin/python3 or pvpython) and, where the filter is
+called directly, PYTHONPATH=<build>/lib/python3/dist-packages for `import polysmooth`.
+"""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
+from vtkmodules.vtkIOLegacy import vtkPolyDataReader
+from vtkmodules.vtkIOPLY import vtkPLYReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+READERS = {
+    ".ply": vtkPLYReader,
+    ".stl": vtkSTLReader,
+    ".obj": vtkOBJReader,
+    ".vtp": vtkXMLPolyDataReader,
+    ".vtk": vtkPolyDataReader,
+}
+
+
+def arguments(extra=None):
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--polysmooth", required=True, help="the command under test")
+    parser.add_argument("--sample-dir", required=True, help="the repository's Data/ folder")
+    parser.add_argument("--work", required=True, help="an empty folder is made here")
+    for name, help_text in (extra or {}).items():
+        parser.add_argument(name, help=help_text)
+    args = parser.parse_args()
+    shutil.rmtree(args.work, ignore_errors=True)
+    os.makedirs(args.work)
+    return args
+
+
+class Checker:
+    """Collects failed expectations; Finish() prints a summary line and exits."""
+
+    def __init__(self, name):
+        self.name = name
+        self.failures = 0
+        self.checks = 0
+
+    def expect(self, condition, message):
+        self.checks += 1
+        if not condition:
+            self.failures += 1
+            print("FAIL: " + message, flush=True)
+        return bool(condition)
+
+    def finish(self):
+        print("%s: %d checks, %d failed" % (self.name, self.checks, self.failures))
+        sys.exit(1 if self.failures else 0)
+
+
+def run(command, args, cwd, env=None):
+    """Runs the command with a list of arguments; returns (exit code, stdout, stderr)."""
+    environment = dict(os.environ)
+    environment.update(env or {})
+    completed = subprocess.run([command] + list(args), cwd=cwd, env=environment,
+                               capture_output=True, text=True, timeout=300)
+    return completed.returncode, completed.stdout, completed.stderr
+
+
+def read_mesh(path):
+    reader = READERS[os.path.splitext(path)[1].lower()]()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def points(mesh):
+    return vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float64)
+
+
+def polygons(mesh):
+    """The polygons as a list of point-id tuples."""
+    cells = mesh.GetPolys()
+    offsets = vtk_to_numpy(cells.GetOffsetsArray())
+    connectivity = vtk_to_numpy(cells.GetConnectivityArray())
+    return [tuple(connectivity[offsets[i]:offsets[i + 1]]) for i in range(len(offsets) - 1)]
+
+
+def corner_points(mesh):
+    """The coordinates of the polygon corners, polygon by polygon: the geometry independent of
+    how the points are numbered (an STL file has no shared points)."""
+    xyz = points(mesh)
+    cells = mesh.GetPolys()
+    offsets = vtk_to_numpy(cells.GetOffsetsArray())
+    connectivity = vtk_to_numpy(cells.GetConnectivityArray())
+    sizes = np.diff(offsets)
+    if len(sizes) and np.all(sizes == sizes[0]):
+        return xyz[connectivity.reshape(-1, sizes[0])]
+    return [xyz[list(cell)] for cell in polygons(mesh)]

@@ -1,0 +1,67 @@
+# Cross-cutting tests: the `polysmooth` command (Testing/CLI), end to end. The scripts run with
+# a Python that has VTK's modules and numpy (Debian's /usr/bin/python3 or ParaView's pvpython,
+# not necessarily the first python3 on PATH) and `import polysmooth` from the build tree.
+if (NOT TARGET polysmooth)
+  return ()
+endif ()
+
+if (NOT POLYSMOOTH_TEST_PYTHON)
+  find_program(_polysmooth_pvpython pvpython)
+  foreach (candidate IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3 "${_polysmooth_pvpython}")
+    if (candidate AND EXISTS "${candidate}")
+      execute_process(COMMAND "${candidate}" -c "import numpy, vtkmodules.vtkIOXML"
+        RESULT_VARIABLE _polysmooth_python_works OUTPUT_QUIET ERROR_QUIET)
+      if (_polysmooth_python_works EQUAL 0)
+        set(POLYSMOOTH_TEST_PYTHON "${candidate}" CACHE FILEPATH
+          "Python with VTK and numpy for the tests of the polysmooth command")
+        break ()
+      endif ()
+    endif ()
+  endforeach ()
+endif ()
+if (NOT POLYSMOOTH_TEST_PYTHON)
+  message(WARNING "No Python with VTK and numpy found: the polysmooth command tests are off. "
+    "Set POLYSMOOTH_TEST_PYTHON.")
+  return ()
+endif ()
+
+# Rendering needs an X server: each rendering test gets its own virtual one.
+find_program(POLYSMOOTH_XVFB_RUN xvfb-run)
+set(_polysmooth_display)
+if (POLYSMOOTH_XVFB_RUN)
+  set(_polysmooth_display "${POLYSMOOTH_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
+endif ()
+
+set(_polysmooth_cli_environment
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${POLYSMOOTH_PYTHON_DIR}"
+  "VTK_SMP_BACKEND_IN_USE=STDThread")
+
+# polysmooth_cli_test(NAME [DISPLAY] [ARGS ...]): Testing/CLI/TestNAME.py as PolySmooth::CLI::NAME.
+function (polysmooth_cli_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "DISPLAY" "" "ARGS")
+  set(launcher)
+  if (arg_DISPLAY)
+    set(launcher ${_polysmooth_display})
+  endif ()
+  add_test(NAME "PolySmooth::CLI::${name}"
+    COMMAND ${launcher} "${POLYSMOOTH_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/CLI/Test${name}.py"
+      --polysmooth "$<TARGET_FILE:polysmooth>"
+      --sample-dir "${PROJECT_SOURCE_DIR}/Data"
+      --work "${POLYSMOOTH_TEST_OUTPUT_DIR}/CLI/${name}"
+      ${arg_ARGS})
+  set_tests_properties("PolySmooth::CLI::${name}" PROPERTIES
+    ENVIRONMENT "${_polysmooth_cli_environment}"
+    TIMEOUT 180)
+endfunction ()
+
+polysmooth_cli_test(RoundTrip)
+polysmooth_cli_test(BadInput DISPLAY)
+polysmooth_cli_test(MatchesFilter)
+polysmooth_cli_test(Report DISPLAY
+  ARGS --baseline-dir "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+
+add_test(NAME "PolySmooth::CLI::Install"
+  COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+    "-DWORK=${POLYSMOOTH_TEST_OUTPUT_DIR}/CLI/Install" -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestInstall.cmake")
+set_tests_properties("PolySmooth::CLI::Install" PROPERTIES TIMEOUT 180)
+
