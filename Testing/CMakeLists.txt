@@ -60,8 +60,15 @@ polysmooth_cli_test(MatchesFilter)
 polysmooth_cli_test(Report DISPLAY
   ARGS --baseline-dir "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
 
+find_program(_polysmooth_pvpython_install pvpython)
+set(_polysmooth_install_pythons "${Python3_EXECUTABLE}")
+if (_polysmooth_pvpython_install)
+  list(APPEND _polysmooth_install_pythons "${_polysmooth_pvpython_install}")
+endif ()
+string(REPLACE ";" "|" _polysmooth_install_pythons "${_polysmooth_install_pythons}")
 add_test(NAME "PolySmooth::CLI::Install"
-  COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
-    "-DWORK=${POLYSMOOTH_TEST_OUTPUT_DIR}/CLI/Install" -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestInstall.cmake")
+  COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "-DWORK=${POLYSMOOTH_TEST_OUTPUT_DIR}/CLI/Install" "-DPYTHONS=${_polysmooth_install_pythons}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestInstall.cmake")
 set_tests_properties("PolySmooth::CLI::Install" PROPERTIES TIMEOUT 180)
 

@@ -1,8 +1,12 @@
-# The installed command: `cmake --install` into a fresh prefix, then <prefix>/bin/polysmooth,
-# run without INPUT in an empty folder, finds the sample installed in <prefix>/share/polysmooth
-# (not the source tree's) and smooths it. Run as
-#   cmake -DBUILD_DIR=<build> -DWORK=<folder> -P TestInstall.cmake
-foreach (variable IN ITEMS BUILD_DIR WORK)
+# The installed tree: `cmake --install` into a fresh prefix, then
+#  - <prefix>/bin/polysmooth, run without INPUT in an empty folder, finds the sample installed in
+#    <prefix>/share/polysmooth (not the source tree's) and smooths it;
+#  - Applications/Example, configured against the prefix with find_package(PolySmooth), builds
+#    and runs;
+#  - `import polysmooth` works from <prefix>/lib/python3/dist-packages in each given Python.
+# Run as
+#   cmake -DBUILD_DIR=<build> -DWORK=<folder> -DSOURCE_DIR=<source> "-DPYTHONS=a|b" -P TestInstall.cmake
+foreach (variable IN ITEMS BUILD_DIR WORK SOURCE_DIR)
   if (NOT DEFINED ${variable})
     message(FATAL_ERROR "pass -D${variable}=...")
   endif ()
@@ -42,5 +46,39 @@ execute_process(COMMAND "${prefix}/bin/polysmooth" --version
 if (NOT code EQUAL 0 OR NOT out MATCHES "^polysmooth [0-9]")
   message(FATAL_ERROR "polysmooth --version: (${code}) ${out}${err}")
 endif ()
-file(REMOVE_RECURSE "${prefix}")
 message(STATUS "the installed polysmooth smoothed the installed sample")
+
+execute_process(COMMAND "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/Applications/Example"
+    -B "${WORK}/example" -G Ninja "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release
+  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT code EQUAL 0)
+  message(FATAL_ERROR "configuring the example against the installed prefix failed:\n${out}${err}")
+endif ()
+execute_process(COMMAND "${CMAKE_COMMAND}" --build "${WORK}/example"
+  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT code EQUAL 0)
+  message(FATAL_ERROR "building the example failed:\n${out}${err}")
+endif ()
+file(READ "${WORK}/example/CMakeCache.txt" cache)
+if (NOT cache MATCHES "PolySmooth_DIR:PATH=${real_prefix}/")
+  message(FATAL_ERROR "the example did not find PolySmooth in the installed prefix")
+endif ()
+execute_process(COMMAND "${WORK}/example/example"
+  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT code EQUAL 0)
+  message(FATAL_ERROR "the example failed (${code}):\n${out}${err}")
+endif ()
+message(STATUS "the example built against the installed prefix ran:\n${out}")
+
+string(REPLACE "|" ";" PYTHONS "${PYTHONS}")
+foreach (python IN LISTS PYTHONS)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env
+      "PYTHONPATH=${prefix}/lib/python3/dist-packages"
+      "${python}" -c "import polysmooth; print(polysmooth.__file__, polysmooth.vtkPolynomialSmoothingFilter().GetPolynomialOrder())"
+    RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if (NOT code EQUAL 0 OR NOT out MATCHES "^${real_prefix}/lib/python3/dist-packages/polysmooth/__init__.py 3")
+    message(FATAL_ERROR "import polysmooth from the installed prefix with ${python}: ${out}${err}")
+  endif ()
+  message(STATUS "${python}: import polysmooth from the installed prefix")
+endforeach ()
+file(REMOVE_RECURSE "${prefix}")
