@@ -1,6 +1,11 @@
 # Cross-cutting tests: the `polysmooth` command (Testing/CLI), end to end. The scripts run with
 # a Python that has VTK's modules and numpy (Debian's /usr/bin/python3 or ParaView's pvpython,
 # not necessarily the first python3 on PATH) and `import polysmooth` from the build tree.
+# The ParaView plugin through pvpython, pvbatch and the paraview GUI (Testing/Plugin).
+if (POLYSMOOTH_HAS_PARAVIEW)
+  add_subdirectory(Plugin)
+endif ()
+
 if (NOT TARGET polysmooth)
   return ()
 endif ()
@@ -71,4 +76,3 @@ add_test(NAME "PolySmooth::CLI::Install"
     "-DWORK=${POLYSMOOTH_TEST_OUTPUT_DIR}/CLI/Install" "-DPYTHONS=${_polysmooth_install_pythons}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestInstall.cmake")
 set_tests_properties("PolySmooth::CLI::Install" PROPERTIES TIMEOUT 180)
-

@@ -1,0 +1,263 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <!-- vtkPolynomialSmoothingFilter: one property per setter, same names and defaults
+         (Filters/vtkPolynomialSmoothingFilter.h is the reference). SetWidth(w) is a shorthand
+         for StartWidth = EndWidth = w and has no property of its own. -->
+    <SourceProxy name="PolynomialSmoothing"
+                 class="vtkPolynomialSmoothingFilter"
+                 label="Polynomial Smoothing">
+      <Documentation
+        short_help="Smooth a noisy surface mesh onto locally fitted polynomials, keeping character lines and the size of the part."
+        long_help="Removes geometric noise from triangulated laser scans (automobile body panels) by moving every vertex along its median normal onto a bivariate polynomial fitted to its eroded l-ring neighbourhood.">
+        Polynomial Smoothing implements section 5 of "Smoothing of Noisy Laser Scanner
+        Generated Meshes Using Polynomial Fitting and Neighborhood Erosion" (ASME J. Computing
+        and Information Science in Engineering, 2004, DOI 10.1115/1.1737381). Each iteration,
+        for every vertex: take its l-ring neighbourhood (the width), drop the neighbours whose
+        normal deviates from the median normal by more than the Erosion Angle, fit a complete
+        bivariate polynomial of the chosen order to the heights of the rest in the frame of the
+        median normal, and move the vertex along that normal onto the polynomial. Surfaces that
+        are polynomials of the chosen order are left in place, so the mesh does not shrink and
+        character lines stay sharp. The paper's settings are the defaults: cubic polynomials,
+        5 degrees, 10 iterations with the width stepping from 6 rings down to 2. Boundary
+        vertices stay fixed unless Boundary Smoothing is on.
+        Output port 0 (Smoothed Mesh): the input with moved points, recomputed normals and the
+        point arrays Displacement (output minus input position), FitResidual (RMS residual of
+        the last fit, a local noise estimate) and NeighborhoodSize (points used by the last fit),
+        field data NumberOfUnmovedVertices and MeanEdgeLength. Output port 1 (Convergence): a
+        table with one row per iteration (Iteration, Width, MeanDisplacement, MaxDisplacement,
+        MeanMove, MaxMove, UnmovedVertices), the paper's Fig. 7, shown in a line chart view.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          A surface mesh (vtkPolyData) with polygons and/or triangle strips; verts and lines
+          are passed through. Apply Extract Surface first to smooth the surface of another
+          kind of dataset.
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="PolynomialOrder"
+                         command="SetPolynomialOrder"
+                         label="Polynomial Order"
+                         number_of_elements="1"
+                         default_values="3">
+        <IntRangeDomain name="range" min="1" max="6"/>
+        <Documentation>
+          Total order M of the fitted bivariate polynomial, 1 to 6 (default 3, the paper's
+          choice). Surfaces that are polynomials of order M are left in place: 1 flattens like
+          a Laplacian, 2 keeps quadrics, 3 keeps cubic patches and makes the mesh C2 in the
+          discrete sense.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ErosionAngle"
+                            command="SetErosionAngle"
+                            label="Erosion Angle"
+                            number_of_elements="1"
+                            default_values="5.0">
+        <DoubleRangeDomain name="range" min="0.0" max="180.0"/>
+        <Documentation>
+          Erosion threshold in degrees, 0 to 180 (default 5, the paper's setting). A neighbour
+          whose vertex normal deviates from the median normal by more than this angle is left
+          out of the fit, so character lines are not smoothed over; 180 disables erosion. The
+          paper's 5 degrees suits mild scanner noise; at strong noise the normals deviate
+          further, erosion leaves too few neighbours and little moves: raise the angle.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="NumberOfIterations"
+                         command="SetNumberOfIterations"
+                         label="Number Of Iterations"
+                         number_of_elements="1"
+                         default_values="10">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          Number of iterations, 0 to 1000 (default 10, as in the paper's results). 0 leaves
+          every point where it is.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="StartWidth"
+                         command="SetStartWidth"
+                         label="Start Width"
+                         number_of_elements="1"
+                         default_values="6">
+        <IntRangeDomain name="range" min="1" max="32"/>
+        <Documentation>
+          Neighbourhood width in rings (vertices joined by at most this many edges) of the
+          first iteration, 1 to 32 (default 6). The width steps linearly from Start Width to
+          End Width across the iterations, rounded to the nearest ring; the paper decreases it
+          slowly from 6 to 2 to smooth over several length scales. Use small widths on meshes
+          with details a few edges wide, larger ones on very fine meshes.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="EndWidth"
+                         command="SetEndWidth"
+                         label="End Width"
+                         number_of_elements="1"
+                         default_values="2">
+        <IntRangeDomain name="range" min="1" max="32"/>
+        <Documentation>
+          Neighbourhood width in rings of the last iteration, 1 to 32 (default 2). Set it equal
+          to Start Width for a constant width.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="BoundarySmoothing"
+                         command="SetBoundarySmoothing"
+                         label="Boundary Smoothing"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Move boundary vertices too (default off: they stay fixed, as in the paper's
+          figures). Vertices on non-manifold edges are treated as boundary vertices.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ConvergenceTolerance"
+                            command="SetConvergenceTolerance"
+                            label="Convergence Tolerance"
+                            number_of_elements="1"
+                            default_values="0.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="1.0"/>
+        <Documentation>
+          Stop early when the largest move of an iteration falls below this tolerance, in units
+          of the input's mean edge length, 0 to 1 (default 0: run every iteration).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="UpdateScheme"
+                         command="SetUpdateScheme"
+                         label="Update Scheme"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Jacobi"/>
+          <Entry value="1" text="Gauss-Seidel"/>
+        </EnumerationDomain>
+        <Documentation>
+          How positions are updated within an iteration. Jacobi (default): every vertex from
+          the positions of the previous iteration, multi-threaded, the result independent of
+          the number of threads. Gauss-Seidel: the fit of each vertex sees the new positions of
+          the vertices before it in point order; one thread.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutputPointsPrecision"
+                         command="SetOutputPointsPrecision"
+                         label="Output Points Precision"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Single"/>
+          <Entry value="1" text="Double"/>
+          <Entry value="2" text="Same as input"/>
+        </EnumerationDomain>
+        <Documentation>
+          Precision of the output points (default: that of the input). The computation is in
+          double precision always.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GenerateDisplacement"
+                         command="SetGenerateDisplacement"
+                         label="Generate Displacement"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Add the point array "Displacement" (3 components, output minus input position, in the
+          units of the input coordinates). Default on.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GenerateFitResidual"
+                         command="SetGenerateFitResidual"
+                         label="Generate Fit Residual"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Add the point array "FitResidual": RMS height residual of the vertex's last fit, in
+          the units of the input coordinates, a local noise estimate (0 where no fit was made).
+          Default on.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GenerateNeighborhoodSize"
+                         command="SetGenerateNeighborhoodSize"
+                         label="Generate Neighborhood Size"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Add the point array "NeighborhoodSize": points used by the vertex's last fit after
+          erosion, the vertex included (0 where no fit was made). Default on.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfIterationsRun"
+                         command="GetNumberOfIterationsRun"
+                         information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>
+          Iterations run by the last execution (fewer than Number Of Iterations when the
+          Convergence Tolerance stopped it early).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IdTypeVectorProperty name="NumberOfUnmovedVertices"
+                            command="GetNumberOfUnmovedVertices"
+                            information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>
+          Vertices left where they were in the last iteration because no fit could be made at
+          any order.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <PropertyGroup label="Polynomial Fit">
+        <Property name="PolynomialOrder"/>
+        <Property name="ErosionAngle"/>
+        <Property name="BoundarySmoothing"/>
+      </PropertyGroup>
+      <PropertyGroup label="Iterations">
+        <Property name="NumberOfIterations"/>
+        <Property name="StartWidth"/>
+        <Property name="EndWidth"/>
+        <Property name="ConvergenceTolerance"/>
+        <Property name="UpdateScheme"/>
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="OutputPointsPrecision"/>
+        <Property name="GenerateDisplacement"/>
+        <Property name="GenerateFitResidual"/>
+        <Property name="GenerateNeighborhoodSize"/>
+      </PropertyGroup>
+
+      <OutputPort name="Smoothed Mesh" index="0"/>
+      <OutputPort name="Convergence" index="1"/>
+      <Hints>
+        <ShowInMenu category="PolySmooth"/>
+        <View type="XYChartView" port="1"/>
+        <PipelineIcon name="XYChartView" port="1"/>
+        <RepresentationType view="RenderView" type="Surface" port="0"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
