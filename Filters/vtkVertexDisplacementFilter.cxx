@@ -585,6 +585,8 @@ int vtkVertexDisplacementFilter::RequestData(vtkInformation* vtkNotUsed(request)
   // The other mode's array would be stale if the deformed input carried one.
   output->GetPointData()->RemoveArray(
     this->Mode == SAME_TOPOLOGY ? "SignedDistance" : "NormalDisplacement");
+  // The signed figure is what a displacement map shows (paper Figs. 7, 9, 11).
+  output->GetPointData()->SetActiveScalars(signedName);
   AddFieldValue(output, "MeanDisplacement", this->MeanDisplacement);
   AddFieldValue(output, "RMSDisplacement", this->RMSDisplacement);
   AddFieldValue(output, "MaxDisplacement", this->MaxDisplacement);

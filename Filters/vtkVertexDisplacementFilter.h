@@ -23,7 +23,7 @@
  * Output: a copy of the DEFORMED mesh (its points, cells, point, cell and field data), with
  * the point arrays and field data below added; arrays of the same names already present in the
  * deformed mesh are replaced, and the signed array of the other mode is removed (it would be
- * stale).
+ * stale). The signed array ("NormalDisplacement" or "SignedDistance") is the active scalars.
  *
  * Mode SAME_TOPOLOGY (default): point i of the deformed mesh is the displaced point i of the
  * reference, as with a smoothing filter's input and output. Both inputs need the same number
