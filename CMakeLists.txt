@@ -90,6 +90,7 @@ if (Python3_FOUND)
   add_subdirectory(Python)
 endif ()
 
+add_subdirectory(Benchmarks)
 add_subdirectory(Applications)
 include(cmake/PolySmoothPackage.cmake)
 if (POLYSMOOTH_HAS_PARAVIEW)

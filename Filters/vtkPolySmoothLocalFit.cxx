@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace polysmooth
 {
@@ -26,88 +28,637 @@ double Dot(const double a[3], const double b[3])
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-template <int M>
-bool FitFixed(const double* uvw, int n, double radius, PolynomialFit& fit)
+// Normal equations from moments. With (s, t) = (u, v) / radius, (A^T A)(a, b) =
+// sum s^(pa+pb) t^(qa+qb) depends only on the summed exponents: the moments of order <= 2M
+// (28 sums for a cubic instead of 55) give the normal equations of every order up to M, so
+// a fit that falls back to a lower order reuses them.
+struct Moments
 {
-  constexpr int K = NumberOfCoefficients(M);
-  // (A^T A)(a, b) = sum s^(pa+pb) t^(qa+qb) depends only on the summed exponents, so the
-  // normal equations need just the moments of order <= 2M: 28 sums for a cubic instead of 55.
-  constexpr int Moments = NumberOfCoefficients(2 * M);
-  using MatrixK = Eigen::Matrix<double, K, K>;
-  using VectorK = Eigen::Matrix<double, K, 1>;
-  double moments[Moments] = {};
-  VectorK atb = VectorK::Zero();
-  double btb = 0.0;
+  int Order = 0; // the highest fit order these sums serve; 0: none
+  int NumberOfPoints = 0;
+  double Radius = 1.0;
+  double ST[NumberOfCoefficients(2 * MaximumOrder)]; // sum s^p t^q,   p + q <= 2 Order
+  double HST[MaximumCoefficients];                   // sum h s^p t^q, p + q <= Order
+  double HH;                                         // sum h^2
+};
+
+// SIMD without changing a bit: every sum adds its terms one point after the other, in the
+// points' order, each term rounded as in the plain loop (s^p * t^q, (h * s^p) * t^q); what runs
+// in parallel are the different sums of one point. The terms s^p t^q of one power p of s form
+// a row over q, stored in packs of Lanes doubles (the last pack of a row padded with t^q = 0).
+constexpr int Lanes = 4;
+#if defined(__GNUC__)
+typedef double Pack __attribute__((vector_size(Lanes * sizeof(double))));
+#else
+struct Pack
+{
+  double V[Lanes] = {};
+  double& operator[](int l) { return this->V[l]; }
+  double operator[](int l) const { return this->V[l]; }
+  Pack operator*(const Pack& o) const
+  {
+    Pack r;
+    for (int l = 0; l < Lanes; ++l)
+    {
+      r.V[l] = this->V[l] * o.V[l];
+    }
+    return r;
+  }
+  Pack& operator+=(const Pack& o)
+  {
+    for (int l = 0; l < Lanes; ++l)
+    {
+      this->V[l] += o.V[l];
+    }
+    return *this;
+  }
+};
+#endif
+
+// Packs filled through references: returned by value, a 32-byte vector would change the ABI of
+// the baseline clone.
+inline void Load(Pack& p, const double* x)
+{
+#if defined(__GNUC__)
+  static_assert(Lanes == 4, "Load lists 4 lanes");
+  p = Pack{ x[0], x[1], x[2], x[3] };
+#else
+  for (int l = 0; l < Lanes; ++l)
+  {
+    p[l] = x[l];
+  }
+#endif
+}
+
+inline void Splat(Pack& p, double x)
+{
+  const double lanes[Lanes] = { x, x, x, x };
+  Load(p, lanes);
+}
+
+// Loops to unroll fully: rolled, GCC vectorises pieces of them through memory (and stalls on
+// store forwarding) or keeps run-time index arithmetic.
+#if defined(__GNUC__) && !defined(__clang__)
+#define POLYSMOOTH_UNROLL _Pragma("GCC unroll 32")
+#else
+#define POLYSMOOTH_UNROLL
+#endif
+
+template <int M>
+struct MomentRows
+{
+  static constexpr int Powers = 2 * M + 1; // s^0 .. s^2M
+  static constexpr int TPacks = (Powers + Lanes - 1) / Lanes;
+  // Row p holds q = 0 .. Length - 1 - p.
+  static constexpr int Packs(int length, int p) { return (length - p + Lanes - 1) / Lanes; }
+  static constexpr int Offset(int length, int p)
+  {
+    int offset = 0;
+    for (int r = 0; r < p; ++r)
+    {
+      offset += Packs(length, r);
+    }
+    return offset;
+  }
+  static constexpr int STPacks = Offset(Powers, Powers); // moments, rows of length 2M + 1
+  static constexpr int HPacks = Offset(M + 1, M + 1);    // h moments, rows of length M + 1
+
+  Pack ST[STPacks];
+  Pack HST[HPacks];
+  double HH = 0.0;
+
+  MomentRows()
+  {
+    for (Pack& p : this->ST)
+    {
+      p = Pack{};
+    }
+    for (Pack& p : this->HST)
+    {
+      p = Pack{};
+    }
+  }
+
+  void Add(double s, double t, double h)
+  {
+    // The powers of s as packs of equal lanes (each the product of the last by s, as the
+    // plain loop computes them), the powers of t as rows padded with zeros.
+    Pack sp[Powers];
+    Splat(sp[0], 1.0);
+    Splat(sp[1], s);
+    for (int e = 2; e < Powers; ++e)
+    {
+      sp[e] = sp[e - 1] * sp[1];
+    }
+    double tq[TPacks * Lanes];
+    tq[0] = 1.0;
+    tq[1] = t;
+    for (int e = 2; e < Powers; ++e)
+    {
+      tq[e] = tq[e - 1] * t;
+    }
+    for (int e = Powers; e < TPacks * Lanes; ++e)
+    {
+      tq[e] = 0.0;
+    }
+    // Packs put together in registers: lanes stored one by one and loaded as a pack would
+    // stall store forwarding.
+    Pack tp[TPacks];
+    for (int c = 0; c < TPacks; ++c)
+    {
+      Load(tp[c], tq + c * Lanes);
+    }
+    for (int p = 0; p < Powers; ++p)
+    {
+      for (int c = 0; c < Packs(Powers, p); ++c)
+      {
+        this->ST[Offset(Powers, p) + c] += tp[c] * sp[p];
+      }
+    }
+    Pack hp;
+    Splat(hp, h);
+    for (int p = 0; p <= M; ++p)
+    {
+      const Pack hs = hp * sp[p];
+      for (int c = 0; c < Packs(M + 1, p); ++c)
+      {
+        this->HST[Offset(M + 1, p) + c] += tp[c] * hs;
+      }
+    }
+    this->HH += h * h;
+  }
+
+  void Store(Moments& out) const
+  {
+    POLYSMOOTH_UNROLL
+    for (int p = 0; p < Powers; ++p)
+    {
+      POLYSMOOTH_UNROLL
+      for (int q = 0; p + q < Powers; ++q)
+      {
+        out.ST[CoefficientIndex(p, q)] = this->ST[Offset(Powers, p) + q / Lanes][q % Lanes];
+      }
+    }
+    POLYSMOOTH_UNROLL
+    for (int p = 0; p <= M; ++p)
+    {
+      POLYSMOOTH_UNROLL
+      for (int q = 0; p + q <= M; ++q)
+      {
+        out.HST[CoefficientIndex(p, q)] = this->HST[Offset(M + 1, p) + q / Lanes][q % Lanes];
+      }
+    }
+    out.HH = this->HH;
+  }
+};
+
+// Moments up to order 2M of n points (u[k Stride], v[k Stride], h[k Stride]).
+template <int M, int Stride>
+POLYSMOOTH_MULTIVERSION void AccumulateMoments(
+  const double* u, const double* v, const double* h, int n, double radius, Moments& out)
+{
+  MomentRows<M> rows;
   const double inverseRadius = 1.0 / radius;
   for (int k = 0; k < n; ++k)
   {
-    const double* x = uvw + 3 * k;
-    double sp[2 * M + 1], tp[2 * M + 1];
-    sp[0] = tp[0] = 1.0;
-    sp[1] = x[0] * inverseRadius;
-    tp[1] = x[1] * inverseRadius;
-    for (int e = 2; e <= 2 * M; ++e)
-    {
-      sp[e] = sp[e - 1] * sp[1];
-      tp[e] = tp[e - 1] * tp[1];
-    }
-    int index = 0;
-    for (int d = 0; d <= 2 * M; ++d)
-    {
-      for (int q = 0; q <= d; ++q)
-      {
-        moments[index++] += sp[d - q] * tp[q];
-      }
-    }
-    const double h = x[2];
-    index = 0;
-    for (int d = 0; d <= M; ++d)
-    {
-      for (int q = 0; q <= d; ++q)
-      {
-        atb[index++] += h * sp[d - q] * tp[q];
-      }
-    }
-    btb += h * h;
+    rows.Add(u[k * Stride] * inverseRadius, v[k * Stride] * inverseRadius, h[k * Stride]);
   }
-  // Lower triangle only: LDLT<..., Lower> reads no more.
-  MatrixK ata;
-  for (int da = 0, a = 0; da <= M; ++da)
+  rows.Store(out);
+  out.Order = M;
+  out.NumberOfPoints = n;
+  out.Radius = radius;
+}
+
+// Radius > 0 and finite, order 1..6, n >= NumberOfCoefficients(order).
+template <int Stride>
+void ComputeMoments(int order, const double* u, const double* v, const double* h, int n,
+  double radius, Moments& out)
+{
+  switch (order)
   {
-    for (int qa = 0; qa <= da; ++qa, ++a)
+    case 1:
+      AccumulateMoments<1, Stride>(u, v, h, n, radius, out);
+      break;
+    case 2:
+      AccumulateMoments<2, Stride>(u, v, h, n, radius, out);
+      break;
+    case 3:
+      AccumulateMoments<3, Stride>(u, v, h, n, radius, out);
+      break;
+    case 4:
+      AccumulateMoments<4, Stride>(u, v, h, n, radius, out);
+      break;
+    case 5:
+      AccumulateMoments<5, Stride>(u, v, h, n, radius, out);
+      break;
+    default:
+      AccumulateMoments<6, Stride>(u, v, h, n, radius, out);
+      break;
+  }
+}
+
+// P A P^T = L D L^T with diagonal pivoting (L unit lower, D diagonal) for a fixed-size
+// symmetric matrix given by its lower triangle, and the solve with it. These are the operations
+// of Eigen 3.4's LDLT<Matrix, Lower> (ldlt_inplace<Lower>::unblocked, _solve_impl_transposed,
+// the triangular solves in panels of 8 and their matrix-vector products with SSE2 packets) in
+// the same order, so the results are those of Eigen::LDLT to the last bit; Eigen runs them on
+// blocks of run-time size, which cost several times the arithmetic at these sizes, while here
+// every loop bound is a constant.
+template <int K>
+class FixedLDLT
+{
+public:
+  using MatrixK = Eigen::Matrix<double, K, K>;
+  using VectorK = Eigen::Matrix<double, K, 1>;
+
+  /**
+   * Factorise the symmetric matrix whose entry (i, j) is entry(i, j). False where Eigen reports
+   * a NumericalIssue (a zero pivot followed by a non-zero one).
+   *
+   * Eigen picks each pivot, the largest in magnitude, among diagonal entries that no earlier
+   * step has changed yet: the whole permutation follows from the diagonal alone. The permuted
+   * matrix is then factorised without pivoting, with the same operations on the same values,
+   * and with every index a constant.
+   */
+  template <typename Entry>
+  bool Compute(Entry&& entry)
+  {
+    int perm[K];
+    double diagonal[K];
+    POLYSMOOTH_UNROLL
+    for (int i = 0; i < K; ++i)
     {
-      for (int db = 0, b = 0; db <= da && b <= a; ++db)
+      perm[i] = i;
+      diagonal[i] = std::abs(entry(i, i));
+    }
+    POLYSMOOTH_UNROLL
+    for (int k = 0; k < K; ++k)
+    {
+      // The largest of the trailing diagonal, the first one on ties.
+      int biggest = k;
+      POLYSMOOTH_UNROLL
+      for (int i = k + 1; i < K; ++i)
       {
-        for (int qb = 0; qb <= db && b <= a; ++qb, ++b)
+        biggest = diagonal[i] > diagonal[biggest] ? i : biggest;
+      }
+      this->Transpositions[k] = biggest;
+      std::swap(diagonal[k], diagonal[biggest]);
+      std::swap(perm[k], perm[biggest]);
+    }
+    MatrixK& m = this->LD;
+    POLYSMOOTH_UNROLL
+    for (int j = 0; j < K; ++j)
+    {
+      POLYSMOOTH_UNROLL
+      for (int i = j; i < K; ++i)
+      {
+        m(i, j) = entry(perm[i], perm[j]);
+      }
+    }
+    bool foundZeroPivot = false;
+    bool ok = true;
+    double temp[K];
+    POLYSMOOTH_UNROLL
+    for (int k = 0; k < K; ++k)
+    {
+      if (k > 0)
+      {
+        POLYSMOOTH_UNROLL
+        for (int i = 0; i < k; ++i)
         {
-          ata(a, b) = moments[CoefficientIndex(da - qa + db - qb, qa + qb)];
+          temp[i] = m(i, i) * m(k, i);
+        }
+        double dot = m(k, 0) * temp[0];
+        POLYSMOOTH_UNROLL
+        for (int i = 1; i < k; ++i)
+        {
+          dot += m(k, i) * temp[i];
+        }
+        m(k, k) -= dot;
+        if (k + 1 == K - 1)
+        {
+          // A one-row block: Eigen's product turns into a dot product.
+          double c = m(k + 1, 0) * temp[0];
+          POLYSMOOTH_UNROLL
+          for (int i = 1; i < k; ++i)
+          {
+            c += m(k + 1, i) * temp[i];
+          }
+          m(k + 1, k) += -1.0 * c;
+        }
+        else
+        {
+          POLYSMOOTH_UNROLL
+          for (int r = k + 1; r < K; ++r)
+          {
+            double c = 0.0;
+            POLYSMOOTH_UNROLL
+            for (int i = 0; i < k; ++i)
+            {
+              c = m(r, i) * temp[i] + c;
+            }
+            m(r, k) = c * -1.0 + m(r, k);
+          }
+        }
+      }
+      const double pivot = m(k, k);
+      const bool valid = std::abs(pivot) > 0.0;
+      if (k == 0 && !valid)
+      {
+        return false; // a zero diagonal: D is zero and the fit refused anyway
+      }
+      POLYSMOOTH_UNROLL
+      for (int r = k + 1; r < K; ++r)
+      {
+        if (valid)
+        {
+          m(r, k) /= pivot;
+        }
+        else
+        {
+          ok = ok && m(r, k) == 0.0;
+        }
+      }
+      if (foundZeroPivot && valid)
+      {
+        ok = false;
+      }
+      else if (!valid)
+      {
+        foundZeroPivot = true;
+      }
+    }
+    return ok;
+  }
+
+  VectorK D() const { return this->LD.diagonal(); }
+
+  VectorK Solve(const VectorK& b) const
+  {
+    const MatrixK& m = this->LD;
+    VectorK x = b;
+    POLYSMOOTH_UNROLL
+    for (int k = 0; k < K; ++k)
+    {
+      std::swap(x[k], x[this->Transpositions[k]]);
+    }
+    // Eigen unrolls the triangular solves of up to 8 unknowns itself (and fast); larger ones
+    // run by panels of 8 with products of run-time size, replayed here.
+    if constexpr (K <= Panel)
+    {
+      m.template triangularView<Eigen::UnitLower>().solveInPlace(x);
+    }
+    else
+    {
+      this->SolveLower(x);
+    }
+    // x = D^+ x: pivots down to the smallest normal number are inverted, smaller ones zero.
+    POLYSMOOTH_UNROLL
+    for (int i = 0; i < K; ++i)
+    {
+      if (std::abs(m(i, i)) > std::numeric_limits<double>::min())
+      {
+        x[i] /= m(i, i);
+      }
+      else
+      {
+        x[i] = 0.0;
+      }
+    }
+    if constexpr (K <= Panel)
+    {
+      m.transpose().template triangularView<Eigen::UnitUpper>().solveInPlace(x);
+    }
+    else
+    {
+      this->SolveUpper(x);
+    }
+    POLYSMOOTH_UNROLL
+    for (int k = K - 1; k >= 0; --k)
+    {
+      std::swap(x[k], x[this->Transpositions[k]]);
+    }
+    return x;
+  }
+
+private:
+  static constexpr int Panel = 8; // Eigen's EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH
+
+  // x = L^-1 x, by panels from the top, as Eigen's column-major unit-lower solve.
+  void SolveLower(VectorK& x) const
+  {
+    const MatrixK& m = this->LD;
+    POLYSMOOTH_UNROLL
+    for (int begin = 0; begin < K; begin += Panel)
+    {
+      const int end = std::min(K, begin + Panel);
+      POLYSMOOTH_UNROLL
+      for (int i = begin; i < end; ++i)
+      {
+        if (x[i] != 0.0)
+        {
+          POLYSMOOTH_UNROLL
+          for (int j = i + 1; j < end; ++j)
+          {
+            x[j] -= x[i] * m(j, i);
+          }
+        }
+      }
+      POLYSMOOTH_UNROLL
+      for (int j = end; j < K; ++j)
+      {
+        double c = 0.0;
+        POLYSMOOTH_UNROLL
+        for (int col = begin; col < end; ++col)
+        {
+          c = m(j, col) * x[col] + c;
+        }
+        x[j] = c * -1.0 + x[j];
+      }
+    }
+  }
+
+  // x = L^-T x, by panels from the bottom, as Eigen's row-major unit-upper solve of L^T:
+  // U(i, j) = L(j, i).
+  void SolveUpper(VectorK& x) const
+  {
+    const MatrixK& m = this->LD;
+    POLYSMOOTH_UNROLL
+    for (int end = K; end > 0; end -= Panel)
+    {
+      const int begin = std::max(0, end - Panel);
+      if (end < K)
+      {
+        POLYSMOOTH_UNROLL
+        for (int row = begin; row < end; ++row)
+        {
+          // Two-lane packets over pairs of columns, the lanes added, an odd column last.
+          double lane0 = 0.0, lane1 = 0.0;
+          int j = end;
+          for (; j + 2 <= K; j += 2)
+          {
+            lane0 = m(j, row) * x[j] + lane0;
+            lane1 = m(j + 1, row) * x[j + 1] + lane1;
+          }
+          double c = lane0 + lane1;
+          for (; j < K; ++j)
+          {
+            c += m(j, row) * x[j];
+          }
+          x[row] += -1.0 * c;
+        }
+      }
+      POLYSMOOTH_UNROLL
+      for (int i = end - 1; i >= begin; --i)
+      {
+        const int count = end - 1 - i;
+        if (count > 0)
+        {
+          double e[Panel];
+          POLYSMOOTH_UNROLL
+          for (int j = 0; j < count; ++j)
+          {
+            e[j] = m(i + 1 + j, i) * x[i + 1 + j];
+          }
+          x[i] -= PacketSum(e, count);
         }
       }
     }
   }
-  Eigen::LDLT<MatrixK, Eigen::Lower> ldlt(ata);
-  if (ldlt.info() != Eigen::Success)
+
+  // Eigen's vectorised sum of a run-time sized expression with two-lane packets: two packet
+  // accumulators over groups of four, a last pair, the lanes added, an odd element last.
+  static double PacketSum(const double* e, int size)
+  {
+    const int pairs = (size / 2) * 2;
+    const int quads = (size / 4) * 4;
+    if (pairs == 0)
+    {
+      return e[0];
+    }
+    double p0[2] = { e[0], e[1] };
+    if (pairs > 2)
+    {
+      double p1[2] = { e[2], e[3] };
+      POLYSMOOTH_UNROLL
+      for (int i = 4; i < quads; i += 4)
+      {
+        p0[0] += e[i];
+        p0[1] += e[i + 1];
+        p1[0] += e[i + 2];
+        p1[1] += e[i + 3];
+      }
+      p0[0] += p1[0];
+      p0[1] += p1[1];
+      if (pairs > quads)
+      {
+        p0[0] += e[quads];
+        p0[1] += e[quads + 1];
+      }
+    }
+    double sum = p0[0] + p0[1];
+    for (int i = pairs; i < size; ++i)
+    {
+      sum += e[i];
+    }
+    return sum;
+  }
+
+  MatrixK LD; // L below the diagonal, D on it
+  int Transpositions[K];
+};
+
+// (A^T A)(a, b) = moment of exponents (pa + pb, qa + qb): which moment each entry of the
+// column-major matrix is.
+template <int M>
+struct NormalMatrixLayout
+{
+  static constexpr int K = NumberOfCoefficients(M);
+  unsigned char Moment[K * K] = {};
+
+  constexpr NormalMatrixLayout()
+  {
+    for (int da = 0, a = 0; da <= M; ++da)
+    {
+      for (int qa = 0; qa <= da; ++qa, ++a)
+      {
+        for (int db = 0, b = 0; db <= M; ++db)
+        {
+          for (int qb = 0; qb <= db; ++qb, ++b)
+          {
+            this->Moment[a + K * b] =
+              static_cast<unsigned char>(CoefficientIndex(da - qa + db - qb, qa + qb));
+          }
+        }
+      }
+    }
+  }
+};
+
+// The fit of order M <= moments.Order from the moments.
+template <int M>
+POLYSMOOTH_MULTIVERSION bool SolveFixed(const Moments& moments, PolynomialFit& fit)
+{
+  constexpr int K = NumberOfCoefficients(M);
+  using VectorK = typename FixedLDLT<K>::VectorK;
+  static constexpr NormalMatrixLayout<M> layout{};
+  FixedLDLT<K> ldlt;
+  const VectorK atb = Eigen::Map<const VectorK>(moments.HST);
+  if (!ldlt.Compute([&](int i, int j) { return moments.ST[layout.Moment[i + K * j]]; }))
   {
     return false;
   }
-  const VectorK d = ldlt.vectorD();
+  const VectorK d = ldlt.D();
+  if (!d.allFinite())
+  {
+    return false;
+  }
   const double largest = d.cwiseAbs().maxCoeff();
   if (!(d.minCoeff() > 1e-12 * largest))
   {
     return false;
   }
-  const VectorK a = ldlt.solve(atb);
+  const VectorK a = ldlt.Solve(atb);
   if (!a.allFinite())
   {
     return false;
   }
+  const int n = moments.NumberOfPoints;
   fit.Order = M;
   fit.NumberOfPoints = n;
-  fit.Radius = radius;
-  fit.RMSResidual = std::sqrt(std::max(0.0, btb - a.dot(atb)) / n);
+  fit.Radius = moments.Radius;
+  fit.RMSResidual = std::sqrt(std::max(0.0, moments.HH - a.dot(atb)) / n);
   std::fill(fit.Coefficients, fit.Coefficients + MaximumCoefficients, 0.0);
   std::copy(a.data(), a.data() + K, fit.Coefficients);
   return true;
+}
+
+bool SolveMoments(int order, const Moments& moments, PolynomialFit& fit)
+{
+  switch (order)
+  {
+    case 1:
+      return SolveFixed<1>(moments, fit);
+    case 2:
+      return SolveFixed<2>(moments, fit);
+    case 3:
+      return SolveFixed<3>(moments, fit);
+    case 4:
+      return SolveFixed<4>(moments, fit);
+    case 5:
+      return SolveFixed<5>(moments, fit);
+    default:
+      return SolveFixed<6>(moments, fit);
+  }
+}
+
+// u = Q (x - origin), as LocalFrame::ToLocal, inlined into the neighbourhood loop.
+inline void ToFrame(const LocalFrame& frame, const double* x, double& u, double& v, double& w)
+{
+  const double d[3] = { x[0] - frame.Origin[0], x[1] - frame.Origin[1], x[2] - frame.Origin[2] };
+  u = Dot(frame.U, d);
+  v = Dot(frame.V, d);
+  w = Dot(frame.W, d);
 }
 } // namespace
 
@@ -139,10 +690,7 @@ bool LocalFrame::Set(const double origin[3], const double normal[3], const doubl
 
 void LocalFrame::ToLocal(const double x[3], double uvw[3]) const
 {
-  const double d[3] = { x[0] - this->Origin[0], x[1] - this->Origin[1], x[2] - this->Origin[2] };
-  uvw[0] = Dot(this->U, d);
-  uvw[1] = Dot(this->V, d);
-  uvw[2] = Dot(this->W, d);
+  ToFrame(*this, x, uvw[0], uvw[1], uvw[2]);
 }
 
 void LocalFrame::DirectionToGlobal(const double d[3], double out[3]) const
@@ -211,21 +759,9 @@ bool FitPolynomial(int order, const double* uvw, int n, PolynomialFit& fit)
   {
     return false;
   }
-  switch (order)
-  {
-    case 1:
-      return FitFixed<1>(uvw, n, radius, fit);
-    case 2:
-      return FitFixed<2>(uvw, n, radius, fit);
-    case 3:
-      return FitFixed<3>(uvw, n, radius, fit);
-    case 4:
-      return FitFixed<4>(uvw, n, radius, fit);
-    case 5:
-      return FitFixed<5>(uvw, n, radius, fit);
-    default:
-      return FitFixed<6>(uvw, n, radius, fit);
-  }
+  Moments moments;
+  ComputeMoments<3>(order, uvw, uvw + 1, uvw + 2, n, radius, moments);
+  return SolveMoments(order, moments, fit);
 }
 
 void ComputeDifferentials(
@@ -289,31 +825,49 @@ void VertexFitter::Initialize(vtkIdType numberOfPoints)
   this->Collector.Initialize(numberOfPoints);
 }
 
-void VertexFitter::AppendKept(const double* points, const double* vertexNormals,
-  const LocalFrame& frame, size_t from, double cosine, bool erode)
+POLYSMOOTH_MULTIVERSION void VertexFitter::AppendKept(const double* points,
+  const double* vertexNormals, const LocalFrame& frame, size_t from, double cosine, bool erode)
 {
-  const std::vector<vtkIdType>& ids = this->Collector.Points();
-  for (size_t k = from; k < ids.size(); ++k)
+  const vtkIdType* ids = this->Collector.GetPoints();
+  const size_t end = this->Collector.GetNumberOfPoints();
+  const size_t needed = static_cast<size_t>(this->Count) + (end - from);
+  if (this->U.size() < needed)
+  {
+    const size_t size = std::max(needed, 2 * this->U.size());
+    this->U.resize(size);
+    this->V.resize(size);
+    this->H.resize(size);
+  }
+  double* u = this->U.data();
+  double* v = this->V.data();
+  double* h = this->H.data();
+  int count = this->Count;
+  double radius2 = this->Radius2;
+  // The frame in locals: the stores below could alias it, and it would be reloaded.
+  const LocalFrame f = frame;
+  // Written whether kept or not, counted only when kept: no branch to mispredict.
+  for (size_t k = from; k < end; ++k)
   {
     const vtkIdType j = ids[k];
     const double* nj = vertexNormals + 3 * j;
     // Eroded when the angle to m_i is strictly greater than the threshold; back-facing
     // neighbours never fit a height field over the tangent plane.
-    const double c = Dot(nj, frame.W);
-    if ((erode && (!IsDefined(nj) || c < cosine)) || c < 0.0)
-    {
-      continue;
-    }
-    double uvw[3];
-    frame.ToLocal(points + 3 * j, uvw);
-    this->Local.push_back(uvw[0]);
-    this->Local.push_back(uvw[1]);
-    this->Local.push_back(uvw[2]);
+    const double c = Dot(nj, f.W);
+    const bool eroded = (erode & (!IsDefined(nj) | (c < cosine))) | (c < 0.0);
+    double uj, vj, hj;
+    ToFrame(f, points + 3 * j, uj, vj, hj);
+    u[count] = uj;
+    v[count] = vj;
+    h[count] = hj;
+    count += eroded ? 0 : 1;
+    radius2 = eroded ? radius2 : std::max(radius2, uj * uj + vj * vj);
   }
+  this->Count = count;
+  this->Radius2 = radius2;
 }
 
-bool VertexFitter::Fit(const MeshTopology& topology, const double* points,
-  const double* vertexNormals, const double* medianNormals, vtkIdType i,
+POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
+  const double* points, const double* vertexNormals, const double* medianNormals, vtkIdType i,
   const FitSettings& settings, LocalFrame& frame, PolynomialFit& fit)
 {
   this->Covered = false;
@@ -351,31 +905,70 @@ bool VertexFitter::Fit(const MeshTopology& topology, const double* points,
   }
 
   const bool erode = settings.ErosionAngle < 180.0;
-  const double cosine = std::cos(settings.ErosionAngle * 3.14159265358979323846 / 180.0);
+  if (settings.ErosionAngle != this->ErosionAngle)
+  {
+    this->ErosionAngle = settings.ErosionAngle;
+    this->ErosionCosine = std::cos(settings.ErosionAngle * 3.14159265358979323846 / 180.0);
+  }
+  const double cosine = this->ErosionCosine;
   this->Collector.Collect(topology, i, settings.Width);
   this->Covered = this->Collector.GetNumberOfRings() < settings.Width;
-  this->Local.clear();
-  this->Local.resize(3, 0.0);
+  // Vertex i first, at the origin.
+  if (this->U.empty())
+  {
+    this->U.resize(64);
+    this->V.resize(64);
+    this->H.resize(64);
+  }
+  this->U[0] = this->V[0] = this->H[0] = 0.0;
+  this->Count = 1;
+  this->Radius2 = 0.0;
   this->AppendKept(points, vertexNormals, frame, 0, cosine, erode);
-  auto count = [this]() { return static_cast<int>(this->Local.size() / 3); };
+
+  // The fit of one order from the moments of the kept points, computed once for the highest
+  // order tried on them.
+  Moments sums;
+  auto fitOrder = [&](int degree) {
+    if (this->Count < NumberOfCoefficients(degree))
+    {
+      return false;
+    }
+    if (sums.Order < degree)
+    {
+      const double radius = std::sqrt(this->Radius2);
+      if (!(radius > 0.0) || !std::isfinite(radius))
+      {
+        return false;
+      }
+      ComputeMoments<1>(
+        degree, this->U.data(), this->V.data(), this->H.data(), this->Count, radius, sums);
+    }
+    return SolveMoments(degree, sums, fit);
+  };
 
   const int order = std::max(1, std::min(settings.Order, MaximumOrder));
-  if (FitPolynomial(order, this->Local.data(), count(), fit))
+  if (fitOrder(order))
   {
     return true;
   }
-  const size_t before = this->Collector.Points().size();
+  const size_t before = this->Collector.GetNumberOfPoints();
+  const int kept = this->Count;
   if (this->Collector.Grow(topology))
   {
     this->AppendKept(points, vertexNormals, frame, before, cosine, erode);
-    if (FitPolynomial(order, this->Local.data(), count(), fit))
+    // Nothing new kept: the same points would fail the same way.
+    if (this->Count != kept)
     {
-      return true;
+      sums.Order = 0;
+      if (fitOrder(order))
+      {
+        return true;
+      }
     }
   }
   for (int lower = order - 1; lower >= 1; --lower)
   {
-    if (FitPolynomial(lower, this->Local.data(), count(), fit))
+    if (fitOrder(lower))
     {
       return true;
     }

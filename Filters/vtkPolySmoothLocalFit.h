@@ -7,19 +7,22 @@
  *    that is most nearly perpendicular to w (robust when an edge is near-parallel to w),
  *    v = w x u. Local coordinates are u_j = Q (x_j - x_i): translate, then rotate (eqs. 11-12).
  *  - FitPolynomial(): least squares fit of the complete bivariate polynomial of total order M,
- *    h(u, v) = sum_{p+q<=M} a_pq u^p v^q, through the normal equations solved with Eigen's
- *    LDLT on fixed-size matrices (one instantiation per order 1..6). The tangential coordinates
- *    are divided by the neighbourhood radius (the largest tangential distance) so that every
- *    order stays well conditioned; the heights are not scaled, so a00 is the height in world
- *    units. A fit is refused when there are fewer points than coefficients, when LDLT fails,
- *    or when its smallest pivot is below 1e-12 of its largest.
+ *    h(u, v) = sum_{p+q<=M} a_pq u^p v^q, through the normal equations, accumulated from the
+ *    moments of order <= 2M (SIMD across the moments, each sum in point order) and solved by an
+ *    LDLT with diagonal pivoting on fixed-size matrices (one instantiation per order 1..6; the
+ *    operations of Eigen's LDLT in Eigen's order, hence its results to the bit). The
+ *    tangential coordinates are divided by the neighbourhood radius (the largest tangential
+ *    distance) so that every order stays well conditioned; the heights are not scaled, so a00
+ *    is the height in world units. A fit is refused when there are fewer points than
+ *    coefficients, when LDLT fails, or when its smallest pivot is below 1e-12 of its largest.
  *  - VertexFitter: the whole per-vertex recipe: l-ring neighbourhood, erosion of neighbours
  *    whose normal deviates from the median normal by more than the threshold angle (vertex i
  *    itself is never eroded and enters once), fit; when the fit is refused, grow by one ring and
- *    erode again; still refused, lower the order step by step down to 1. Neighbours whose normal
- *    faces away from the median normal (more than 90 degrees) cannot lie on a height field over
- *    the tangent plane and are always left out, even with erosion disabled: this is what keeps
- *    a neighbourhood that wraps around a small closed part from folding the fit.
+ *    erode again; still refused, lower the order step by step down to 1 (the lower orders
+ *    reuse the moments of the higher one). Neighbours whose normal faces away from the median
+ *    normal (more than 90 degrees) cannot lie on a height field over the tangent plane and are
+ *    always left out, even with erosion disabled: this is what keeps a neighbourhood that wraps
+ *    around a small closed part from folding the fit.
  *
  * Coefficients are stored by total degree, then by falling power of u:
  * a00, a10, a01, a20, a11, a02, a30, a21, a12, a03, ... (CoefficientIndex()).
@@ -135,7 +138,13 @@ private:
     std::size_t from, double cosine, bool erode);
 
   NeighborhoodCollector Collector;
-  std::vector<double> Local; // kept points in local coordinates, vertex i first
+  // Kept points in local coordinates, one array a coordinate, vertex i first; the first Count
+  // entries are used. Radius2: their largest u^2 + v^2.
+  std::vector<double> U, V, H;
+  int Count = 0;
+  double Radius2 = 0.0;
+  double ErosionAngle = -1.0; // the angle ErosionCosine was computed for
+  double ErosionCosine = 1.0;
   bool Covered = false;
 };
 

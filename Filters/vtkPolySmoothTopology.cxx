@@ -2,8 +2,11 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
@@ -18,7 +21,26 @@ std::vector<double> CopyPoints(vtkPolyData* input)
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<double> xyz(3 * static_cast<size_t>(n));
   vtkPoints* points = input->GetPoints();
-  if (points)
+  if (!points)
+  {
+    return xyz;
+  }
+  auto copy = [&](auto* array) {
+    const auto* source = array->GetPointer(0);
+    vtkSMPTools::For(0, 3 * n, [&](vtkIdType begin, vtkIdType end) {
+      std::copy(source + begin, source + end, xyz.data() + begin);
+    });
+  };
+  vtkDataArray* data = points->GetData();
+  if (auto* doubles = vtkDoubleArray::FastDownCast(data))
+  {
+    copy(doubles);
+  }
+  else if (auto* floats = vtkFloatArray::FastDownCast(data))
+  {
+    copy(floats);
+  }
+  else
   {
     vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType p = begin; p < end; ++p)
@@ -47,6 +69,12 @@ bool SameVertexSet(const MeshTopology& topology, vtkIdType f, vtkIdType g)
   }
   const vtkIdType* a = topology.FaceBegin(f);
   const vtkIdType* b = topology.FaceBegin(g);
+  if (n == 3)
+  {
+    auto in = [](vtkIdType x, const vtkIdType* c) { return x == c[0] || x == c[1] || x == c[2]; };
+    return in(a[0], b) && in(a[1], b) && in(a[2], b) && in(b[0], a) && in(b[1], a) &&
+      in(b[2], a);
+  }
   for (vtkIdType k = 0; k < n; ++k)
   {
     if (std::find(b, b + n, a[k]) == b + n)
@@ -63,31 +91,109 @@ bool SameVertexSet(const MeshTopology& topology, vtkIdType f, vtkIdType g)
   }
   return true;
 }
+// What a polygon of the input becomes.
+enum PolygonFate : unsigned char
+{
+  Kept = 0,
+  TooSmall = 1,     // fewer than 3 vertices: skipped and counted
+  BadIds = 2,       // a point id out of range: left out
+  UsesNonFinite = 3 // a point with NaN or Inf coordinates: left out and counted
+};
+
+// vtkCellArray::Visit functors over the polygons' offsets and connectivity.
+struct ScanPolygons
+{
+  template <typename State>
+  void operator()(State& state, const unsigned char* pointFlags, vtkIdType numPoints,
+    unsigned char* fates) const
+  {
+    const auto* offsets = state.GetOffsets()->GetPointer(0);
+    const auto* ids = state.GetConnectivity()->GetPointer(0);
+    vtkSMPTools::For(0, state.GetNumberOfCells(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        const vtkIdType first = offsets[c], last = offsets[c + 1];
+        unsigned char fate = last - first < 3 ? TooSmall : Kept;
+        for (vtkIdType k = first; k < last && fate == Kept; ++k)
+        {
+          fate = (ids[k] < 0 || ids[k] >= numPoints) ? BadIds : Kept;
+        }
+        for (vtkIdType k = first; k < last && fate == Kept; ++k)
+        {
+          fate = (pointFlags[ids[k]] & NonFinite) ? UsesNonFinite : Kept;
+        }
+        fates[c] = fate;
+      }
+    });
+  }
+};
+
+struct SizePolygons
+{
+  template <typename State>
+  void operator()(State& state, const unsigned char* fates, const vtkIdType* firstFace,
+    vtkIdType firstCell, vtkIdType* sizes, vtkIdType* sourceCells) const
+  {
+    const auto* offsets = state.GetOffsets()->GetPointer(0);
+    vtkSMPTools::For(0, state.GetNumberOfCells(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        if (fates[c] == Kept)
+        {
+          sizes[firstFace[c]] = offsets[c + 1] - offsets[c];
+          sourceCells[firstFace[c]] = firstCell + c;
+        }
+      }
+    });
+  }
+};
+
+struct CopyPolygons
+{
+  template <typename State>
+  void operator()(State& state, const unsigned char* fates, const vtkIdType* firstFace,
+    const vtkIdType* faceOffsets, vtkIdType* connectivity) const
+  {
+    const auto* offsets = state.GetOffsets()->GetPointer(0);
+    const auto* ids = state.GetConnectivity()->GetPointer(0);
+    vtkSMPTools::For(0, state.GetNumberOfCells(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        if (fates[c] == Kept)
+        {
+          std::copy(ids + offsets[c], ids + offsets[c + 1],
+            connectivity + faceOffsets[firstFace[c]]);
+        }
+      }
+    });
+  }
+};
 } // namespace
 
 bool MeshTopology::Build(vtkPolyData* input, const double* points)
 {
   this->NumberOfPoints = input->GetNumberOfPoints();
   const vtkIdType numPoints = this->NumberOfPoints;
-  this->PointFlags.assign(static_cast<size_t>(numPoints), 0);
-  this->NumberOfNonFinitePoints = 0;
-  for (vtkIdType p = 0; p < numPoints; ++p)
-  {
-    if (!IsFinite(points + 3 * p))
+  this->PointFlags.resize(static_cast<size_t>(numPoints));
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
     {
-      this->PointFlags[p] |= NonFinite;
-      ++this->NumberOfNonFinitePoints;
+      this->PointFlags[p] = IsFinite(points + 3 * p) ? 0 : NonFinite;
     }
-  }
+  });
+  this->NumberOfNonFinitePoints =
+    std::count(this->PointFlags.begin(), this->PointFlags.end(), NonFinite);
 
   this->FaceOffsets.assign(1, 0);
   this->FaceConnectivity.clear();
   this->FaceSourceCell.clear();
+  this->UseFaceCopies();
   this->NumberOfStripTriangles = 0;
   this->NumberOfNonPolygonalFaces = 0;
   this->NumberOfSkippedCells = 0;
   this->NumberOfNonFiniteFaces = 0;
 
+  // Strips are rare: one by one.
   auto usable = [&](const vtkIdType* ids, vtkIdType n) {
     for (vtkIdType k = 0; k < n; ++k)
     {
@@ -113,34 +219,69 @@ bool MeshTopology::Build(vtkPolyData* input, const double* points)
   };
 
   // Cell ids in a vtkPolyData run verts, lines, polys, strips.
-  vtkIdType cellId = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  const vtkIdType firstPolygon = input->GetNumberOfVerts() + input->GetNumberOfLines();
   vtkCellArray* polys = input->GetPolys();
-  this->FaceConnectivity.reserve(static_cast<size_t>(polys->GetNumberOfConnectivityIds()));
-  this->FaceOffsets.reserve(static_cast<size_t>(polys->GetNumberOfCells()) + 1);
+  vtkCellArray* strips = input->GetStrips();
+  const vtkIdType numPolys = polys->GetNumberOfCells();
+  this->SharedOffsets = nullptr;
+  this->SharedConnectivity = nullptr;
+  this->FirstFaceCell = firstPolygon;
+  // What each polygon becomes, in parallel.
+  std::vector<unsigned char> fates(static_cast<size_t>(numPolys));
+  polys->Visit(ScanPolygons{}, this->PointFlags.data(), numPoints, fates.data());
+  vtkIdType kept = 0;
+  for (unsigned char fate : fates)
   {
-    auto it = vtk::TakeSmartPointer(polys->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cellId)
+    kept += fate == Kept ? 1 : 0;
+    this->NumberOfSkippedCells += fate == TooSmall ? 1 : 0;
+    this->NumberOfNonFiniteFaces += fate == UsesNonFinite ? 1 : 0;
+  }
+  if (kept == numPolys && strips->GetNumberOfCells() == 0 && polys->IsStorage64Bit() &&
+    sizeof(vtkIdType) == sizeof(vtkTypeInt64))
+  {
+    // Every polygon as it is: read the input's arrays in place.
+    this->SharedOffsets = polys->GetOffsetsArray64();
+    this->SharedConnectivity = polys->GetConnectivityArray64();
+    this->NumberOfFaces = numPolys;
+    this->Offsets = reinterpret_cast<const vtkIdType*>(polys->GetOffsetsArray64()->GetPointer(0));
+    this->Connectivity =
+      reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
+    vtkSMPThreadLocal<vtkIdType> nonPolygonal(0);
+    vtkSMPTools::For(0, numPolys, [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType& count = nonPolygonal.Local();
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        count += this->FaceSize(f) > 3 ? 1 : 0;
+      }
+    });
+    for (vtkIdType count : nonPolygonal)
     {
-      vtkIdType n;
-      const vtkIdType* ids;
-      it->GetCurrentCell(n, ids);
-      if (n < 3)
-      {
-        ++this->NumberOfSkippedCells;
-        continue;
-      }
-      if (usable(ids, n))
-      {
-        if (n > 3)
-        {
-          ++this->NumberOfNonPolygonalFaces;
-        }
-        addFace(ids, n, cellId);
-      }
+      this->NumberOfNonPolygonalFaces += count;
     }
   }
+  else
   {
-    vtkCellArray* strips = input->GetStrips();
+    // The kept polygons copied, in parallel, then the strips' triangles one by one.
+    std::vector<vtkIdType> firstFace(static_cast<size_t>(numPolys) + 1, 0);
+    for (vtkIdType c = 0; c < numPolys; ++c)
+    {
+      firstFace[c + 1] = firstFace[c] + (fates[c] == Kept ? 1 : 0);
+    }
+    this->FaceOffsets.assign(static_cast<size_t>(kept) + 1, 0);
+    this->FaceSourceCell.resize(static_cast<size_t>(kept));
+    polys->Visit(SizePolygons{}, fates.data(), firstFace.data(), firstPolygon,
+      this->FaceOffsets.data() + 1, this->FaceSourceCell.data());
+    for (vtkIdType f = 0; f < kept; ++f)
+    {
+      const vtkIdType size = this->FaceOffsets[f + 1];
+      this->NumberOfNonPolygonalFaces += size > 3 ? 1 : 0;
+      this->FaceOffsets[f + 1] = this->FaceOffsets[f] + size;
+    }
+    this->FaceConnectivity.resize(static_cast<size_t>(this->FaceOffsets[kept]));
+    polys->Visit(CopyPolygons{}, fates.data(), firstFace.data(), this->FaceOffsets.data(),
+      this->FaceConnectivity.data());
+
+    vtkIdType cellId = firstPolygon + numPolys;
     auto it = vtk::TakeSmartPointer(strips->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cellId)
     {
@@ -167,6 +308,7 @@ bool MeshTopology::Build(vtkPolyData* input, const double* points)
         }
       }
     }
+    this->UseFaceCopies();
   }
 
   // Drop faces that repeat an earlier face's vertex set: they would count twice in normals.
@@ -199,12 +341,13 @@ bool MeshTopology::Build(vtkPolyData* input, const double* points)
         connectivity.insert(connectivity.end(), this->FaceBegin(f),
           this->FaceBegin(f) + this->FaceSize(f));
         offsets.push_back(static_cast<vtkIdType>(connectivity.size()));
-        cells.push_back(this->FaceSourceCell[f]);
+        cells.push_back(this->FaceCell(f));
       }
     }
     this->FaceOffsets.swap(offsets);
     this->FaceConnectivity.swap(connectivity);
     this->FaceSourceCell.swap(cells);
+    this->UseFaceCopies();
     this->BuildPointFaces();
   }
 
@@ -212,59 +355,93 @@ bool MeshTopology::Build(vtkPolyData* input, const double* points)
   return this->GetNumberOfFaces() > 0;
 }
 
+void MeshTopology::UseFaceCopies()
+{
+  this->SharedOffsets = nullptr;
+  this->SharedConnectivity = nullptr;
+  this->NumberOfFaces = static_cast<vtkIdType>(this->FaceOffsets.size()) - 1;
+  this->Offsets = this->FaceOffsets.data();
+  this->Connectivity = this->FaceConnectivity.data();
+}
+
 void MeshTopology::BuildPointFaces()
 {
   const vtkIdType numPoints = this->NumberOfPoints;
   const vtkIdType numFaces = this->GetNumberOfFaces();
-  this->PointFaceOffsets.assign(static_cast<size_t>(numPoints) + 1, 0);
-  for (vtkIdType id : this->FaceConnectivity)
-  {
-    ++this->PointFaceOffsets[id + 1];
-  }
-  std::partial_sum(
-    this->PointFaceOffsets.begin(), this->PointFaceOffsets.end(), this->PointFaceOffsets.begin());
-  this->PointFaces.resize(this->FaceConnectivity.size());
-  std::vector<vtkIdType> fill(this->PointFaceOffsets.begin(), this->PointFaceOffsets.end() - 1);
-  for (vtkIdType f = 0; f < numFaces; ++f)
-  {
+  // The faces in chunks; each chunk counts how many of its faces use each point, the lists are
+  // then laid out point by point and, within a point, chunk by chunk: every point lists its
+  // faces in increasing id, as one pass over the faces would, whatever the threads. A polygon
+  // listing a point twice counts once for it.
+  const vtkIdType numChunks =
+    std::max<vtkIdType>(1, std::min<vtkIdType>(16, 2 * vtkSMPTools::GetEstimatedNumberOfThreads()));
+  const vtkIdType chunkSize = (numFaces + numChunks - 1) / numChunks;
+  // Large enough for BuildNeighbors too, which reuses its pages.
+  const size_t countSize = static_cast<size_t>(numChunks) * numPoints;
+  this->Scratch.resize(std::max(countSize, 2 * static_cast<size_t>(this->Offsets[numFaces])));
+  std::fill(this->Scratch.begin(), this->Scratch.begin() + countSize, 0);
+  vtkIdType* slots = this->Scratch.data();
+  auto forEachUse = [this](vtkIdType f, auto&& use) {
     const vtkIdType* ids = this->FaceBegin(f);
     for (vtkIdType k = 0, n = this->FaceSize(f); k < n; ++k)
     {
-      // A polygon listing one point twice is counted once for that point.
-      const vtkIdType p = ids[k];
-      if (fill[p] > this->PointFaceOffsets[p] && this->PointFaces[fill[p] - 1] == f)
+      if (std::find(ids, ids + k, ids[k]) == ids + k)
       {
-        continue;
+        use(ids[k]);
       }
-      this->PointFaces[fill[p]++] = f;
     }
-  }
-  // Compact away the slots left by repeated points.
-  vtkIdType write = 0;
+  };
+  vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      vtkIdType* count = slots + c * numPoints;
+      for (vtkIdType f = c * chunkSize, last = std::min(numFaces, f + chunkSize); f < last; ++f)
+      {
+        forEachUse(f, [count](vtkIdType p) { ++count[p]; });
+      }
+    }
+  });
+  this->PointFaceOffsets.resize(static_cast<size_t>(numPoints) + 1);
+  this->PointFaceOffsets[0] = 0;
   for (vtkIdType p = 0; p < numPoints; ++p)
   {
-    const vtkIdType begin = this->PointFaceOffsets[p];
-    this->PointFaceOffsets[p] = write;
-    for (vtkIdType k = begin; k < fill[p]; ++k)
+    vtkIdType offset = this->PointFaceOffsets[p];
+    for (vtkIdType c = 0; c < numChunks; ++c)
     {
-      this->PointFaces[write++] = this->PointFaces[k];
+      const vtkIdType count = slots[c * numPoints + p];
+      slots[c * numPoints + p] = offset; // where chunk c writes its faces of p
+      offset += count;
     }
+    this->PointFaceOffsets[p + 1] = offset;
   }
-  this->PointFaceOffsets[numPoints] = write;
-  this->PointFaces.resize(static_cast<size_t>(write));
+  this->PointFaces.resize(static_cast<size_t>(this->PointFaceOffsets[numPoints]));
+  vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      vtkIdType* next = slots + c * numPoints;
+      vtkIdType* out = this->PointFaces.data();
+      for (vtkIdType f = c * chunkSize, last = std::min(numFaces, f + chunkSize); f < last; ++f)
+      {
+        forEachUse(f, [next, out, f](vtkIdType p) { out[next[p]++] = f; });
+      }
+    }
+  });
 }
 
 void MeshTopology::BuildNeighbors(const double* points)
 {
   const vtkIdType numPoints = this->NumberOfPoints;
-  // Per point: the other end of each incident edge, once per face using that edge.
   std::vector<vtkIdType> counts(static_cast<size_t>(numPoints) + 1, 0);
-  std::vector<unsigned char> flags(static_cast<size_t>(numPoints), 0);
-  std::vector<vtkIdType> boundaryEdges(static_cast<size_t>(numPoints), 0);
-  std::vector<vtkIdType> nonManifoldEdges(static_cast<size_t>(numPoints), 0);
   std::vector<double> edgeLengthSums(static_cast<size_t>(numPoints), 0.0);
-  std::vector<vtkIdType> edgeCounts(static_cast<size_t>(numPoints), 0);
+  struct EdgeCounts
+  {
+    vtkIdType Boundary = 0;
+    vtkIdType NonManifold = 0;
+    vtkIdType Edges = 0;
+    vtkIdType Unreferenced = 0;
+  };
+  vtkSMPThreadLocal<EdgeCounts> edgeCounts;
 
+  // Per point: the other end of each incident edge, once per face using that edge, sorted.
   auto gather = [this](vtkIdType p, std::vector<vtkIdType>& ends) {
     ends.clear();
     const vtkIdType* faces = this->PointFacesBegin(p);
@@ -278,8 +455,8 @@ void MeshTopology::BuildNeighbors(const double* points)
         {
           continue;
         }
-        const vtkIdType prev = ids[(j + n - 1) % n];
-        const vtkIdType next = ids[(j + 1) % n];
+        const vtkIdType prev = ids[j > 0 ? j - 1 : n - 1];
+        const vtkIdType next = ids[j + 1 < n ? j + 1 : 0];
         if (prev != p)
         {
           ends.push_back(prev);
@@ -290,16 +467,36 @@ void MeshTopology::BuildNeighbors(const double* points)
         }
       }
     }
-    std::sort(ends.begin(), ends.end());
+    // A few ends: insertion sort beats std::sort's set-up.
+    for (size_t k = 1; k < ends.size(); ++k)
+    {
+      const vtkIdType e = ends[k];
+      size_t m = k;
+      for (; m > 0 && ends[m - 1] > e; --m)
+      {
+        ends[m] = ends[m - 1];
+      }
+      ends[m] = e;
+    }
   };
 
-  // Pass 1: count distinct neighbours and classify edges.
+  // Pass 1: count distinct neighbours, classify points and edges, and keep the neighbours in a
+  // slot of two per incident face (always enough unless a polygon lists the point more than
+  // once: such points gather again in pass 2).
+  this->Scratch.resize(std::max(this->Scratch.size(), 2 * this->PointFaces.size()));
+  vtkIdType* slots = this->Scratch.data();
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     std::vector<vtkIdType> ends;
+    EdgeCounts& local = edgeCounts.Local();
     for (vtkIdType p = begin; p < end; ++p)
     {
       gather(p, ends);
+      vtkIdType* slot = slots + 2 * this->PointFaceOffsets[p];
+      const size_t capacity = 2 * static_cast<size_t>(this->PointFaceCount(p));
+      unsigned char flags = this->PointFaceCount(p) > 0 ? Referenced : 0;
+      local.Unreferenced += flags ? 0 : 1;
       vtkIdType distinct = 0;
+      double length = 0.0;
       for (size_t k = 0; k < ends.size();)
       {
         size_t m = k;
@@ -308,33 +505,33 @@ void MeshTopology::BuildNeighbors(const double* points)
           ++m;
         }
         const size_t uses = m - k;
+        if (static_cast<size_t>(distinct) < capacity)
+        {
+          slot[distinct] = ends[k];
+        }
         ++distinct;
         if (uses == 1)
         {
-          flags[p] |= OnBoundary;
-          if (p < ends[k])
-          {
-            ++boundaryEdges[p];
-          }
+          flags |= OnBoundary;
+          local.Boundary += p < ends[k] ? 1 : 0;
         }
         else if (uses > 2)
         {
-          flags[p] |= OnNonManifold;
-          if (p < ends[k])
-          {
-            ++nonManifoldEdges[p];
-          }
+          flags |= OnNonManifold;
+          local.NonManifold += p < ends[k] ? 1 : 0;
         }
         if (p < ends[k])
         {
           const double* a = points + 3 * p;
           const double* b = points + 3 * ends[k];
-          edgeLengthSums[p] += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
-            (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-          ++edgeCounts[p];
+          length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+            (a[2] - b[2]) * (a[2] - b[2]));
+          ++local.Edges;
         }
         k = m;
       }
+      this->PointFlags[p] |= flags;
+      edgeLengthSums[p] = length;
       counts[p + 1] = distinct;
     }
   });
@@ -343,37 +540,43 @@ void MeshTopology::BuildNeighbors(const double* points)
   this->PointNeighborOffsets.swap(counts);
   this->PointNeighbors.resize(static_cast<size_t>(this->PointNeighborOffsets[numPoints]));
 
-  // Pass 2: write the distinct neighbours.
+  // Pass 2: the distinct neighbours to their place.
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     std::vector<vtkIdType> ends;
     for (vtkIdType p = begin; p < end; ++p)
     {
-      gather(p, ends);
-      auto last = std::unique(ends.begin(), ends.end());
-      std::copy(ends.begin(), last, this->PointNeighbors.begin() + this->PointNeighborOffsets[p]);
+      vtkIdType* out = this->PointNeighbors.data() + this->PointNeighborOffsets[p];
+      const vtkIdType distinct = this->NeighborCount(p);
+      if (distinct <= 2 * this->PointFaceCount(p))
+      {
+        const vtkIdType* slot = slots + 2 * this->PointFaceOffsets[p];
+        std::copy(slot, slot + distinct, out);
+      }
+      else
+      {
+        gather(p, ends);
+        std::unique_copy(ends.begin(), ends.end(), out);
+      }
     }
   });
+  this->Scratch = std::vector<vtkIdType>();
 
   this->NumberOfBoundaryEdges = 0;
   this->NumberOfNonManifoldEdges = 0;
   this->NumberOfEdges = 0;
   this->NumberOfUnreferencedPoints = 0;
-  double lengthSum = 0.0;
-  for (vtkIdType p = 0; p < numPoints; ++p)
+  for (const EdgeCounts& local : edgeCounts)
   {
-    this->PointFlags[p] |= flags[p];
-    if (this->PointFaceCount(p) > 0)
-    {
-      this->PointFlags[p] |= Referenced;
-    }
-    else
-    {
-      ++this->NumberOfUnreferencedPoints;
-    }
-    this->NumberOfBoundaryEdges += boundaryEdges[p];
-    this->NumberOfNonManifoldEdges += nonManifoldEdges[p];
-    this->NumberOfEdges += edgeCounts[p];
-    lengthSum += edgeLengthSums[p];
+    this->NumberOfBoundaryEdges += local.Boundary;
+    this->NumberOfNonManifoldEdges += local.NonManifold;
+    this->NumberOfEdges += local.Edges;
+    this->NumberOfUnreferencedPoints += local.Unreferenced;
+  }
+  // Summed in point order: the same mean whatever the threads.
+  double lengthSum = 0.0;
+  for (double length : edgeLengthSums)
+  {
+    lengthSum += length;
   }
   this->MeanEdgeLength = this->NumberOfEdges > 0 ? lengthSum / this->NumberOfEdges : 0.0;
 }
@@ -400,7 +603,7 @@ void NeighborhoodCollector::Collect(const MeshTopology& topology, vtkIdType cent
 {
   this->NextStamp();
   this->Center = center;
-  this->Collected.clear();
+  this->Count = 0;
   this->RingEnds.clear();
   this->Stamp[center] = this->CurrentStamp;
   for (int r = 0; r < rings; ++r)
@@ -416,34 +619,51 @@ bool NeighborhoodCollector::Grow(const MeshTopology& topology)
 {
   const size_t frontBegin = this->RingEnds.size() < 2 ? 0 : this->RingEnds[this->RingEnds.size() - 2];
   const size_t frontEnd = this->RingEnds.empty() ? 0 : this->RingEnds.back();
-  const size_t before = this->Collected.size();
+  const size_t before = this->Count;
+  // Room for every neighbour of the front, so that the loop below need not check.
+  size_t bound = before;
+  if (this->RingEnds.empty())
+  {
+    bound += topology.NeighborCount(this->Center);
+  }
+  for (size_t k = frontBegin; k < frontEnd; ++k)
+  {
+    bound += topology.NeighborCount(this->Collected[k]);
+  }
+  if (this->Collected.size() < bound)
+  {
+    this->Collected.resize(std::max(bound, 2 * this->Collected.size()));
+  }
+  vtkIdType* out = this->Collected.data();
+  unsigned int* stamps = this->Stamp.data();
+  const unsigned int stamp = this->CurrentStamp;
+  size_t count = before;
+  // Written always, counted when new: no branch to mispredict.
   auto visit = [&](vtkIdType q) {
     const vtkIdType* nbr = topology.NeighborsBegin(q);
     for (vtkIdType k = 0, nk = topology.NeighborCount(q); k < nk; ++k)
     {
-      if (this->Stamp[nbr[k]] != this->CurrentStamp)
-      {
-        this->Stamp[nbr[k]] = this->CurrentStamp;
-        this->Collected.push_back(nbr[k]);
-      }
+      const vtkIdType j = nbr[k];
+      const bool fresh = stamps[j] != stamp;
+      stamps[j] = stamp;
+      out[count] = j;
+      count += fresh ? 1 : 0;
     }
   };
   if (this->RingEnds.empty())
   {
     visit(this->Center);
   }
-  else
+  for (size_t k = frontBegin; k < frontEnd; ++k)
   {
-    for (size_t k = frontBegin; k < frontEnd; ++k)
-    {
-      visit(this->Collected[k]);
-    }
+    visit(out[k]);
   }
-  if (this->Collected.size() == before)
+  this->Count = count;
+  if (count == before)
   {
     return false;
   }
-  this->RingEnds.push_back(this->Collected.size());
+  this->RingEnds.push_back(count);
   return true;
 }
 

@@ -18,12 +18,25 @@
 #ifndef vtkPolySmoothTopology_h
 #define vtkPolySmoothTopology_h
 
+#include "vtkDataArray.h"    // for vtkSmartPointer<vtkDataArray>
+#include "vtkSmartPointer.h" // for the shared polygon arrays
 #include "vtkType.h"
 
 #include <cstddef>
 #include <vector>
 
 class vtkPolyData;
+
+/**
+ * Function multiversioning for the hot loops: an AVX2 clone next to the baseline x86-64 code,
+ * picked when the library loads, so binaries still run on any x86-64. AVX2 without FMA rounds
+ * every operation as the baseline code does: the results are the same bits on every CPU.
+ */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define POLYSMOOTH_MULTIVERSION __attribute__((target_clones("avx2", "default")))
+#else
+#define POLYSMOOTH_MULTIVERSION
+#endif
 
 namespace polysmooth
 {
@@ -49,22 +62,19 @@ public:
   bool Build(vtkPolyData* input, const double* points);
 
   vtkIdType GetNumberOfPoints() const { return this->NumberOfPoints; }
-  vtkIdType GetNumberOfFaces() const
-  {
-    return static_cast<vtkIdType>(this->FaceOffsets.size()) - 1;
-  }
+  vtkIdType GetNumberOfFaces() const { return this->NumberOfFaces; }
 
   /// Vertices of face f.
   const vtkIdType* FaceBegin(vtkIdType f) const
   {
-    return this->FaceConnectivity.data() + this->FaceOffsets[f];
+    return this->Connectivity + this->Offsets[f];
   }
-  vtkIdType FaceSize(vtkIdType f) const
-  {
-    return this->FaceOffsets[f + 1] - this->FaceOffsets[f];
-  }
+  vtkIdType FaceSize(vtkIdType f) const { return this->Offsets[f + 1] - this->Offsets[f]; }
   /// Input cell id face f came from (a strip gives several faces).
-  vtkIdType FaceCell(vtkIdType f) const { return this->FaceSourceCell[f]; }
+  vtkIdType FaceCell(vtkIdType f) const
+  {
+    return this->FaceSourceCell.empty() ? this->FirstFaceCell + f : this->FaceSourceCell[f];
+  }
 
   /// Faces incident to point p, in increasing face id.
   const vtkIdType* PointFacesBegin(vtkIdType p) const
@@ -107,25 +117,36 @@ public:
   vtkIdType NumberOfEdges = 0;
 
 private:
+  void UseFaceCopies();
   void BuildPointFaces();
   void BuildNeighbors(const double* points);
 
   vtkIdType NumberOfPoints = 0;
+  // Faces: Offsets and Connectivity point into the input's own polygon arrays when every
+  // polygon is used as it is and the input stores 64-bit ids (no copy), into the copies
+  // below otherwise. FaceSourceCell is empty when face f is input cell FirstFaceCell + f.
+  vtkIdType NumberOfFaces = 0;
+  const vtkIdType* Offsets = nullptr;
+  const vtkIdType* Connectivity = nullptr;
+  vtkSmartPointer<vtkDataArray> SharedOffsets;
+  vtkSmartPointer<vtkDataArray> SharedConnectivity;
   std::vector<vtkIdType> FaceOffsets{ 0 };
   std::vector<vtkIdType> FaceConnectivity;
   std::vector<vtkIdType> FaceSourceCell;
+  vtkIdType FirstFaceCell = 0;
   std::vector<vtkIdType> PointFaceOffsets;
   std::vector<vtkIdType> PointFaces;
   std::vector<vtkIdType> PointNeighborOffsets;
   std::vector<vtkIdType> PointNeighbors;
   std::vector<unsigned char> PointFlags;
+  std::vector<vtkIdType> Scratch; // temporaries of Build, one buffer: fresh pages are costly
   double MeanEdgeLength = 0.0;
 };
 
 /**
  * Breadth-first l-ring neighbourhoods. One instance a thread; Initialize() once, then Collect()
- * and Grow() as often as needed. Points() excludes the centre and lists ring 1 first, then
- * ring 2, and so on.
+ * and Grow() as often as needed. GetPoints() excludes the centre and lists ring 1 first, then
+ * ring 2, and so on, each ring in the order it was reached.
  */
 class NeighborhoodCollector
 {
@@ -138,7 +159,9 @@ public:
   /// Adds the next ring; returns false when the component has no more points.
   bool Grow(const MeshTopology& topology);
 
-  const std::vector<vtkIdType>& Points() const { return this->Collected; }
+  /// The collected points, GetNumberOfPoints() of them (valid until the next Collect or Grow).
+  const vtkIdType* GetPoints() const { return this->Collected.data(); }
+  std::size_t GetNumberOfPoints() const { return this->Count; }
   int GetNumberOfRings() const { return static_cast<int>(this->RingEnds.size()); }
 
 private:
@@ -146,7 +169,8 @@ private:
 
   std::vector<unsigned int> Stamp;
   unsigned int CurrentStamp = 0;
-  std::vector<vtkIdType> Collected;
+  std::vector<vtkIdType> Collected; // scratch: the first Count entries are the points
+  std::size_t Count = 0;
   std::vector<std::size_t> RingEnds; // Collected[RingEnds[k-1] .. RingEnds[k]) is ring k+1
   vtkIdType Center = -1;
 };

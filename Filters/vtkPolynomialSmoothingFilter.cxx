@@ -7,6 +7,7 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -23,7 +24,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numeric>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkPolynomialSmoothingFilter);
@@ -52,11 +56,13 @@ struct JacobiUpdate
   double* Residual;
   int* NeighborhoodSize;
   unsigned char* Failed;
-  vtkSMPThreadLocal<polysmooth::VertexFitter> Fitters;
+  // Kept from one iteration to the next: their scratch is warm.
+  vtkSMPThreadLocal<polysmooth::VertexFitter>& Fitters;
 
   JacobiUpdate(const MeshTopology& topology, const double* current, double* next,
     const double* vertexNormals, const double* medianNormals, const unsigned char* movable,
-    const polysmooth::FitSettings& settings, double* residual, int* size, unsigned char* failed)
+    const polysmooth::FitSettings& settings, double* residual, int* size, unsigned char* failed,
+    vtkSMPThreadLocal<polysmooth::VertexFitter>& fitters)
     : Topology(topology)
     , Current(current)
     , Next(next)
@@ -67,6 +73,7 @@ struct JacobiUpdate
     , Residual(residual)
     , NeighborhoodSize(size)
     , Failed(failed)
+    , Fitters(fitters)
   {
   }
 
@@ -127,33 +134,116 @@ double Distance(const double* a, const double* b)
     (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-// Number of referenced points sharing their exact coordinates with another referenced point.
+// Number of referenced points whose exact coordinates another referenced point has too, one
+// point of each such group not counted: the referenced points minus their distinct positions.
+// Equal positions hash alike: the points are bucketed by the top bits of their hash (a counting
+// sort, chunk by chunk), then each bucket, small enough to stay in cache, is counted alone with
+// a small hash set. The count is a sum of integers, the same whatever the threads.
 vtkIdType CountCoincidentPoints(const MeshTopology& topology, const std::vector<double>& xyz)
 {
-  std::vector<vtkIdType> order;
-  order.reserve(static_cast<size_t>(topology.GetNumberOfPoints()));
-  for (vtkIdType p = 0; p < topology.GetNumberOfPoints(); ++p)
+  const vtkIdType numPoints = topology.GetNumberOfPoints();
+  int bucketBits = 0;
+  while (bucketBits < 16 && (vtkIdType(2048) << bucketBits) < numPoints)
   {
-    if (topology.IsReferenced(p))
-    {
-      order.push_back(p);
-    }
+    ++bucketBits;
   }
-  auto less = [&](vtkIdType a, vtkIdType b) {
-    return std::lexicographical_compare(
-      xyz.begin() + 3 * a, xyz.begin() + 3 * a + 3, xyz.begin() + 3 * b, xyz.begin() + 3 * b + 3);
+  const vtkIdType numBuckets = vtkIdType(1) << bucketBits;
+  auto hash = [&](vtkIdType p) {
+    std::uint64_t h = 0x9E3779B97F4A7C15ULL;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double x = xyz[3 * p + c] + 0.0; // -0 and +0 compare equal: hash them alike
+      std::uint64_t bits;
+      std::memcpy(&bits, &x, sizeof(bits));
+      h = (h ^ bits) * 0xBF58476D1CE4E5B9ULL;
+      h ^= h >> 31;
+    }
+    return h;
   };
-  vtkSMPTools::Sort(order.begin(), order.end(), less);
-  vtkIdType count = 0;
-  for (size_t k = 1; k < order.size(); ++k)
-  {
-    if (std::equal(xyz.begin() + 3 * order[k], xyz.begin() + 3 * order[k] + 3,
-          xyz.begin() + 3 * order[k - 1]))
+  auto bucketOf = [&](vtkIdType p) {
+    return bucketBits ? static_cast<vtkIdType>(hash(p) >> (64 - bucketBits)) : 0;
+  };
+
+  const vtkIdType numChunks = 16;
+  const vtkIdType chunkSize = (numPoints + numChunks - 1) / numChunks;
+  std::vector<vtkIdType> next(static_cast<size_t>(numChunks * numBuckets), 0);
+  vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
     {
-      ++count;
+      vtkIdType* count = next.data() + c * numBuckets;
+      for (vtkIdType p = c * chunkSize, last = std::min(numPoints, p + chunkSize); p < last; ++p)
+      {
+        count[bucketOf(p)] += topology.IsReferenced(p) ? 1 : 0;
+      }
     }
+  });
+  std::vector<vtkIdType> bucketStart(static_cast<size_t>(numBuckets) + 1, 0);
+  for (vtkIdType b = 0, offset = 0; b < numBuckets; ++b)
+  {
+    for (vtkIdType c = 0; c < numChunks; ++c)
+    {
+      const vtkIdType count = next[c * numBuckets + b];
+      next[c * numBuckets + b] = offset;
+      offset += count;
+    }
+    bucketStart[b + 1] = offset;
   }
-  return count;
+  std::vector<vtkIdType> order(static_cast<size_t>(bucketStart[numBuckets]));
+  vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      vtkIdType* position = next.data() + c * numBuckets;
+      for (vtkIdType p = c * chunkSize, last = std::min(numPoints, p + chunkSize); p < last; ++p)
+      {
+        if (topology.IsReferenced(p))
+        {
+          order[position[bucketOf(p)]++] = p;
+        }
+      }
+    }
+  });
+
+  vtkSMPThreadLocal<vtkIdType> counts(0);
+  vtkSMPThreadLocal<std::vector<vtkIdType>> tables;
+  vtkSMPTools::For(0, numBuckets, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType& count = counts.Local();
+    std::vector<vtkIdType>& table = tables.Local();
+    for (vtkIdType b = begin; b < end; ++b)
+    {
+      const vtkIdType size = bucketStart[b + 1] - bucketStart[b];
+      size_t capacity = 4;
+      while (capacity < 2 * static_cast<size_t>(size))
+      {
+        capacity *= 2;
+      }
+      table.assign(capacity, -1);
+      for (vtkIdType k = bucketStart[b]; k < bucketStart[b + 1]; ++k)
+      {
+        const vtkIdType p = order[k];
+        for (size_t slot = hash(p) & (capacity - 1);; slot = (slot + 1) & (capacity - 1))
+        {
+          const vtkIdType there = table[slot];
+          if (there < 0)
+          {
+            table[slot] = p;
+            break;
+          }
+          if (std::equal(xyz.begin() + 3 * there, xyz.begin() + 3 * there + 3,
+                xyz.begin() + 3 * p))
+          {
+            ++count;
+            break;
+          }
+        }
+      }
+    }
+  });
+  vtkIdType total = 0;
+  for (vtkIdType count : counts)
+  {
+    total += count;
+  }
+  return total;
 }
 
 vtkSmartPointer<vtkDataArray> MakeNormalsLike(vtkDataArray* like, vtkIdType tuples)
@@ -231,9 +321,30 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
     points->SetDataType(input->GetPoints()->GetDataType());
   }
   points->SetNumberOfPoints(numPoints);
-  for (vtkIdType p = 0; p < numPoints; ++p)
+  auto copy = [&](auto* array) {
+    auto* out = array->GetPointer(0);
+    using Value = typename std::remove_pointer<decltype(out)>::type;
+    vtkSMPTools::For(0, 3 * numPoints, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        out[k] = static_cast<Value>(current[k]);
+      }
+    });
+  };
+  if (auto* doubles = vtkDoubleArray::FastDownCast(points->GetData()))
   {
-    points->SetPoint(p, current.data() + 3 * p);
+    copy(doubles);
+  }
+  else if (auto* floats = vtkFloatArray::FastDownCast(points->GetData()))
+  {
+    copy(floats);
+  }
+  else
+  {
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      points->SetPoint(p, current.data() + 3 * p);
+    }
   }
   output->SetPoints(points);
 
@@ -244,12 +355,13 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
     displacement->SetName("Displacement");
     displacement->SetNumberOfComponents(3);
     displacement->SetNumberOfTuples(numPoints);
-    for (vtkIdType p = 0; p < numPoints; ++p)
-    {
-      const double d[3] = { current[3 * p] - original[3 * p],
-        current[3 * p + 1] - original[3 * p + 1], current[3 * p + 2] - original[3 * p + 2] };
-      displacement->SetTypedTuple(p, d);
-    }
+    double* d = displacement->GetPointer(0);
+    vtkSMPTools::For(0, 3 * numPoints, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        d[k] = current[k] - original[k];
+      }
+    });
     pd->AddArray(displacement);
   }
   if (self->GetGenerateFitResidual())
@@ -270,9 +382,14 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
   }
 
   // Normals of the input describe the input's positions: recompute them for the new ones.
+  vtkDataArray* inputPointNormals = input->GetPointData()->GetNormals();
+  vtkDataArray* inputCellNormals = input->GetCellData()->GetNormals();
   std::vector<double> faceNormals, vertexNormals;
-  polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals);
-  if (vtkDataArray* inputNormals = input->GetPointData()->GetNormals())
+  if (inputPointNormals || inputCellNormals)
+  {
+    polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals);
+  }
+  if (vtkDataArray* inputNormals = inputPointNormals)
   {
     polysmooth::ComputeVertexNormals(topology, current.data(), faceNormals.data(), vertexNormals);
     vtkSmartPointer<vtkDataArray> normals = MakeNormalsLike(inputNormals, numPoints);
@@ -289,7 +406,7 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
     }
     pd->SetNormals(normals);
   }
-  if (vtkDataArray* inputNormals = input->GetCellData()->GetNormals())
+  if (vtkDataArray* inputNormals = inputCellNormals)
   {
     const vtkIdType numCells = input->GetNumberOfCells();
     std::vector<double> sums(3 * static_cast<size_t>(numCells), 0.0);
@@ -434,13 +551,16 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   ReportTopology(this, topology, original);
 
   std::vector<unsigned char> movable(static_cast<size_t>(numPoints), 0);
-  for (vtkIdType p = 0; p < numPoints; ++p)
-  {
-    const unsigned char flags = topology.Flags(p);
-    const bool fixedEdge = (flags & (polysmooth::OnBoundary | polysmooth::OnNonManifold)) != 0;
-    movable[p] = (flags & polysmooth::Referenced) && !(flags & polysmooth::NonFinite) &&
-      (this->BoundarySmoothing || !fixedEdge);
-  }
+  const bool boundarySmoothing = this->BoundarySmoothing;
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      const unsigned char flags = topology.Flags(p);
+      const bool fixedEdge = (flags & (polysmooth::OnBoundary | polysmooth::OnNonManifold)) != 0;
+      movable[p] = (flags & polysmooth::Referenced) && !(flags & polysmooth::NonFinite) &&
+        (boundarySmoothing || !fixedEdge);
+    }
+  });
 
   std::vector<double> current = original;
   std::vector<double> next = original;
@@ -448,8 +568,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   std::vector<double> residual(static_cast<size_t>(numPoints), 0.0);
   std::vector<int> neighborhoodSize(static_cast<size_t>(numPoints), 0);
   std::vector<unsigned char> failed(static_cast<size_t>(numPoints), 0);
+  std::vector<double> moves(static_cast<size_t>(numPoints)), displacements(moves.size());
   const double meanEdge = topology.GetMeanEdgeLength();
   vtkIdType covered = 0;
+  vtkSMPThreadLocal<polysmooth::VertexFitter> fitters;
 
   for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
   {
@@ -482,8 +604,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       JacobiUpdate update(topology, current.data(), next.data(), vertexNormals.data(),
         medianNormals.data(), movable.data(), settings, residual.data(), neighborhoodSize.data(),
-        failed.data());
-      vtkSMPTools::For(0, numPoints, update);
+        failed.data(), fitters);
+      // Small chunks: vertices whose fit falls back (near creases, with erosion) cost several
+      // times the others and come in bands.
+      vtkSMPTools::For(0, numPoints, 1024, update);
     }
     else
     {
@@ -499,7 +623,15 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       }
     }
 
-    // Figures over the points with finite coordinates, in a fixed order (thread independent).
+    // Figures over the points with finite coordinates: the distances in parallel, the sums in
+    // point order (thread independent).
+    vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        moves[p] = Distance(next.data() + 3 * p, current.data() + 3 * p);
+        displacements[p] = Distance(next.data() + 3 * p, original.data() + 3 * p);
+      }
+    });
     double maxMove = 0.0, sumMove = 0.0, maxDisplacement = 0.0, sumDisplacement = 0.0;
     vtkIdType counted = 0;
     for (vtkIdType p = 0; p < numPoints; ++p)
@@ -508,12 +640,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       {
         continue;
       }
-      const double move = Distance(next.data() + 3 * p, current.data() + 3 * p);
-      maxMove = std::max(maxMove, move);
-      sumMove += move;
-      const double d = Distance(next.data() + 3 * p, original.data() + 3 * p);
-      maxDisplacement = std::max(maxDisplacement, d);
-      sumDisplacement += d;
+      maxMove = std::max(maxMove, moves[p]);
+      sumMove += moves[p];
+      maxDisplacement = std::max(maxDisplacement, displacements[p]);
+      sumDisplacement += displacements[p];
       ++counted;
     }
     current.swap(next);

@@ -1,0 +1,11 @@
+# The smoothing benchmark: a timing program (not a test) and the script that turns its runs into
+# the README's table. Built with the project, never installed.
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonSystem FiltersCore)
+
+add_executable(PolySmoothBenchmark PolySmoothBenchmark.cxx)
+target_link_libraries(PolySmoothBenchmark PRIVATE
+  PolySmooth::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersCore)
+# It also times the module's topology on its own, from its private header.
+target_include_directories(PolySmoothBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+set_target_properties(PolySmoothBenchmark PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

@@ -1,0 +1,583 @@
+// PolySmoothBenchmark: wall-clock cost of vtkPolynomialSmoothingFilter on meshes generated in
+// memory, next to VTK's vtkWindowedSincPolyDataFilter and vtkSmoothPolyDataFilter on the same
+// mesh in the same process. It prints markdown; run-benchmark.sh runs it once per mesh and once
+// per full-schedule case (peak RSS is a whole-process figure, so each case that reports one
+// gets its own process).
+//
+//   PolySmoothBenchmark [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]
+//                       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--schedule]
+//
+// Sweep (default): one iteration per order and constant width, at each thread count. The time
+// of an iteration is that of a one-iteration run minus that of a zero-iteration run (the fixed
+// cost: copy, topology, input checks, output), reported on its own with the topology alone
+// (polysmooth::MeshTopology::Build: faces, adjacency, 1-rings).
+// --schedule: the paper's full schedule (order 3, widths 6 down to 2, 10 iterations, erosion
+// 5 degrees unless --erosion says otherwise) at one thread count, one markdown row.
+//
+// Every figure is the wall time of a single run. "busy" is the process CPU time over the wall
+// time and thread count: well below 100% means other processes had the cores.
+#include "vtkPolySmoothTopology.h" // private to the module: timed on its own
+#include "vtkPolynomialSmoothingFilter.h"
+#include "vtkSyntheticPanelSource.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkSmoothPolyDataFilter.h"
+#include "vtkWindowedSincPolyDataFilter.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace
+{
+//------------------------------------------------------------------------------------------------
+// Meshes
+
+// A standard normal number from a splitmix64 stream (Box-Muller, cosine branch).
+class Gaussian
+{
+public:
+  explicit Gaussian(std::uint64_t seed)
+    : State(seed)
+  {
+  }
+  double operator()()
+  {
+    const double u1 = this->Uniform();
+    const double u2 = this->Uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
+  }
+
+private:
+  double Uniform()
+  {
+    std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return (static_cast<double>(z >> 11) + 0.5) / 9007199254740992.0;
+  }
+  std::uint64_t State;
+};
+
+vtkSmartPointer<vtkPolyData> MakePanel(int nx, int ny)
+{
+  vtkNew<vtkSyntheticPanelSource> source;
+  source->SetResolution(nx, ny);
+  source->SetNoiseLevel(0.05);
+  source->Update();
+  return source->GetOutput();
+}
+
+// Geodesic icosphere of the given frequency (every icosahedron edge cut into that many parts,
+// 10 f^2 + 2 points, valence 6 except at the 12 corners), unit radius, with Gaussian radial
+// noise of 0.05 mean edge lengths.
+vtkSmartPointer<vtkPolyData> MakeSphere(int frequency)
+{
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  const double corners[12][3] = { { -1, g, 0 }, { 1, g, 0 }, { -1, -g, 0 }, { 1, -g, 0 },
+    { 0, -1, g }, { 0, 1, g }, { 0, -1, -g }, { 0, 1, -g }, { g, 0, -1 }, { g, 0, 1 },
+    { -g, 0, -1 }, { -g, 0, 1 } };
+  const int faces[20][3] = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 },
+    { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 },
+    { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 },
+    { 9, 8, 1 } };
+  const int f = frequency;
+  // Point ids: 12 corners, then f - 1 per icosahedron edge (from its lower corner id), then
+  // the interior points face by face.
+  std::map<std::pair<int, int>, int> edgeIds;
+  for (const auto& face : faces)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = std::min(face[k], face[(k + 1) % 3]);
+      const int b = std::max(face[k], face[(k + 1) % 3]);
+      edgeIds.emplace(std::make_pair(a, b), static_cast<int>(edgeIds.size()));
+    }
+  }
+  const vtkIdType interiorPerFace = static_cast<vtkIdType>(f - 1) * (f - 2) / 2;
+  const vtkIdType edgeBase = 12;
+  const vtkIdType faceBase = edgeBase + static_cast<vtkIdType>(edgeIds.size()) * (f - 1);
+  const vtkIdType numPoints = faceBase + 20 * interiorPerFace;
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numPoints);
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(20 * static_cast<vtkIdType>(f) * f, 60 * static_cast<vtkIdType>(f) * f);
+  for (int fi = 0; fi < 20; ++fi)
+  {
+    const int* c = faces[fi];
+    // Lattice point (i, j): weights f - i - j, i, j on corners c[0], c[1], c[2].
+    auto id = [&](int i, int j) -> vtkIdType {
+      const int w[3] = { f - i - j, i, j };
+      int nonzero[3], count = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        if (w[k] != 0)
+        {
+          nonzero[count++] = k;
+        }
+      }
+      if (count == 1)
+      {
+        return c[nonzero[0]];
+      }
+      if (count == 2)
+      {
+        const int a = c[nonzero[0]], b = c[nonzero[1]];
+        const int wa = w[nonzero[0]];
+        const int lower = std::min(a, b);
+        const int stepsFromLower = (lower == a) ? f - wa : wa;
+        return edgeBase + static_cast<vtkIdType>(edgeIds.at({ lower, std::max(a, b) })) * (f - 1) +
+          (stepsFromLower - 1);
+      }
+      // Interior: 1 <= j, 1 <= i, i + j <= f - 1.
+      const vtkIdType row = j - 1; // rows j = 1 .. f - 2 hold f - 1 - j points each
+      const vtkIdType before = row * (f - 2) - row * (row - 1) / 2;
+      return faceBase + fi * interiorPerFace + before + (i - 1);
+    };
+    for (int j = 0; j <= f; ++j)
+    {
+      for (int i = 0; i + j <= f; ++i)
+      {
+        const double w[3] = { static_cast<double>(f - i - j), static_cast<double>(i),
+          static_cast<double>(j) };
+        double x[3] = { 0.0, 0.0, 0.0 };
+        for (int k = 0; k < 3; ++k)
+        {
+          for (int d = 0; d < 3; ++d)
+          {
+            x[d] += w[k] * corners[c[k]][d];
+          }
+        }
+        const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+        for (double& v : x)
+        {
+          v /= r;
+        }
+        points->SetPoint(id(i, j), x);
+        if (i + j < f)
+        {
+          const vtkIdType up[3] = { id(i, j), id(i + 1, j), id(i, j + 1) };
+          polys->InsertNextCell(3, up);
+        }
+        if (i + j < f - 1)
+        {
+          const vtkIdType down[3] = { id(i + 1, j), id(i + 1, j + 1), id(i, j + 1) };
+          polys->InsertNextCell(3, down);
+        }
+      }
+    }
+  }
+
+  // Mean edge length over the triangles' edges (each interior edge twice: the same mean).
+  double sum = 0.0;
+  vtkIdType count = 0;
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    {
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        double a[3], b[3];
+        points->GetPoint(ids[k], a);
+        points->GetPoint(ids[(k + 1) % n], b);
+        sum += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+        ++count;
+      }
+    }
+  }
+  const double sigma = 0.05 * sum / count;
+  Gaussian gaussian(1);
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    double x[3];
+    points->GetPoint(p, x);
+    const double scale = 1.0 + sigma * gaussian();
+    for (double& v : x)
+    {
+      v *= scale;
+    }
+    points->SetPoint(p, x);
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+struct MeshChoice
+{
+  const char* Name;
+  const char* Description;
+  std::function<vtkSmartPointer<vtkPolyData>()> Make;
+};
+
+const std::vector<MeshChoice>& Meshes()
+{
+  static const std::vector<MeshChoice> meshes = {
+    { "panel100k", "vtkSyntheticPanelSource 365 x 274, NoiseLevel 0.05",
+      [] { return MakePanel(365, 274); } },
+    { "panel1m", "vtkSyntheticPanelSource 1155 x 866, NoiseLevel 0.05",
+      [] { return MakePanel(1155, 866); } },
+    { "sphere1m", "geodesic icosphere of frequency 316, radial noise 0.05 mean edge lengths",
+      [] { return MakeSphere(316); } },
+  };
+  return meshes;
+}
+
+//------------------------------------------------------------------------------------------------
+// Timing
+
+double PeakRSSMegabytes()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0; // kilobytes on Linux
+}
+
+double CPUSeconds()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// Wall and CPU seconds of one call.
+struct Timing
+{
+  double Wall = 0.0;
+  double CPU = 0.0;
+};
+
+template <typename F>
+Timing Time(F&& run)
+{
+  const double cpu = CPUSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  run();
+  const auto stop = std::chrono::steady_clock::now();
+  return { std::chrono::duration<double>(stop - start).count(), CPUSeconds() - cpu };
+}
+
+struct SmoothRun
+{
+  double Seconds = 0.0;
+  double CPU = 0.0;
+  double MeanNeighborhood = 0.0; // points per fit, over the fitted vertices
+  vtkIdType Unmoved = 0;
+};
+
+SmoothRun RunPolySmooth(
+  vtkPolyData* mesh, int order, int startWidth, int endWidth, int iterations, double erosion)
+{
+  vtkNew<vtkPolynomialSmoothingFilter> filter;
+  filter->SetInputData(mesh);
+  filter->SetPolynomialOrder(order);
+  filter->SetStartWidth(startWidth);
+  filter->SetEndWidth(endWidth);
+  filter->SetNumberOfIterations(iterations);
+  filter->SetErosionAngle(erosion);
+  SmoothRun run;
+  const Timing timing = Time([&] { filter->Update(); });
+  run.Seconds = timing.Wall;
+  run.CPU = timing.CPU;
+  run.Unmoved = filter->GetNumberOfUnmovedVertices();
+  if (vtkDataArray* size = filter->GetOutput()->GetPointData()->GetArray("NeighborhoodSize"))
+  {
+    double sum = 0.0;
+    vtkIdType fitted = 0;
+    for (vtkIdType p = 0; p < size->GetNumberOfTuples(); ++p)
+    {
+      const double s = size->GetComponent(p, 0);
+      if (s > 0)
+      {
+        sum += s;
+        ++fitted;
+      }
+    }
+    run.MeanNeighborhood = fitted ? sum / fitted : 0.0;
+  }
+  return run;
+}
+
+double RunWindowedSinc(vtkPolyData* mesh)
+{
+  vtkNew<vtkWindowedSincPolyDataFilter> filter;
+  filter->SetInputData(mesh);
+  filter->SetNumberOfIterations(20);
+  filter->SetPassBand(0.1);
+  return Time([&] { filter->Update(); }).Wall;
+}
+
+double RunLaplacian(vtkPolyData* mesh)
+{
+  vtkNew<vtkSmoothPolyDataFilter> filter;
+  filter->SetInputData(mesh);
+  filter->SetNumberOfIterations(20);
+  return Time([&] { filter->Update(); }).Wall;
+}
+
+// The topology alone: the double copy of the points, faces, point-faces, 1-rings.
+double RunTopology(vtkPolyData* mesh)
+{
+  return Time([&] {
+    const std::vector<double> points = polysmooth::CopyPoints(mesh);
+    polysmooth::MeshTopology topology;
+    topology.Build(mesh, points.data());
+  }).Wall;
+}
+
+//------------------------------------------------------------------------------------------------
+// Command line
+
+std::vector<int> ParseList(const char* text)
+{
+  std::vector<int> values;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+  {
+    values.push_back(std::atoi(item.c_str()));
+  }
+  return values;
+}
+
+struct Options
+{
+  std::string Mesh = "panel100k";
+  std::vector<int> Threads{ 1, 2 };
+  std::vector<int> Orders{ 2, 3, 4 };
+  std::vector<int> Widths{ 1, 2, 3, 4, 5, 6 };
+  double Erosion = -1.0; // sweep: 180, schedule: 5
+  bool Schedule = false;
+};
+
+bool Parse(int argc, char* argv[], Options& options)
+{
+  for (int k = 1; k < argc; ++k)
+  {
+    const std::string arg = argv[k];
+    const bool hasValue = k + 1 < argc;
+    if (arg == "--schedule")
+    {
+      options.Schedule = true;
+    }
+    else if (arg == "--mesh" && hasValue)
+    {
+      options.Mesh = argv[++k];
+    }
+    else if (arg == "--threads" && hasValue)
+    {
+      options.Threads = ParseList(argv[++k]);
+    }
+    else if (arg == "--orders" && hasValue)
+    {
+      options.Orders = ParseList(argv[++k]);
+    }
+    else if (arg == "--widths" && hasValue)
+    {
+      options.Widths = ParseList(argv[++k]);
+    }
+    else if (arg == "--erosion" && hasValue)
+    {
+      options.Erosion = std::atof(argv[++k]);
+    }
+    else
+    {
+      std::fprintf(stderr,
+        "usage: %s [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]\n"
+        "       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--schedule]\n",
+        argv[0]);
+      return false;
+    }
+  }
+  if (options.Erosion < 0.0)
+  {
+    options.Erosion = options.Schedule ? 5.0 : 180.0;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------------------------
+// The two modes
+
+void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
+{
+  const double n = static_cast<double>(mesh->GetNumberOfPoints());
+  struct PerThreads
+  {
+    double Setup = 0.0;
+    double Topology = 0.0;
+    double Sinc = 0.0;
+    double Laplacian = 0.0;
+    double Wall = 0.0; // of the sweep's runs, for "busy"
+    double CPU = 0.0;
+    std::map<std::pair<int, int>, SmoothRun> Runs;
+  };
+  std::map<int, PerThreads> results;
+  for (int threads : options.Threads)
+  {
+    vtkSMPTools::Initialize(threads);
+    PerThreads& r = results[threads];
+    RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion); // warm the thread pool and the allocator
+    r.Setup = RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion).Seconds;
+    r.Topology = RunTopology(mesh);
+    r.Sinc = RunWindowedSinc(mesh);
+    r.Laplacian = RunLaplacian(mesh);
+    for (int order : options.Orders)
+    {
+      for (int width : options.Widths)
+      {
+        SmoothRun run = RunPolySmooth(mesh, order, width, width, 1, options.Erosion);
+        r.Wall += run.Seconds;
+        r.CPU += run.CPU;
+        run.Seconds -= r.Setup;
+        r.Runs[{ order, width }] = run;
+      }
+    }
+  }
+  const bool speedUp = results.count(1) && results.size() > 1;
+  const int most = options.Threads.back();
+
+  std::printf("### %s: %lld points, %lld triangles (%s)\n\n", choice.Name,
+    static_cast<long long>(mesh->GetNumberOfPoints()),
+    static_cast<long long>(mesh->GetNumberOfPolys()), choice.Description);
+  std::printf("One iteration at a constant width, erosion %g degrees. time: seconds of the "
+              "iteration (a one-iteration run minus a zero-iteration run); rate: million "
+              "vertex-updates per second per core; x sinc: the iteration over one iteration of "
+              "vtkWindowedSincPolyDataFilter at the same thread count.\n\n",
+    options.Erosion);
+  std::printf("| order | width | points/fit |");
+  for (int threads : options.Threads)
+  {
+    std::printf(" time %dT | rate %dT | x sinc %dT |", threads, threads, threads);
+  }
+  std::printf(speedUp ? " speed-up %dT/1T |\n|---:|---:|---:|" : "\n|---:|---:|---:|", most);
+  for (size_t k = 0; k < options.Threads.size(); ++k)
+  {
+    std::printf("---:|---:|---:|");
+  }
+  std::printf(speedUp ? "---:|\n" : "\n");
+  for (int order : options.Orders)
+  {
+    for (int width : options.Widths)
+    {
+      const SmoothRun& first = results.begin()->second.Runs[{ order, width }];
+      std::printf("| %d | %d | %.1f |", order, width, first.MeanNeighborhood);
+      for (int threads : options.Threads)
+      {
+        const PerThreads& r = results[threads];
+        const SmoothRun& run = r.Runs.at({ order, width });
+        std::printf(" %.3f | %.3f | %.1f |", run.Seconds, n / run.Seconds / threads / 1e6,
+          run.Seconds / (r.Sinc / 20.0));
+      }
+      if (speedUp)
+      {
+        std::printf(" %.2f |", results[1].Runs.at({ order, width }).Seconds /
+            results[most].Runs.at({ order, width }).Seconds);
+      }
+      std::printf("\n");
+    }
+  }
+  std::printf("\n");
+  for (int threads : options.Threads)
+  {
+    const PerThreads& r = results[threads];
+    std::printf("- %dT: fixed cost of a run (zero iterations) %.3f s, of which topology %.3f s",
+      threads, r.Setup, r.Topology);
+    const auto reference = r.Runs.find({ 3, 3 });
+    if (reference != r.Runs.end())
+    {
+      std::printf(" (%.0f%% and %.0f%% of an order-3 width-3 iteration)",
+        100.0 * r.Setup / reference->second.Seconds,
+        100.0 * r.Topology / reference->second.Seconds);
+    }
+    std::printf("; vtkWindowedSincPolyDataFilter, 20 iterations, pass band 0.1: %.3f s "
+                "(%.2f M updates/s/core); vtkSmoothPolyDataFilter, 20 iterations: %.3f s "
+                "(%.2f M updates/s/core); busy %.0f%%\n",
+      r.Sinc, 20.0 * n / r.Sinc / threads / 1e6, r.Laplacian, 20.0 * n / r.Laplacian / threads / 1e6,
+      100.0 * r.CPU / (r.Wall * threads));
+  }
+  std::printf("- peak RSS of this run (every case above, one process): %.0f MB\n\n",
+    PeakRSSMegabytes());
+}
+
+void Schedule(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
+{
+  const double meshRSS = PeakRSSMegabytes();
+  const int threads = options.Threads.empty() ? 1 : options.Threads.front();
+  vtkSMPTools::Initialize(threads);
+  const SmoothRun run = RunPolySmooth(mesh, 3, 6, 2, 10, options.Erosion);
+  const double peakRSS = PeakRSSMegabytes(); // before the reference adds its own
+  const double sinc = RunWindowedSinc(mesh);
+  const double n = static_cast<double>(mesh->GetNumberOfPoints());
+  // | mesh | threads | time | rate | x sinc | unmoved | busy | RSS of the mesh | peak RSS |
+  std::printf("| %s | %d | %.2f | %.3f | %.1f | %lld | %.0f%% | %.0f | %.0f |\n", choice.Name,
+    threads, run.Seconds, 10.0 * n / run.Seconds / threads / 1e6, run.Seconds / sinc,
+    static_cast<long long>(run.Unmoved), 100.0 * run.CPU / (run.Seconds * threads), meshRSS,
+    peakRSS);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  if (!Parse(argc, argv, options))
+  {
+    return 2;
+  }
+  const MeshChoice* choice = nullptr;
+  for (const MeshChoice& m : Meshes())
+  {
+    if (options.Mesh == m.Name)
+    {
+      choice = &m;
+    }
+  }
+  if (!choice || options.Threads.empty())
+  {
+    std::fprintf(stderr, "unknown mesh '%s' or no thread count\n", options.Mesh.c_str());
+    return 2;
+  }
+  vtkSMPTools::SetBackend("STDThread");
+  if (std::strcmp(vtkSMPTools::GetBackend(), "STDThread") != 0)
+  {
+    std::fprintf(stderr, "warning: SMP backend is %s, thread counts have no effect\n",
+      vtkSMPTools::GetBackend());
+  }
+  vtkSmartPointer<vtkPolyData> mesh = choice->Make();
+  if (options.Schedule)
+  {
+    Schedule(mesh, *choice, options);
+  }
+  else
+  {
+    Sweep(mesh, *choice, options);
+  }
+  return 0;
+}

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# Runs PolySmoothBenchmark and prints the results as markdown (the README's benchmark section).
+#
+#   Benchmarks/run-benchmark.sh [--quick] [BUILD_DIR]
+#
+# BUILD_DIR is the CMake build tree holding bin/PolySmoothBenchmark (default: ./build). The full
+# run takes about five minutes on two cores: the sweep (orders 2-4, widths 1-6, 1 and 2 threads)
+# on the 100k and 1M panels and the 1M sphere, then the paper's full schedule on the 1M panel
+# once per thread count, each in its own process so that its peak RSS is its own. --quick (about
+# a minute): the sweep on the 100k panel at order 3, widths 3 and 6, and the schedule with 2
+# threads.
+set -euo pipefail
+
+quick=0
+build=build
+for arg in "$@"; do
+  case "$arg" in
+    --quick) quick=1 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    *) build="$arg" ;;
+  esac
+done
+bench="$build/bin/PolySmoothBenchmark"
+if [ ! -x "$bench" ]; then
+  echo "error: $bench not found; build the project first (cmake --build $build)" >&2
+  exit 1
+fi
+# ParaView's VTK runs vtkSMPTools sequentially unless told otherwise.
+export VTK_SMP_BACKEND_IN_USE=STDThread
+
+model=$(lscpu | sed -n 's/^Model name: *//p' | head -1)
+cores=$(nproc)
+start=$(date +%s)
+echo "Measured $(date -u +%Y-%m-%d) on ${model}, ${cores} cores ($(lscpu | sed -n 's/^Thread(s) per core: *//p') thread(s) per core), load average before the run: $(cut -d' ' -f1-3 /proc/loadavg)."
+echo
+
+run() { "$bench" "$@" 2>/dev/null; }
+
+if [ "$quick" = 1 ]; then
+  run --mesh panel100k --orders 3 --widths 3,6 --threads 1,2
+  meshes_schedule=(panel1m)
+  threads_schedule=(2)
+else
+  run --mesh panel100k
+  run --mesh panel1m
+  run --mesh sphere1m
+  meshes_schedule=(panel1m)
+  threads_schedule=(1 2)
+fi
+
+echo "### The paper's full schedule"
+echo
+echo "Order 3, widths 6 down to 2, 10 iterations, erosion 5 degrees, one process per row. rate:"
+echo "million vertex-updates per second per core over the 10 iterations; x sinc: the whole run over"
+echo "20 iterations of vtkWindowedSincPolyDataFilter on the same mesh and threads; unmoved: vertices"
+echo "no fit could be made for in the last iteration; RSS in MB, of the mesh alone and the peak of"
+echo "the process."
+echo
+echo "| mesh | threads | time (s) | rate | x sinc | unmoved | busy | mesh RSS | peak RSS |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+for mesh in "${meshes_schedule[@]}"; do
+  for threads in "${threads_schedule[@]}"; do
+    run --mesh "$mesh" --schedule --threads "$threads"
+  done
+done
+echo
+echo "Load average after: $(cut -d' ' -f1-3 /proc/loadavg); the whole benchmark took $(( $(date +%s) - start )) s."
