@@ -91,6 +91,7 @@ if (Python3_FOUND)
 endif ()
 
 add_subdirectory(Benchmarks)
+add_subdirectory(QualityBenchmark)
 add_subdirectory(Applications)
 include(cmake/PolySmoothPackage.cmake)
 if (POLYSMOOTH_HAS_PARAVIEW)

@@ -7,8 +7,10 @@ set(classes
 
 # One idea each, shared by every filter of the module (not installed).
 set(private_classes
+  vtkPolySmoothDistributed
   vtkPolySmoothLocalFit
   vtkPolySmoothNormals
+  vtkPolySmoothRobust
   vtkPolySmoothTopology)
 
 vtk_module_add_module(PolySmooth::Filters

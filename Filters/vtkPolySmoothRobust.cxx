@@ -1,0 +1,522 @@
+#include "vtkPolySmoothRobust.h"
+
+#include "vtkPolySmoothNormals.h"
+
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+
+namespace polysmooth
+{
+
+namespace
+{
+constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
+
+double Dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+void Cross(const double* a, const double* b, double* c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+bool Normalize(double* v)
+{
+  const double len = std::sqrt(Dot(v, v));
+  if (!(len > 0.0) || !std::isfinite(len))
+  {
+    return false;
+  }
+  v[0] /= len;
+  v[1] /= len;
+  v[2] /= len;
+  return true;
+}
+
+// Area and centroid of every face (Newell's normal length for the area).
+void FaceAreasAndCentroids(const MeshTopology& topology, const double* points,
+  std::vector<double>& areas, std::vector<double>& centroids)
+{
+  const vtkIdType numFaces = topology.GetNumberOfFaces();
+  areas.resize(static_cast<size_t>(numFaces));
+  centroids.resize(3 * static_cast<size_t>(numFaces));
+  vtkSMPTools::For(0, numFaces, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType f = begin; f < end; ++f)
+    {
+      const vtkIdType* ids = topology.FaceBegin(f);
+      const vtkIdType n = topology.FaceSize(f);
+      double normal[3] = { 0.0, 0.0, 0.0 };
+      double c[3] = { 0.0, 0.0, 0.0 };
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        const double* a = points + 3 * ids[k];
+        const double* b = points + 3 * ids[(k + 1) % n];
+        normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+        c[0] += a[0];
+        c[1] += a[1];
+        c[2] += a[2];
+      }
+      areas[f] = 0.5 * std::sqrt(Dot(normal, normal));
+      for (int d = 0; d < 3; ++d)
+      {
+        centroids[3 * f + d] = c[d] / n;
+      }
+    }
+  });
+}
+} // namespace
+
+void FaceNeighborhoods::Build(const MeshTopology& topology)
+{
+  const vtkIdType numFaces = topology.GetNumberOfFaces();
+  this->Offsets.assign(static_cast<size_t>(numFaces) + 1, 0);
+  this->Ids.clear();
+  std::vector<vtkIdType> scratch;
+  for (vtkIdType f = 0; f < numFaces; ++f)
+  {
+    scratch.clear();
+    const vtkIdType* ids = topology.FaceBegin(f);
+    for (vtkIdType k = 0, n = topology.FaceSize(f); k < n; ++k)
+    {
+      const vtkIdType* faces = topology.PointFacesBegin(ids[k]);
+      scratch.insert(scratch.end(), faces, faces + topology.PointFaceCount(ids[k]));
+    }
+    std::sort(scratch.begin(), scratch.end());
+    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+    this->Ids.insert(this->Ids.end(), scratch.begin(), scratch.end());
+    this->Offsets[f + 1] = static_cast<vtkIdType>(this->Ids.size());
+  }
+}
+
+void FilterFaceNormals(const MeshTopology& topology, const FaceNeighborhoods& neighborhoods,
+  const double* points, const NormalFilterSettings& settings, std::vector<double>& faceNormals)
+{
+  const vtkIdType numFaces = topology.GetNumberOfFaces();
+  if (settings.Passes <= 0 || numFaces == 0)
+  {
+    return;
+  }
+  std::vector<double> areas, centroids;
+  FaceAreasAndCentroids(topology, points, areas, centroids);
+  const double sigmaS = settings.SpatialSigma * topology.GetMeanEdgeLength();
+  const double spatial = sigmaS > 0.0 ? 1.0 / (2.0 * sigmaS * sigmaS) : 0.0;
+  const double range =
+    settings.RangeSigma > 0.0 ? 1.0 / (2.0 * settings.RangeSigma * settings.RangeSigma) : 0.0;
+  std::vector<double> next(faceNormals.size());
+  for (int pass = 0; pass < settings.Passes; ++pass)
+  {
+    vtkSMPTools::For(0, numFaces, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType f = begin; f < end; ++f)
+      {
+        const double* nf = faceNormals.data() + 3 * f;
+        double* out = next.data() + 3 * f;
+        if (!IsDefined(nf))
+        {
+          out[0] = out[1] = out[2] = 0.0;
+          continue;
+        }
+        const double* cf = centroids.data() + 3 * f;
+        double sum[3] = { 0.0, 0.0, 0.0 };
+        const vtkIdType* faces = neighborhoods.Begin(f);
+        for (vtkIdType k = 0, nk = neighborhoods.Count(f); k < nk; ++k)
+        {
+          const vtkIdType g = faces[k];
+          const double* ng = faceNormals.data() + 3 * g;
+          if (!IsDefined(ng))
+          {
+            continue;
+          }
+          const double* cg = centroids.data() + 3 * g;
+          const double dc[3] = { cf[0] - cg[0], cf[1] - cg[1], cf[2] - cg[2] };
+          const double dn[3] = { nf[0] - ng[0], nf[1] - ng[1], nf[2] - ng[2] };
+          const double weight =
+            areas[g] * std::exp(-spatial * Dot(dc, dc) - range * Dot(dn, dn));
+          sum[0] += weight * ng[0];
+          sum[1] += weight * ng[1];
+          sum[2] += weight * ng[2];
+        }
+        if (!Normalize(sum))
+        {
+          std::copy(nf, nf + 3, sum);
+        }
+        std::copy(sum, sum + 3, out);
+      }
+    });
+    faceNormals.swap(next);
+  }
+}
+
+void RobustVertexUpdater::Initialize(vtkIdType numberOfPoints)
+{
+  if (static_cast<vtkIdType>(this->Stamp.size()) != numberOfPoints)
+  {
+    this->Stamp.assign(static_cast<size_t>(numberOfPoints), 0);
+    this->CurrentStamp = 0;
+  }
+}
+
+bool RobustVertexUpdater::Keep(const MeshTopology& topology, const double* faceNormals,
+  const double* vertexNormals, vtkIdType j, const double w[3], double cosine, bool erode,
+  bool faceBased) const
+{
+  const double* nj = vertexNormals + 3 * j;
+  if (!IsDefined(nj))
+  {
+    return false;
+  }
+  const double c = Dot(nj, w);
+  // Back-facing neighbours never fit a height field over the tangent plane.
+  if (c < 0.0)
+  {
+    return false;
+  }
+  if (!erode)
+  {
+    return true;
+  }
+  if (!faceBased)
+  {
+    return c >= cosine;
+  }
+  const vtkIdType* faces = topology.PointFacesBegin(j);
+  for (vtkIdType k = 0, nk = topology.PointFaceCount(j); k < nk; ++k)
+  {
+    const double* fn = faceNormals + 3 * faces[k];
+    if (IsDefined(fn) && Dot(fn, w) >= cosine)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void RobustVertexUpdater::Gather(const MeshTopology& topology, const double* points,
+  const double* faceNormals, const double* vertexNormals, vtkIdType i, const LocalFrame& frame,
+  int rings, double angle, const RobustSettings& settings)
+{
+  if (++this->CurrentStamp == 0)
+  {
+    std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
+    this->CurrentStamp = 1;
+  }
+  const bool erode = angle < 180.0;
+  const double cosine = std::cos(angle * DegreesToRadians);
+  this->Local.assign(3, 0.0); // vertex i first, at the origin
+  this->Stamp[i] = this->CurrentStamp;
+  this->Front.assign(1, i);
+  this->Covered = false;
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    this->NextFront.clear();
+    for (const vtkIdType p : this->Front)
+    {
+      const vtkIdType* ids = topology.NeighborsBegin(p);
+      for (vtkIdType k = 0, nk = topology.NeighborCount(p); k < nk; ++k)
+      {
+        const vtkIdType j = ids[k];
+        if (this->Stamp[j] == this->CurrentStamp)
+        {
+          continue;
+        }
+        this->Stamp[j] = this->CurrentStamp;
+        const bool kept = Keep(topology, faceNormals, vertexNormals, j, frame.W, cosine, erode,
+          settings.FaceBasedErosion);
+        if (kept)
+        {
+          double uvw[3];
+          frame.ToLocal(points + 3 * j, uvw);
+          this->Local.insert(this->Local.end(), uvw, uvw + 3);
+        }
+        if (kept || !settings.ConnectedErosion)
+        {
+          this->NextFront.push_back(j);
+        }
+      }
+    }
+    if (this->NextFront.empty())
+    {
+      this->Covered = !settings.ConnectedErosion && ring + 1 < rings;
+      break;
+    }
+    this->Front.swap(this->NextFront);
+  }
+}
+
+bool RobustVertexUpdater::FitAlong(const MeshTopology& topology, const double* points,
+  const double* faceNormals, const double* vertexNormals, vtkIdType i, const double w[3],
+  const RobustSettings& settings, LocalFrame& frame, PolynomialFit& fit)
+{
+  // u from the incident edge most nearly perpendicular to w.
+  const double* xi = points + 3 * i;
+  const vtkIdType* ring = topology.NeighborsBegin(i);
+  double bestEdge[3] = { 0.0, 0.0, 0.0 };
+  double bestSine = -1.0;
+  for (vtkIdType k = 0, nk = topology.NeighborCount(i); k < nk; ++k)
+  {
+    const double* xj = points + 3 * ring[k];
+    const double e[3] = { xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2] };
+    const double len2 = Dot(e, e);
+    if (!(len2 > 0.0))
+    {
+      continue;
+    }
+    double c[3];
+    Cross(w, e, c);
+    const double sine2 = Dot(c, c) / len2;
+    if (sine2 > bestSine)
+    {
+      bestSine = sine2;
+      std::copy(e, e + 3, bestEdge);
+    }
+  }
+  if (!(bestSine > 1e-12) || !frame.Set(xi, w, bestEdge))
+  {
+    return false;
+  }
+  const int order = std::max(1, std::min(settings.Fit.Order, MaximumOrder));
+  const int width = std::max(1, settings.Fit.Width);
+  // Too few points left: widen the angle (a lopsided neighbourhood biases the fit) up to
+  // MaximumErosionAngle before growing the width or lowering the order.
+  double angle = settings.Fit.ErosionAngle;
+  const int minimum = settings.MinimumPointsFactor * NumberOfCoefficients(order);
+  this->Gather(topology, points, faceNormals, vertexNormals, i, frame, width, angle, settings);
+  while (static_cast<int>(this->Local.size() / 3) < minimum &&
+    angle < settings.MaximumErosionAngle)
+  {
+    angle = std::min(2.0 * angle, settings.MaximumErosionAngle);
+    this->Gather(topology, points, faceNormals, vertexNormals, i, frame, width, angle, settings);
+  }
+  const int n = static_cast<int>(this->Local.size() / 3);
+  if (FitPolynomial(order, this->Local.data(), n, fit))
+  {
+    return true;
+  }
+  this->Gather(
+    topology, points, faceNormals, vertexNormals, i, frame, width + 1, angle, settings);
+  const int grown = static_cast<int>(this->Local.size() / 3);
+  for (int lower = order; lower >= 1; --lower)
+  {
+    if (FitPolynomial(lower, this->Local.data(), grown, fit))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+RobustOutcome RobustVertexUpdater::Update(const MeshTopology& topology, const double* points,
+  const double* faceNormals, const double* vertexNormals, const double* medianNormals,
+  vtkIdType i, const RobustSettings& settings, double x[3])
+{
+  RobustOutcome outcome;
+  const double* xi = points + 3 * i;
+  std::copy(xi, xi + 3, x);
+  const double* m = medianNormals + 3 * i;
+  if (!IsDefined(m))
+  {
+    return outcome;
+  }
+
+  LocalFrame frame;
+  PolynomialFit fit;
+  if (!this->FitAlong(topology, points, faceNormals, vertexNormals, i, m, settings, frame, fit))
+  {
+    outcome.CoveredComponent = this->Covered;
+    return outcome;
+  }
+  outcome.CoveredComponent = this->Covered;
+  outcome.Fitted = true;
+  outcome.NumberOfSurfaces = 1;
+  outcome.Residual = fit.RMSResidual;
+  outcome.NumberOfPoints = fit.NumberOfPoints;
+  const double a00 = fit.Height();
+  double single[3] = { xi[0] + a00 * m[0], xi[1] + a00 * m[1], xi[2] + a00 * m[2] };
+  std::copy(single, single + 3, x);
+  if (!settings.MultiSurfaceUpdate)
+  {
+    return outcome;
+  }
+
+  // Cluster the incident face normals around up to three centres.
+  constexpr int MaximumClusters = 3;
+  double centers[MaximumClusters][3];
+  std::copy(m, m + 3, centers[0]);
+  int clusters = 1;
+  const double clusterCosine = std::cos(settings.ClusterAngle * DegreesToRadians);
+  const vtkIdType* faces = topology.PointFacesBegin(i);
+  const vtkIdType numFaces = topology.PointFaceCount(i);
+  while (clusters < MaximumClusters)
+  {
+    double worst = clusterCosine;
+    const double* far = nullptr;
+    for (vtkIdType k = 0; k < numFaces; ++k)
+    {
+      const double* fn = faceNormals + 3 * faces[k];
+      if (!IsDefined(fn))
+      {
+        continue;
+      }
+      double best = -2.0;
+      for (int c = 0; c < clusters; ++c)
+      {
+        best = std::max(best, Dot(fn, centers[c]));
+      }
+      if (best < worst)
+      {
+        worst = best;
+        far = fn;
+      }
+    }
+    if (!far)
+    {
+      break;
+    }
+    std::copy(far, far + 3, centers[clusters++]);
+  }
+  if (clusters == 1)
+  {
+    return outcome;
+  }
+  // One assignment step: each centre becomes the mean of its faces' normals.
+  double sums[MaximumClusters][3] = {};
+  for (vtkIdType k = 0; k < numFaces; ++k)
+  {
+    const double* fn = faceNormals + 3 * faces[k];
+    if (!IsDefined(fn))
+    {
+      continue;
+    }
+    int nearest = 0;
+    for (int c = 1; c < clusters; ++c)
+    {
+      if (Dot(fn, centers[c]) > Dot(fn, centers[nearest]))
+      {
+        nearest = c;
+      }
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+      sums[nearest][d] += fn[d];
+    }
+  }
+  Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (int c = 0; c < clusters; ++c)
+  {
+    if (!Normalize(sums[c]))
+    {
+      return outcome;
+    }
+    LocalFrame surfaceFrame;
+    PolynomialFit surfaceFit;
+    if (!this->FitAlong(topology, points, faceNormals, vertexNormals, i, sums[c], settings,
+          surfaceFrame, surfaceFit))
+    {
+      return outcome;
+    }
+    SurfaceDifferentials differentials;
+    ComputeDifferentials(surfaceFit, surfaceFrame, differentials);
+    const Eigen::Vector3d n(
+      differentials.Normal[0], differentials.Normal[1], differentials.Normal[2]);
+    // Foot point relative to x_i: h(0, 0) along the frame axis.
+    const double h = surfaceFit.Height();
+    const Eigen::Vector3d p(h * surfaceFrame.W[0], h * surfaceFrame.W[1], h * surfaceFrame.W[2]);
+    a += n * n.transpose();
+    b += n * n.dot(p);
+  }
+  constexpr double Lambda = 0.01;
+  a += Lambda * Eigen::Matrix3d::Identity();
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(a);
+  if (ldlt.info() != Eigen::Success)
+  {
+    return outcome;
+  }
+  const Eigen::Vector3d d = ldlt.solve(b);
+  if (!d.allFinite() ||
+    d.norm() > settings.MaximumSurfaceMove * settings.MeanEdgeLength)
+  {
+    return outcome;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    x[c] = xi[c] + d[c];
+  }
+  outcome.NumberOfSurfaces = clusters;
+  return outcome;
+}
+
+double EstimateNoiseLevel(const std::vector<RobustOutcome>& outcomes, double meanEdgeLength)
+{
+  std::vector<double> residuals;
+  residuals.reserve(outcomes.size());
+  for (const RobustOutcome& outcome : outcomes)
+  {
+    if (outcome.Fitted)
+    {
+      residuals.push_back(outcome.Residual);
+    }
+  }
+  if (residuals.empty() || !(meanEdgeLength > 0.0))
+  {
+    return 0.0;
+  }
+  const size_t median = (residuals.size() - 1) / 2;
+  std::nth_element(residuals.begin(), residuals.begin() + median, residuals.end());
+  return residuals[median] / meanEdgeLength;
+}
+
+double ErosionAngleForNoiseLevel(double level)
+{
+  const double t = std::max(0.0, std::min(1.0, (level - 0.25) / 0.1));
+  return 5.0 + 5.0 * t;
+}
+
+void RobustIteration::Initialize(const MeshTopology& topology)
+{
+  this->Neighborhoods.Build(topology);
+}
+
+vtkIdType RobustIteration::Run(const MeshTopology& topology, const double* current, double* next,
+  const unsigned char* movable, const NormalFilterSettings& filter,
+  const RobustSettings& settings, std::vector<RobustOutcome>& outcomes)
+{
+  const vtkIdType numPoints = topology.GetNumberOfPoints();
+  const vtkIdType degenerate = ComputeFaceNormals(topology, current, this->FaceNormals);
+  FilterFaceNormals(topology, this->Neighborhoods, current, filter, this->FaceNormals);
+  ComputeVertexNormals(topology, current, this->FaceNormals.data(), this->VertexNormals);
+  ComputeMedianNormals(
+    topology, this->FaceNormals.data(), this->VertexNormals.data(), this->MedianNormals);
+  outcomes.assign(static_cast<size_t>(numPoints), RobustOutcome());
+  vtkSMPThreadLocal<RobustVertexUpdater> updaters;
+  vtkSMPTools::For(0, numPoints, 1024, [&](vtkIdType begin, vtkIdType end) {
+    RobustVertexUpdater& updater = updaters.Local();
+    updater.Initialize(numPoints);
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double* x = next + 3 * i;
+      if (!movable[i])
+      {
+        std::copy(current + 3 * i, current + 3 * i + 3, x);
+        continue;
+      }
+      outcomes[i] = updater.Update(topology, current, this->FaceNormals.data(),
+        this->VertexNormals.data(), this->MedianNormals.data(), i, settings, x);
+    }
+  });
+  return degenerate;
+}
+
+} // namespace polysmooth
+

@@ -1,0 +1,181 @@
+/**
+ * @file   vtkPolySmoothRobust.h
+ * @brief  The robust mode of vtkPolynomialSmoothingFilter (private): filtered normals,
+ *         face-based connected erosion and the multi-surface update at creases and corners.
+ *
+ * The paper's recipe takes the erosion test and the local frames from raw vertex normals. At
+ * strong noise those deviate by tens of degrees, so a small erosion angle empties every
+ * neighbourhood and a large one smooths over the creases. The robust mode keeps the recipe
+ * (each vertex moves onto a local polynomial fitted to its eroded neighbourhood) and changes
+ * what decides the neighbourhood and where the vertex goes:
+ *
+ *  - FilterFaceNormals(): bilateral filtering of the face normals. Each pass replaces n_f by
+ *    the normalised sum over the faces g sharing a vertex with f (f included) of
+ *    A_g exp(-|c_f - c_g|^2 / 2 s_s^2) exp(-|n_f - n_g|^2 / 2 s_r^2) n_g, with A the face area,
+ *    c the centroid, s_s = SpatialSigma mean edge lengths and s_r = RangeSigma (a chord length
+ *    between unit normals). Jacobi passes: the result does not depend on the number of threads.
+ *    Vertex normals, median normals and erosion then use the filtered normals; the fit still
+ *    uses the vertex positions.
+ *  - RobustVertexUpdater: the per-vertex recipe.
+ *     * Face-based erosion: neighbour j is kept when one of its incident faces has a (filtered)
+ *       normal within the erosion angle of the fit direction; otherwise the test is on j's
+ *       vertex normal as in the paper.
+ *     * Connected erosion: only neighbours reachable from i through kept vertices within the
+ *       width are used, so a parallel sheet across a thin slot is not picked up.
+ *     * Multi-surface update: the filtered normals of the faces around i are clustered (the
+ *       median normal is the first centre, the face normal furthest from it starts a second
+ *       cluster when more than ClusterAngle away, the one furthest from both a third). With one
+ *       cluster the vertex moves along its median normal onto the polynomial, exactly as in the
+ *       paper. With two or three, one eroded polynomial is fitted per cluster, each with its
+ *       cluster's mean normal as frame axis, and the vertex moves to the least-squares
+ *       intersection of their tangent planes at the foot points: the x minimising
+ *       sum_c (n_c . (x - p_c))^2 + lambda |x - x_i|^2, lambda = 0.01, so it slides along no
+ *       direction the planes do not fix. When that is further than MaximumSurfaceMove mean
+ *       edge lengths (nearly parallel planes, a bad fit) the single-surface update is used.
+ *  - Erosion widening: when erosion leaves fewer than MinimumPointsFactor points per
+ *    coefficient, the angle is doubled (up to MaximumErosionAngle) and the neighbourhood eroded
+ *    again. On coarse curved patches a small angle keeps a lopsided handful of neighbours whose
+ *    fit pulls the vertex off the surface; on the quality benchmark this lowered the Block's
+ *    error from 15.4 to 13.0 degrees at 0.4 noise.
+ *  - When a fit is still refused the neighbourhood grows by one ring, then the order is
+ *    lowered, as in polysmooth::VertexFitter.
+ */
+#ifndef vtkPolySmoothRobust_h
+#define vtkPolySmoothRobust_h
+
+#include "vtkPolySmoothLocalFit.h"
+#include "vtkPolySmoothTopology.h"
+
+#include <vector>
+
+namespace polysmooth
+{
+
+/// Faces sharing at least one vertex with each face, the face itself included (CSR, sorted).
+class FaceNeighborhoods
+{
+public:
+  void Build(const MeshTopology& topology);
+  const vtkIdType* Begin(vtkIdType f) const { return this->Ids.data() + this->Offsets[f]; }
+  vtkIdType Count(vtkIdType f) const { return this->Offsets[f + 1] - this->Offsets[f]; }
+
+private:
+  std::vector<vtkIdType> Offsets;
+  std::vector<vtkIdType> Ids;
+};
+
+struct NormalFilterSettings
+{
+  int Passes = 20;
+  double SpatialSigma = 1.0; // mean edge lengths
+  double RangeSigma = 0.5;   // chord |n_f - n_g| between unit normals
+};
+
+/**
+ * Bilateral filtering of the unit face normals @p faceNormals in place (undefined normals stay
+ * undefined and are ignored). @p points are the positions the normals belong to.
+ */
+void FilterFaceNormals(const MeshTopology& topology, const FaceNeighborhoods& neighborhoods,
+  const double* points, const NormalFilterSettings& settings, std::vector<double>& faceNormals);
+
+struct RobustSettings
+{
+  FitSettings Fit;
+  bool FaceBasedErosion = true;
+  bool ConnectedErosion = true;
+  bool MultiSurfaceUpdate = true;
+  double ClusterAngle = 20.0;      // degrees
+  double MaximumSurfaceMove = 2.0; // mean edge lengths
+  double MeanEdgeLength = 1.0;
+  int MinimumPointsFactor = 2;       // widen erosion below this many points per coefficient
+  double MaximumErosionAngle = 20.0; // degrees
+};
+
+/// What happened at one vertex.
+struct RobustOutcome
+{
+  bool Fitted = false;
+  bool CoveredComponent = false;
+  int NumberOfSurfaces = 0; // planes intersected (1: the single-surface update)
+  double Residual = 0.0;    // RMS residual of the fit along the median normal
+  int NumberOfPoints = 0;   // points of that fit, vertex included
+};
+
+/**
+ * The robust per-vertex recipe; one instance a thread.
+ */
+class RobustVertexUpdater
+{
+public:
+  void Initialize(vtkIdType numberOfPoints);
+
+  /**
+   * New position @p x of vertex @p i from the positions @p points, (filtered) face normals,
+   * vertex normals and median normals. @p x is x_i when no fit could be made.
+   */
+  RobustOutcome Update(const MeshTopology& topology, const double* points,
+    const double* faceNormals, const double* vertexNormals, const double* medianNormals,
+    vtkIdType i, const RobustSettings& settings, double x[3]);
+
+private:
+  // Fit around i along direction w; false when refused at every order.
+  bool FitAlong(const MeshTopology& topology, const double* points, const double* faceNormals,
+    const double* vertexNormals, vtkIdType i, const double w[3], const RobustSettings& settings,
+    LocalFrame& frame, PolynomialFit& fit);
+  void Gather(const MeshTopology& topology, const double* points, const double* faceNormals,
+    const double* vertexNormals, vtkIdType i, const LocalFrame& frame, int rings, double angle,
+    const RobustSettings& settings);
+  bool Keep(const MeshTopology& topology, const double* faceNormals, const double* vertexNormals,
+    vtkIdType j, const double w[3], double cosine, bool erode, bool faceBased) const;
+
+  std::vector<unsigned int> Stamp;
+  unsigned int CurrentStamp = 0;
+  std::vector<vtkIdType> Front;
+  std::vector<vtkIdType> NextFront;
+  std::vector<double> Local;
+  bool Covered = false;
+};
+
+/**
+ * Noise level estimated from the fits of one iteration: the median RMS fit residual of the
+ * fitted vertices divided by @p meanEdgeLength (0 when nothing was fitted).
+ */
+double EstimateNoiseLevel(const std::vector<RobustOutcome>& outcomes, double meanEdgeLength);
+
+/**
+ * Erosion angle in degrees for a noise level estimated by EstimateNoiseLevel(): 5 degrees up to
+ * 0.25, rising linearly to 10 at 0.35 and above. The estimate reads about 0.6 to 0.8 of the
+ * true level (erosion leaves the worst points out of the fits), so 5 degrees covers true levels
+ * up to about 0.3 mean edge lengths.
+ */
+double ErosionAngleForNoiseLevel(double level);
+
+/**
+ * One Jacobi iteration of the robust mode: face normals of @p current, bilateral filtering,
+ * vertex and median normals of the filtered normals, then every movable vertex from
+ * @p current into @p next (vtkSMPTools; the result does not depend on the number of threads).
+ * Unmovable vertices are copied. Keeps the face neighbourhoods and normals between calls.
+ */
+class RobustIteration
+{
+public:
+  void Initialize(const MeshTopology& topology);
+
+  /// Returns the number of degenerate faces.
+  vtkIdType Run(const MeshTopology& topology, const double* current, double* next,
+    const unsigned char* movable, const NormalFilterSettings& filter,
+    const RobustSettings& settings, std::vector<RobustOutcome>& outcomes);
+
+  const std::vector<double>& GetFaceNormals() const { return this->FaceNormals; }
+  const std::vector<double>& GetVertexNormals() const { return this->VertexNormals; }
+
+private:
+  FaceNeighborhoods Neighborhoods;
+  std::vector<double> FaceNormals;
+  std::vector<double> VertexNormals;
+  std::vector<double> MedianNormals;
+};
+
+} // namespace polysmooth
+
+#endif

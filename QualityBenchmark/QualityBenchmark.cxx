@@ -1,0 +1,667 @@
+// Denoising quality benchmark: clean meshes with Gaussian noise along their normals, smoothed by
+// both presets of vtkPolynomialSmoothingFilter and by VTK's two smoothing filters at their best
+// of a few settings, measured against the clean mesh. Prints a table; asserts nothing.
+//
+//   polysmooth_quality_benchmark [--data DIR] [--mesh fandisk|block|panel]... [--noise L]...
+//                                [--method noisy|paper|robust|sinc|laplace]...
+#include "vtkPolySmoothNormals.h"
+#include "vtkPolySmoothRobust.h"
+#include "vtkPolySmoothTopology.h"
+
+#include "vtkMeshCurvatures.h"
+#include "vtkPolynomialSmoothingFilter.h"
+#include "vtkSyntheticPanelSource.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkSmoothPolyDataFilter.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkWindowedSincPolyDataFilter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+// splitmix64 + Box-Muller (cosine branch): the same numbers on every platform.
+class NormalRandom
+{
+public:
+  explicit NormalRandom(std::uint64_t seed)
+    : State(seed)
+  {
+  }
+  double Uniform()
+  {
+    std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return (static_cast<double>(z >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  }
+  double Next()
+  {
+    const double u1 = this->Uniform(), u2 = this->Uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * Pi * u2);
+  }
+
+private:
+  std::uint64_t State;
+};
+
+// Triangles (and polygons) of an OBJ ("v" and "f" lines) or OFF file; nullptr on failure.
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  const bool off = path.size() > 4 && path.compare(path.size() - 4, 4, ".off") == 0;
+  std::string line;
+  if (off)
+  {
+    std::string word;
+    long nv = 0, nf = 0, ne = 0;
+    in >> word >> nv >> nf >> ne;
+    if (word != "OFF")
+    {
+      return nullptr;
+    }
+    for (long k = 0; k < nv; ++k)
+    {
+      double x[3];
+      in >> x[0] >> x[1] >> x[2];
+      points->InsertNextPoint(x);
+    }
+    for (long k = 0; k < nf; ++k)
+    {
+      int n = 0;
+      in >> n;
+      std::vector<vtkIdType> ids(static_cast<size_t>(n));
+      for (auto& id : ids)
+      {
+        in >> id;
+      }
+      std::getline(in, line); // optional colour
+      polys->InsertNextCell(n, ids.data());
+    }
+  }
+  else
+  {
+    while (std::getline(in, line))
+    {
+      std::istringstream words(line);
+      std::string tag;
+      words >> tag;
+      if (tag == "v")
+      {
+        double x[3];
+        words >> x[0] >> x[1] >> x[2];
+        points->InsertNextPoint(x);
+      }
+      else if (tag == "f")
+      {
+        std::vector<vtkIdType> ids;
+        std::string corner;
+        while (words >> corner)
+        {
+          ids.push_back(std::stol(corner.substr(0, corner.find('/'))) - 1);
+        }
+        polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      }
+    }
+  }
+  if (!in.eof() && in.fail())
+  {
+    return nullptr;
+  }
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return vtkSmartPointer<vtkPolyData>(mesh.GetPointer());
+}
+
+// What the metrics need of the clean mesh, computed once.
+struct Reference
+{
+  std::string Name;
+  vtkSmartPointer<vtkPolyData> Mesh;
+  polysmooth::MeshTopology Topology;
+  std::vector<double> Points;
+  std::vector<double> FaceNormals;
+  std::vector<double> VertexNormals;
+  std::vector<unsigned char> FeatureFace;   // within 2 face rings of a feature edge
+  std::vector<unsigned char> SmoothVertex;  // further than 2 rings from one, not on a boundary
+  std::vector<double> MeanCurvature;
+  vtkSmartPointer<vtkStaticCellLocator> Locator;
+  double MeanEdge = 0.0;
+  double Volume = 0.0;
+  bool Closed = false;
+};
+
+double SignedVolume(const polysmooth::MeshTopology& topology, const double* x)
+{
+  double volume = 0.0;
+  for (vtkIdType f = 0; f < topology.GetNumberOfFaces(); ++f)
+  {
+    const vtkIdType* ids = topology.FaceBegin(f);
+    const double* a = x + 3 * ids[0];
+    for (vtkIdType k = 1; k + 1 < topology.FaceSize(f); ++k)
+    {
+      const double* b = x + 3 * ids[k];
+      const double* c = x + 3 * ids[k + 1];
+      volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                  a[2] * (b[0] * c[1] - b[1] * c[0])) /
+        6.0;
+    }
+  }
+  return volume;
+}
+
+std::vector<double> OneRingMeanCurvature(vtkPolyData* mesh)
+{
+  vtkNew<vtkMeshCurvatures> curvatures;
+  curvatures->SetMethodToOneRing();
+  curvatures->SetInputData(mesh);
+  curvatures->Update();
+  vtkDataArray* h = curvatures->GetOutput()->GetPointData()->GetArray("Mean_Curvature");
+  std::vector<double> values(static_cast<size_t>(mesh->GetNumberOfPoints()), 0.0);
+  for (vtkIdType p = 0; h && p < mesh->GetNumberOfPoints(); ++p)
+  {
+    values[p] = h->GetTuple1(p);
+  }
+  return values;
+}
+
+void BuildReference(Reference& ref)
+{
+  ref.Points = polysmooth::CopyPoints(ref.Mesh);
+  ref.Topology.Build(ref.Mesh, ref.Points.data());
+  ref.MeanEdge = ref.Topology.GetMeanEdgeLength();
+  ref.Closed = ref.Topology.NumberOfBoundaryEdges == 0;
+  polysmooth::ComputeFaceNormals(ref.Topology, ref.Points.data(), ref.FaceNormals);
+  polysmooth::ComputeVertexNormals(
+    ref.Topology, ref.Points.data(), ref.FaceNormals.data(), ref.VertexNormals);
+  ref.Volume = SignedVolume(ref.Topology, ref.Points.data());
+
+  // Feature edges: dihedral angle above 15 degrees. Ring distance of every vertex from them.
+  const vtkIdType numPoints = ref.Topology.GetNumberOfPoints();
+  std::vector<int> distance(static_cast<size_t>(numPoints), 1 << 20);
+  std::vector<vtkIdType> front;
+  const double limit = 15.0 * Pi / 180.0;
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    const vtkIdType* ring = ref.Topology.NeighborsBegin(p);
+    for (vtkIdType k = 0; k < ref.Topology.NeighborCount(p); ++k)
+    {
+      const vtkIdType q = ring[k];
+      // The faces sharing edge (p, q).
+      std::vector<vtkIdType> shared;
+      const vtkIdType* fp = ref.Topology.PointFacesBegin(p);
+      const vtkIdType* fq = ref.Topology.PointFacesBegin(q);
+      std::set_intersection(fp, fp + ref.Topology.PointFaceCount(p), fq,
+        fq + ref.Topology.PointFaceCount(q), std::back_inserter(shared));
+      if (shared.size() == 2 &&
+        polysmooth::AngleBetween(ref.FaceNormals.data() + 3 * shared[0],
+          ref.FaceNormals.data() + 3 * shared[1]) > limit)
+      {
+        if (distance[p] != 0)
+        {
+          distance[p] = 0;
+          front.push_back(p);
+        }
+      }
+    }
+  }
+  for (int ring = 1; ring <= 2 && !front.empty(); ++ring)
+  {
+    std::vector<vtkIdType> next;
+    for (const vtkIdType p : front)
+    {
+      const vtkIdType* ids = ref.Topology.NeighborsBegin(p);
+      for (vtkIdType k = 0; k < ref.Topology.NeighborCount(p); ++k)
+      {
+        if (distance[ids[k]] > ring)
+        {
+          distance[ids[k]] = ring;
+          next.push_back(ids[k]);
+        }
+      }
+    }
+    front.swap(next);
+  }
+  ref.FeatureFace.assign(static_cast<size_t>(ref.Topology.GetNumberOfFaces()), 0);
+  for (vtkIdType f = 0; f < ref.Topology.GetNumberOfFaces(); ++f)
+  {
+    const vtkIdType* ids = ref.Topology.FaceBegin(f);
+    for (vtkIdType k = 0; k < ref.Topology.FaceSize(f); ++k)
+    {
+      ref.FeatureFace[f] |= distance[ids[k]] <= 1 ? 1 : 0;
+    }
+  }
+  ref.SmoothVertex.assign(static_cast<size_t>(numPoints), 0);
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    ref.SmoothVertex[p] = distance[p] > 2 && ref.Topology.IsReferenced(p) &&
+      !ref.Topology.IsBoundary(p) && !ref.Topology.IsNonManifold(p);
+  }
+  // One ring more: the cotangent formula is undefined next to the boundary.
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    const vtkIdType* ids = ref.Topology.NeighborsBegin(p);
+    for (vtkIdType k = 0; k < ref.Topology.NeighborCount(p); ++k)
+    {
+      if (ref.Topology.IsBoundary(ids[k]))
+      {
+        ref.SmoothVertex[p] = 0;
+      }
+    }
+  }
+  ref.MeanCurvature = OneRingMeanCurvature(ref.Mesh);
+  ref.Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+  ref.Locator->SetDataSet(ref.Mesh);
+  ref.Locator->BuildLocator();
+}
+
+vtkSmartPointer<vtkPolyData> MakeNoisy(const Reference& ref, double level, std::uint64_t seed)
+{
+  vtkNew<vtkPolyData> noisy;
+  noisy->DeepCopy(ref.Mesh);
+  NormalRandom random(seed);
+  const double sigma = level * ref.MeanEdge;
+  vtkPoints* points = noisy->GetPoints();
+  for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+  {
+    const double g = random.Next();
+    const double* n = ref.VertexNormals.data() + 3 * p;
+    const double* x = ref.Points.data() + 3 * p;
+    points->SetPoint(p, x[0] + sigma * g * n[0], x[1] + sigma * g * n[1], x[2] + sigma * g * n[2]);
+  }
+  return vtkSmartPointer<vtkPolyData>(noisy.GetPointer());
+}
+
+struct Metrics
+{
+  double NormalError = 0.0;  // degrees, all faces
+  double FeatureError = 0.0; // degrees, faces near feature edges
+  double Distance = 0.0;     // mean vertex distance to the clean surface, in edge lengths
+  double VolumeChange = 0.0; // percent (closed meshes)
+  double CurvatureNoise = 0.0;
+};
+
+Metrics Measure(const Reference& ref, vtkPolyData* mesh)
+{
+  Metrics m;
+  const std::vector<double> x = polysmooth::CopyPoints(mesh);
+  std::vector<double> normals;
+  polysmooth::ComputeFaceNormals(ref.Topology, x.data(), normals);
+  double sumAll = 0.0, sumFeature = 0.0;
+  vtkIdType feature = 0;
+  const vtkIdType numFaces = ref.Topology.GetNumberOfFaces();
+  for (vtkIdType f = 0; f < numFaces; ++f)
+  {
+    const double* n = normals.data() + 3 * f;
+    const double angle = polysmooth::IsDefined(n)
+      ? polysmooth::AngleBetween(n, ref.FaceNormals.data() + 3 * f) * 180.0 / Pi
+      : 90.0;
+    sumAll += angle;
+    if (ref.FeatureFace[f])
+    {
+      sumFeature += angle;
+      ++feature;
+    }
+  }
+  m.NormalError = sumAll / numFaces;
+  m.FeatureError = feature ? sumFeature / feature : 0.0;
+
+  double sumDistance = 0.0;
+  vtkIdType counted = 0;
+  for (vtkIdType p = 0; p < ref.Topology.GetNumberOfPoints(); ++p)
+  {
+    if (!ref.Topology.IsReferenced(p))
+    {
+      continue;
+    }
+    double closest[3], d2;
+    vtkIdType cell;
+    int sub;
+    ref.Locator->FindClosestPoint(x.data() + 3 * p, closest, cell, sub, d2);
+    sumDistance += std::sqrt(d2);
+    ++counted;
+  }
+  m.Distance = sumDistance / std::max<vtkIdType>(1, counted) / ref.MeanEdge;
+  m.VolumeChange = ref.Closed
+    ? 100.0 * (SignedVolume(ref.Topology, x.data()) - ref.Volume) / std::abs(ref.Volume)
+    : std::nan("");
+
+  const std::vector<double> h = OneRingMeanCurvature(mesh);
+  double sum = 0.0, sum2 = 0.0;
+  vtkIdType n = 0;
+  for (size_t p = 0; p < h.size(); ++p)
+  {
+    if (ref.SmoothVertex[p])
+    {
+      const double d = (h[p] - ref.MeanCurvature[p]) * ref.MeanEdge;
+      sum += d;
+      sum2 += d * d;
+      ++n;
+    }
+  }
+  m.CurvatureNoise = n > 1 ? std::sqrt(std::max(0.0, (sum2 - sum * sum / n) / (n - 1))) : 0.0;
+  return m;
+}
+
+vtkSmartPointer<vtkPolyData> Copy(vtkPolyData* mesh)
+{
+  vtkNew<vtkPolyData> copy;
+  copy->DeepCopy(mesh);
+  return vtkSmartPointer<vtkPolyData>(copy.GetPointer());
+}
+
+struct Candidate
+{
+  std::string Setting;
+  std::function<vtkSmartPointer<vtkPolyData>(vtkPolyData*)> Run;
+};
+
+
+// TEMPORARY, until vtkPolynomialSmoothingFilter has SetPresetToRobust(): the robust iteration
+// driven directly, knobs from $PS_ROBUST ("name=value,..."), defaults those of the preset.
+double Knob(const char* name, double fallback)
+{
+  const char* env = std::getenv("PS_ROBUST");
+  if (!env)
+  {
+    return fallback;
+  }
+  std::string s = std::string(",") + env + ",";
+  const std::string key = std::string(",") + name + "=";
+  const size_t at = s.find(key);
+  return at == std::string::npos ? fallback : std::atof(s.c_str() + at + key.size());
+}
+
+vtkSmartPointer<vtkPolyData> RobustPrototype(vtkPolyData* in)
+{
+  std::vector<double> current = polysmooth::CopyPoints(in);
+  polysmooth::MeshTopology topology;
+  topology.Build(in, current.data());
+  const vtkIdType n = topology.GetNumberOfPoints();
+  std::vector<unsigned char> movable(n);
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    movable[p] = topology.IsReferenced(p) && !topology.IsBoundary(p) && !topology.IsNonManifold(p);
+  }
+  polysmooth::RobustIteration iteration;
+  iteration.Initialize(topology);
+  polysmooth::NormalFilterSettings filter;
+  filter.SpatialSigma = Knob("ss", 1.0);
+  filter.RangeSigma = Knob("sr", 0.5);
+  polysmooth::RobustSettings settings;
+  settings.Fit.Order = static_cast<int>(Knob("order", 2));
+  settings.Fit.Width = static_cast<int>(Knob("width", 3));
+  settings.Fit.ErosionAngle = Knob("angle", 5);
+  settings.FaceBasedErosion = Knob("face", 1) != 0;
+  settings.ConnectedErosion = Knob("connected", 1) != 0;
+  settings.MultiSurfaceUpdate = Knob("multi", 1) != 0;
+  settings.ClusterAngle = Knob("cluster", 20);
+  settings.MaximumSurfaceMove = Knob("maxmove", 2);
+  settings.MeanEdgeLength = topology.GetMeanEdgeLength();
+  settings.MinimumPointsFactor = static_cast<int>(Knob("minf", 2));
+  settings.MaximumErosionAngle = Knob("maxangle", 20);
+  const int iterations = static_cast<int>(Knob("it", 20));
+  std::vector<double> next(current.size());
+  std::vector<polysmooth::RobustOutcome> outcomes;
+  if (Knob("auto", 0) != 0)
+  {
+    filter.Passes = static_cast<int>(Knob("p1", 20));
+    iteration.Run(topology, current.data(), next.data(), movable.data(), filter, settings, outcomes);
+    const double level = polysmooth::EstimateNoiseLevel(outcomes, settings.MeanEdgeLength);
+    settings.Fit.ErosionAngle = polysmooth::ErosionAngleForNoiseLevel(level);
+    std::printf("  estimated level %.3f angle %.2f\n", level, settings.Fit.ErosionAngle);
+  }
+  for (int k = 0; k < iterations; ++k)
+  {
+    filter.Passes = static_cast<int>(k == 0 ? Knob("p1", 20) : Knob("p", 5));
+    const int w0 = static_cast<int>(Knob("w0", 6)), w1 = static_cast<int>(Knob("width", 3));
+    settings.Fit.Width = iterations > 1 ? static_cast<int>(std::lround(w0 + (w1 - w0) * double(k) / (iterations - 1))) : w0;
+    iteration.Run(topology, current.data(), next.data(), movable.data(), filter, settings, outcomes);
+    current.swap(next);
+  }
+  auto out = Copy(in);
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    out->GetPoints()->SetPoint(p, current.data() + 3 * p);
+  }
+  return out;
+}
+
+std::vector<Candidate> PaperCandidates()
+{
+  return { { "defaults", [](vtkPolyData* in) {
+              vtkNew<vtkPolynomialSmoothingFilter> filter;
+              filter->SetInputData(in);
+              filter->Update();
+              return Copy(filter->GetOutput());
+            } } };
+}
+
+std::vector<Candidate> RobustCandidates()
+{
+  return { { "defaults", RobustPrototype } };
+}
+
+std::vector<Candidate> SincCandidates()
+{
+  std::vector<Candidate> out;
+  for (int iterations : { 5, 10, 20, 50, 100 })
+  {
+    for (double passBand : { 0.5, 0.1, 0.01, 0.001 })
+    {
+      char name[64];
+      std::snprintf(name, sizeof(name), "%d it, pass band %g", iterations, passBand);
+      out.push_back({ name, [=](vtkPolyData* in) {
+                       vtkNew<vtkWindowedSincPolyDataFilter> filter;
+                       filter->SetInputData(in);
+                       filter->SetNumberOfIterations(iterations);
+                       filter->SetPassBand(passBand);
+                       filter->NormalizeCoordinatesOn();
+                       filter->BoundarySmoothingOff();
+                       filter->FeatureEdgeSmoothingOff();
+                       filter->NonManifoldSmoothingOn();
+                       filter->Update();
+                       return Copy(filter->GetOutput());
+                     } });
+    }
+  }
+  return out;
+}
+
+std::vector<Candidate> LaplaceCandidates()
+{
+  std::vector<Candidate> out;
+  for (int iterations : { 2, 5, 10, 20, 50, 100, 200, 500 })
+  {
+    char name[64];
+    std::snprintf(name, sizeof(name), "%d it, relaxation 0.1", iterations);
+    out.push_back({ name, [=](vtkPolyData* in) {
+                     vtkNew<vtkSmoothPolyDataFilter> filter;
+                     filter->SetInputData(in);
+                     filter->SetNumberOfIterations(iterations);
+                     filter->SetRelaxationFactor(0.1);
+                     filter->BoundarySmoothingOff();
+                     filter->FeatureEdgeSmoothingOff();
+                     filter->Update();
+                     return Copy(filter->GetOutput());
+                   } });
+  }
+  return out;
+}
+
+void PrintRow(const char* mesh, double level, const char* method, const std::string& setting,
+  const Metrics& m, double seconds)
+{
+  char volume[32];
+  if (std::isnan(m.VolumeChange))
+  {
+    std::snprintf(volume, sizeof(volume), "%8s", "-");
+  }
+  else
+  {
+    std::snprintf(volume, sizeof(volume), "%+8.3f", m.VolumeChange);
+  }
+  std::printf("| %-7s | %4.2f | %-7s | %6.2f | %6.2f | %6.3f | %s | %7.4f | %6.2f | %s\n", mesh,
+    level, method, m.NormalError, m.FeatureError, m.Distance, volume, m.CurvatureNoise, seconds,
+    setting.c_str());
+  std::fflush(stdout);
+}
+
+bool Contains(const std::vector<std::string>& list, const std::string& item)
+{
+  return list.empty() || std::find(list.begin(), list.end(), item) != list.end();
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::string dataDir = POLYSMOOTH_SHARED_DATA_DIR;
+  std::vector<std::string> meshes, methods;
+  std::vector<double> levels;
+  for (int a = 1; a < argc; ++a)
+  {
+    const std::string arg = argv[a];
+    if (arg == "--data" && a + 1 < argc)
+    {
+      dataDir = argv[++a];
+    }
+    else if (arg == "--mesh" && a + 1 < argc)
+    {
+      meshes.emplace_back(argv[++a]);
+    }
+    else if (arg == "--noise" && a + 1 < argc)
+    {
+      levels.push_back(std::atof(argv[++a]));
+    }
+    else if (arg == "--method" && a + 1 < argc)
+    {
+      methods.emplace_back(argv[++a]);
+    }
+    else
+    {
+      std::fprintf(stderr,
+        "usage: %s [--data DIR] [--mesh fandisk|block|panel]... [--noise LEVEL]... "
+        "[--method noisy|paper|robust|sinc|laplace]...\n",
+        argv[0]);
+      return 2;
+    }
+  }
+  if (levels.empty())
+  {
+    levels = { 0.1, 0.2, 0.3, 0.4, 0.5 };
+  }
+
+  std::printf("Noise: Gaussian along the clean angle-weighted vertex normals, sigma = level x mean "
+              "edge length.\nerr: mean face-normal error (degrees), all faces / faces within 2 "
+              "rings of an edge with dihedral > 15 deg; dist: mean vertex distance to the clean "
+              "surface (edge lengths); vol: signed volume change (%%); curv: std of (H - H_clean) "
+              "x edge over smooth interior vertices; s: seconds. VTK filters at their best "
+              "setting (lowest err all).\n\n");
+  std::printf("| mesh    | noise| method  | err    | err ft | dist   | vol %%    | curv    | s      "
+              "| setting\n");
+  std::printf("|---------|------|---------|--------|--------|--------|----------|---------|--------"
+              "|--------\n");
+
+  struct Input
+  {
+    const char* Name;
+    std::function<vtkSmartPointer<vtkPolyData>()> Load;
+  };
+  const std::vector<Input> inputs = {
+    { "fandisk", [&]() { return ReadMesh(dataDir + "/fandisk.obj"); } },
+    { "block", [&]() { return ReadMesh(dataDir + "/block.off"); } },
+    { "panel",
+      [&]() {
+        vtkNew<vtkSyntheticPanelSource> source;
+        source->Update();
+        return Copy(source->GetOutput());
+      } },
+  };
+  const std::vector<std::pair<const char*, std::vector<Candidate>>> families = { { "paper",
+                                                                                   PaperCandidates() },
+    { "robust", RobustCandidates() }, { "sinc", SincCandidates() },
+    { "laplace", LaplaceCandidates() } };
+
+  for (const Input& input : inputs)
+  {
+    if (!Contains(meshes, input.Name))
+    {
+      continue;
+    }
+    Reference ref;
+    ref.Name = input.Name;
+    ref.Mesh = input.Load();
+    if (!ref.Mesh || ref.Mesh->GetNumberOfPolys() == 0)
+    {
+      std::fprintf(stderr, "cannot read the %s mesh from %s\n", input.Name, dataDir.c_str());
+      return 1;
+    }
+    BuildReference(ref);
+    for (size_t l = 0; l < levels.size(); ++l)
+    {
+      const double level = levels[l];
+      const auto noisy = MakeNoisy(ref, level, 1000 + static_cast<std::uint64_t>(level * 1000));
+      if (Contains(methods, "noisy"))
+      {
+        PrintRow(input.Name, level, "noisy", "", Measure(ref, noisy), 0.0);
+      }
+      for (const auto& family : families)
+      {
+        if (!Contains(methods, family.first))
+        {
+          continue;
+        }
+        Metrics best;
+        std::string bestSetting;
+        double bestSeconds = 0.0;
+        bool first = true;
+        for (const Candidate& candidate : family.second)
+        {
+          const auto start = std::chrono::steady_clock::now();
+          const auto out = candidate.Run(noisy);
+          const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          const Metrics m = Measure(ref, out);
+          if (first || m.NormalError < best.NormalError)
+          {
+            best = m;
+            bestSetting = candidate.Setting;
+            bestSeconds = seconds;
+            first = false;
+          }
+        }
+        PrintRow(input.Name, level, family.first, bestSetting, best, bestSeconds);
+      }
+    }
+  }
+  return 0;
+}
