@@ -1,5 +1,6 @@
 #include "vtkMeshCurvatures.h"
 
+#include "vtkPolySmoothDistributed.h"
 #include "vtkPolySmoothLocalFit.h"
 #include "vtkPolySmoothNormals.h"
 #include "vtkPolySmoothTopology.h"
@@ -391,6 +392,9 @@ int vtkMeshCurvatures::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
+  // Distributed: the canonically numbered piece, owned points, global counts.
+  polysmooth::DistributedMesh distributed;
+  input = distributed.Initialize(input, this);
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
   output->GetCellData()->PassData(input->GetCellData());
@@ -404,9 +408,14 @@ int vtkMeshCurvatures::RequestData(vtkInformation* vtkNotUsed(request),
   // Whatever happens below, the output has every array, NaN where nothing could be computed.
   auto finish = [&]() {
     WriteArrays(this, output, curvatures, boundary);
-    this->NumberOfBoundaryVertices = std::count(boundary.begin(), boundary.end(), 1);
-    this->NumberOfUndefinedVertices = std::count_if(
-      curvatures.Mean.begin(), curvatures.Mean.end(), [](double h) { return std::isnan(h); });
+    vtkIdType counts[2] = { 0, 0 }; // boundary, undefined: owned points of all ranks
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      counts[0] += distributed.IsOwned(p) && boundary[p] == 1;
+      counts[1] += distributed.IsOwned(p) && std::isnan(curvatures.Mean[p]);
+    }
+    this->NumberOfBoundaryVertices = distributed.SumCount(counts[0]);
+    this->NumberOfUndefinedVertices = distributed.SumCount(counts[1]);
     return 1;
   };
 
@@ -517,6 +526,17 @@ int vtkMeshCurvatures::RequestData(vtkInformation* vtkNotUsed(request),
     }
   }
   return finish();
+}
+
+//------------------------------------------------------------------------------
+int vtkMeshCurvatures::RequestUpdateExtent(vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Distributed: fitted rings up to FitWidth + 1 (growth fallback) and all faces of their points.
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  polysmooth::RequestGhostLevels(
+    inputVector, outputVector, this->Method == FITTED ? this->FitWidth + 2 : 1);
+  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -65,6 +65,12 @@
  *
  * The point loop runs with vtkSMPTools; results do not depend on the number of threads.
  *
+ * Distributed (pvbatch, pvserver under MPI): each rank computes the points it owns of its piece
+ * and gives the serial values; the filter asks upstream for FitWidth + 2 ghost levels (FITTED)
+ * or 1 (ONE_RING), and NumberOfBoundaryVertices and NumberOfUndefinedVertices count the owned
+ * points of all ranks. Ghost points keep whatever their partial neighbourhood gives; the piece
+ * is renumbered by global ids (see vtkPolynomialSmoothingFilter).
+ *
  * @sa vtkCurvatures vtkPolynomialSmoothingFilter vtkReflectionLinesFilter
  */
 #ifndef vtkMeshCurvatures_h
@@ -163,6 +169,7 @@ protected:
   ~vtkMeshCurvatures() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Method = FITTED;
   int FitOrder = 2;

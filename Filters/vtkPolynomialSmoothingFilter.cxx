@@ -1,5 +1,6 @@
 #include "vtkPolynomialSmoothingFilter.h"
 
+#include "vtkPolySmoothDistributed.h"
 #include "vtkPolySmoothLocalFit.h"
 #include "vtkPolySmoothNormals.h"
 #include "vtkPolySmoothTopology.h"
@@ -318,7 +319,7 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
   }
   else
   {
-    points->SetDataType(input->GetPoints()->GetDataType());
+    points->SetDataType(input->GetPoints() ? input->GetPoints()->GetDataType() : VTK_FLOAT);
   }
   points->SetNumberOfPoints(numPoints);
   auto copy = [&](auto* array) {
@@ -518,13 +519,17 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     columns.emplace_back(column.GetPointer());
   }
 
+  // Distributed: the canonically numbered piece, owned and ghost points, global figures.
+  polysmooth::DistributedMesh distributed;
+  input = distributed.Initialize(input, this);
+
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
   output->GetCellData()->PassData(input->GetCellData());
   output->GetFieldData()->PassData(input->GetFieldData());
 
   const vtkIdType numPoints = input->GetNumberOfPoints();
-  if (numPoints == 0)
+  if (distributed.Everywhere(numPoints == 0))
   {
     vtkWarningMacro("The input has no points: nothing to smooth.");
     return 1;
@@ -533,7 +538,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   // Topology once per execution; positions in double whatever the input precision.
   const std::vector<double> original = polysmooth::CopyPoints(input);
   polysmooth::MeshTopology topology;
-  if (!topology.Build(input, original.data()))
+  const bool built = topology.Build(input, original.data());
+  if (!distributed.Anywhere(built))
   {
     if (topology.NumberOfNonFiniteFaces > 0)
     {
@@ -549,6 +555,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     return 1;
   }
   ReportTopology(this, topology, original);
+  const int rings = std::max(this->StartWidth, this->EndWidth) + 1;
+  const vtkIdType shortOf = distributed.CountShortGhostLayers(topology, rings);
+  if (shortOf > 0 && distributed.GetLocalProcessId() == 0)
+  {
+    vtkWarningMacro(<< shortOf << " owned vertices read points whose faces lie beyond the ghost "
+                    "layers of their piece; their results differ from a serial run.");
+  }
 
   std::vector<unsigned char> movable(static_cast<size_t>(numPoints), 0);
   const bool boundarySmoothing = this->BoundarySmoothing;
@@ -561,6 +574,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         (boundarySmoothing || !fixedEdge);
     }
   });
+  distributed.MaskGhosts(movable.data()); // ghosts take their owners' positions
 
   std::vector<double> current = original;
   std::vector<double> next = original;
@@ -569,7 +583,14 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   std::vector<int> neighborhoodSize(static_cast<size_t>(numPoints), 0);
   std::vector<unsigned char> failed(static_cast<size_t>(numPoints), 0);
   std::vector<double> moves(static_cast<size_t>(numPoints)), displacements(moves.size());
-  const double meanEdge = topology.GetMeanEdgeLength();
+  const double meanEdge = distributed.MeanEdgeLength(topology, original.data());
+  if (this->UpdateScheme == GAUSS_SEIDEL && distributed.IsParallel() &&
+    distributed.GetLocalProcessId() == 0)
+  {
+    vtkWarningMacro("Gauss-Seidel updates depend on the point order across pieces and cannot be "
+                    "distributed: running Jacobi updates on "
+      << distributed.GetNumberOfProcesses() << " processes.");
+  }
   vtkIdType covered = 0;
   vtkSMPThreadLocal<polysmooth::VertexFitter> fitters;
 
@@ -600,7 +621,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     polysmooth::ComputeMedianNormals(
       topology, faceNormals.data(), vertexNormals.data(), medianNormals);
 
-    if (this->UpdateScheme == JACOBI)
+    if (this->UpdateScheme == JACOBI || distributed.IsParallel())
     {
       JacobiUpdate update(topology, current.data(), next.data(), vertexNormals.data(),
         medianNormals.data(), movable.data(), settings, residual.data(), neighborhoodSize.data(),
@@ -623,6 +644,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       }
     }
 
+    distributed.UpdateGhosts(next.data(), 3);
+
     // Figures over the points with finite coordinates: the distances in parallel, the sums in
     // point order (thread independent).
     vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
@@ -636,7 +659,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     vtkIdType counted = 0;
     for (vtkIdType p = 0; p < numPoints; ++p)
     {
-      if (topology.Flags(p) & polysmooth::NonFinite)
+      if ((topology.Flags(p) & polysmooth::NonFinite) || !distributed.IsOwned(p))
       {
         continue;
       }
@@ -646,11 +669,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       sumDisplacement += displacements[p];
       ++counted;
     }
+    distributed.Reduce({ &sumMove, &sumDisplacement }, { &maxMove, &maxDisplacement });
+    counted = distributed.SumCount(counted);
     current.swap(next);
-    const vtkIdType unmoved = std::count_if(
-      failed.begin(), failed.end(), [](unsigned char f) { return (f & NotFitted) != 0; });
-    covered = std::max<vtkIdType>(covered, std::count_if(failed.begin(), failed.end(),
-      [](unsigned char f) { return (f & CoveredComponent) != 0; }));
+    const vtkIdType unmoved = distributed.SumCount(std::count_if(
+      failed.begin(), failed.end(), [](unsigned char f) { return (f & NotFitted) != 0; }));
+    covered = std::max<vtkIdType>(covered, distributed.SumCount(std::count_if(failed.begin(),
+      failed.end(), [](unsigned char f) { return (f & CoveredComponent) != 0; })));
     this->NumberOfUnmovedVertices = unmoved;
     ++this->NumberOfIterationsRun;
 
@@ -682,8 +707,24 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
                        "after erosion, or a degenerate neighbourhood) and were left where they "
                        "were. A larger ErosionAngle or width, or a lower PolynomialOrder, helps.");
   }
-
+  distributed.UpdateGhosts(residual.data(), 1);
+  distributed.UpdateGhosts(neighborhoodSize.data(), 1);
   WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize);
+  if (distributed.IsParallel())
+  {
+    output->GetFieldData()->GetArray("MeanEdgeLength")->SetTuple1(0, meanEdge);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkPolynomialSmoothingFilter::RequestUpdateExtent(vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Distributed: rings up to the widest width + 1 (growth fallback), and all faces of their points.
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  polysmooth::RequestGhostLevels(
+    inputVector, outputVector, std::max(this->StartWidth, this->EndWidth) + 2);
   return 1;
 }
 

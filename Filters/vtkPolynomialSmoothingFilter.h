@@ -65,6 +65,16 @@
  * Gauss-Seidel updates, where each vertex sees the newest positions of the vertices before it,
  * run on one thread.
  *
+ * Distributed (pvbatch, pvserver under MPI): on more than one process each rank smooths the
+ * points it owns (not flagged DUPLICATEPOINT) of its piece and gives the serial result, to
+ * rounding. The filter asks upstream for max(StartWidth, EndWidth) + 2 ghost levels (rings up to
+ * width + 1, and every face of their points; vtkGhostCellsGenerator provides them), matches
+ * ghost points to their owners by global point ids and, after every iteration, gives the ghost
+ * points the positions their owners computed. The convergence table, NumberOfUnmovedVertices and
+ * "MeanEdgeLength" are global figures, the same on every rank; ghost arrays pass through.
+ * GAUSS_SEIDEL cannot be distributed: it runs JACOBI, with a warning. Every rank must execute
+ * the filter (as ParaView does), also ranks with an empty piece.
+ *
  * @sa vtkWindowedSincPolyDataFilter vtkSmoothPolyDataFilter vtkMeshCurvatures
  */
 #ifndef vtkPolynomialSmoothingFilter_h
@@ -210,6 +220,7 @@ protected:
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int PolynomialOrder = 3;
   double ErosionAngle = 5.0;

@@ -1,5 +1,6 @@
 #include "vtkReflectionLinesFilter.h"
 
+#include "vtkPolySmoothDistributed.h"
 #include "vtkPolySmoothLocalFit.h"
 #include "vtkPolySmoothNormals.h"
 #include "vtkPolySmoothTopology.h"
@@ -322,6 +323,10 @@ int vtkReflectionLinesFilter::RequestData(vtkInformation* vtkNotUsed(request),
   this->NumberOfUndefinedPoints = 0;
   this->NumberOfUnfittedPoints = 0;
 
+  // Distributed: the canonically numbered piece (vtkPolySmoothDistributed.h).
+  polysmooth::DistributedMesh distributed;
+  input = distributed.Initialize(input, this);
+
   // Every exit below leaves the arrays in place, without values where none could be computed.
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
@@ -451,6 +456,17 @@ int vtkReflectionLinesFilter::RequestData(vtkInformation* vtkNotUsed(request),
                     << " points have no value (ReflectionPhase NaN, ReflectionStripe 0.5): "
                     << why << ".");
   }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkReflectionLinesFilter::RequestUpdateExtent(vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Distributed: fitted rings up to FitWidth + 1 (growth fallback) and all faces of their points.
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  polysmooth::RequestGhostLevels(inputVector, outputVector,
+    this->NormalSource == FITTED_NORMALS ? this->FitWidth + 2 : 1);
   return 1;
 }
 

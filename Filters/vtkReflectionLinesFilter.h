@@ -75,6 +75,12 @@
  * The point loop runs with vtkSMPTools; every point is computed on its own, so the result does
  * not depend on the number of threads.
  *
+ * Distributed (pvbatch, pvserver under MPI): the values at the points a rank owns are the serial
+ * ones; the filter asks upstream for FitWidth + 2 ghost levels (FITTED_NORMALS) or 1, and the
+ * piece is renumbered by global ids (see vtkPolynomialSmoothingFilter). The counts
+ * NumberOfUndefinedPoints and NumberOfUnfittedPoints are those of the local piece, ghosts
+ * included.
+ *
  * @sa vtkPolynomialSmoothingFilter vtkMeshCurvatures vtkPolyDataNormals vtkCamera
  */
 #ifndef vtkReflectionLinesFilter_h
@@ -218,6 +224,7 @@ protected:
   ~vtkReflectionLinesFilter() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int ViewMode = VIEW_DIRECTION;
   double ViewDirection[3] = { 0.0, 0.0, -1.0 };

@@ -1,5 +1,6 @@
 #include "vtkVertexDisplacementFilter.h"
 
+#include "vtkPolySmoothDistributed.h"
 #include "vtkPolySmoothNormals.h"
 #include "vtkPolySmoothTopology.h"
 
@@ -484,7 +485,13 @@ int vtkVertexDisplacementFilter::RequestData(vtkInformation* vtkNotUsed(request)
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->ResetFigures();
   output->Initialize();
-  if (!this->CheckInputs(reference, deformed))
+  // Distributed: canonically numbered pieces, global figures; an empty piece takes part.
+  polysmooth::DistributedMesh distributedReference, distributed;
+  reference = distributedReference.Initialize(reference, this);
+  deformed = distributed.Initialize(deformed, this);
+  const bool emptyPiece = distributed.IsParallel() && reference && deformed &&
+    reference->GetNumberOfPoints() == 0 && deformed->GetNumberOfPoints() == 0;
+  if (!distributed.Everywhere(emptyPiece || this->CheckInputs(reference, deformed)))
   {
     return 1;
   }
@@ -492,7 +499,7 @@ int vtkVertexDisplacementFilter::RequestData(vtkInformation* vtkNotUsed(request)
   Surface referenceSurface, deformedSurface;
   referenceSurface.Build(reference);
   deformedSurface.Build(deformed);
-  if (this->Mode == CLOSEST_POINT && !referenceSurface.HasFaces)
+  if (this->Mode == CLOSEST_POINT && !distributed.Anywhere(referenceSurface.HasFaces))
   {
     vtkErrorMacro("ClosestPoint mode needs a reference surface, but the reference has no usable "
                   "polygon or triangle strip (none, or all with non-finite points).");
@@ -516,6 +523,10 @@ int vtkVertexDisplacementFilter::RequestData(vtkInformation* vtkNotUsed(request)
     SameTopologyWorker worker{ referenceSurface, deformedSurface.Points.data(), results };
     vtkSMPTools::For(0, numPoints, worker);
     signedName = "NormalDisplacement";
+  }
+  else if (!referenceSurface.HasFaces) // distributed: a piece without faces measures nothing
+  {
+    signedName = "SignedDistance";
   }
   else
   {
@@ -555,20 +566,26 @@ int vtkVertexDisplacementFilter::RequestData(vtkInformation* vtkNotUsed(request)
     }
   }
 
-  const Statistics statistics = ComputeStatistics(results.Magnitude);
+  Statistics statistics = ComputeStatistics(results.Magnitude);
+  distributed.Statistics(results.Magnitude, 95, statistics.Count, statistics.Mean,
+    statistics.RMS, statistics.Max, statistics.P95);
   this->NumberOfMeasuredPoints = statistics.Count;
   this->MeanDisplacement = statistics.Mean;
   this->RMSDisplacement = statistics.RMS;
   this->MaxDisplacement = statistics.Max;
   this->P95Displacement = statistics.P95;
-  if (referenceSurface.IsClosed())
+  if (!distributed.IsParallel() && referenceSurface.IsClosed())
   {
     this->ReferenceVolume = EnclosedVolume(referenceSurface);
   }
-  if (deformedSurface.IsClosed())
+  if (!distributed.IsParallel() && deformedSurface.IsClosed())
   {
     this->DeformedVolume = EnclosedVolume(deformedSurface);
   }
+  distributedReference.ClosedVolume(
+    referenceSurface.Topology, referenceSurface.Points.data(), this->ReferenceVolume);
+  distributed.ClosedVolume(
+    deformedSurface.Topology, deformedSurface.Points.data(), this->DeformedVolume);
   if (std::isfinite(this->ReferenceVolume) && std::isfinite(this->DeformedVolume) &&
     this->ReferenceVolume != 0.0)
   {
@@ -615,4 +632,16 @@ void vtkVertexDisplacementFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ReferenceVolume: " << this->ReferenceVolume << "\n";
   os << indent << "DeformedVolume: " << this->DeformedVolume << "\n";
   os << indent << "NumberOfMeasuredPoints: " << this->NumberOfMeasuredPoints << "\n";
+}//------------------------------------------------------------------------------
+int vtkVertexDisplacementFilter::RequestUpdateExtent(vtkInformation* request,
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Distributed: all faces of the owned points (normals, closedness), a margin for the search.
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  const int levels = this->Mode == CLOSEST_POINT ? 2 : 1;
+  polysmooth::RequestGhostLevels(inputVector, outputVector, levels, 0);
+  polysmooth::RequestGhostLevels(inputVector, outputVector, levels, 1);
+  return 1;
 }
+
+

@@ -83,6 +83,15 @@
  * The per-point loops run with vtkSMPTools; the sums are taken in point order afterwards, so
  * every array and figure is the same whatever the number of threads.
  *
+ * Distributed (pvbatch, pvserver under MPI): both inputs must be pieces of the same partition
+ * with the same global point ids and ghost levels, such as a smoothing filter's input and
+ * output. The filter asks upstream for 1 ghost level (2 in CLOSEST_POINT, whose search stays in
+ * the local reference piece), renumbers both pieces by global ids (see
+ * vtkPolynomialSmoothingFilter), and the statistics, NumberOfMeasuredPoints and the volumes are
+ * global figures over the owned points and faces of all ranks, the same on every rank; a rank
+ * with an empty piece takes part and gets them too. An input error on any rank leaves every
+ * rank's output empty.
+ *
  * @sa vtkPolynomialSmoothingFilter vtkDistancePolyDataFilter vtkMeshQuality
  */
 #ifndef vtkVertexDisplacementFilter_h
@@ -160,6 +169,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Mode = SAME_TOPOLOGY;
 

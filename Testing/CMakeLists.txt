@@ -5,6 +5,8 @@
 if (POLYSMOOTH_HAS_PARAVIEW)
   add_subdirectory(Plugin)
 endif ()
+# The filters on several MPI ranks against a serial run (Testing/MPI; off without mpiexec).
+add_subdirectory(MPI)
 
 if (NOT TARGET polysmooth)
   return ()

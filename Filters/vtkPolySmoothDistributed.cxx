@@ -1,0 +1,908 @@
+#include "vtkPolySmoothDistributed.h"
+
+#include "vtkPolySmoothTopology.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommunicator.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+namespace polysmooth {
+namespace {
+// Tags of the point-to-point messages (any value unlikely to clash with the pipeline's own).
+constexpr int SetupTag = 9187301;
+constexpr int ValuesTag = 9187302;
+
+// Blocking pairwise exchange with every partner, in increasing partner rank; of each pair the
+// lower rank sends first. Every rank visits its pairs in the same global (min, max) order, so the
+// smallest unfinished pair can always complete: no deadlock.
+template <typename T, typename SendFn, typename RecvFn>
+void PairwiseExchange(vtkMultiProcessController* controller, const std::vector<int>& partners,
+  const std::vector<vtkIdType>& sendLengths, const std::vector<vtkIdType>& recvLengths, int tag,
+  SendFn&& packed, RecvFn&& unpack)
+{
+  const int me = controller->GetLocalProcessId();
+  std::vector<T> in;
+  for (size_t k = 0; k < partners.size(); ++k)
+  {
+    const int other = partners[k];
+    const std::vector<T>& out = packed(k);
+    in.resize(static_cast<size_t>(recvLengths[k]));
+    auto doSend = [&]() {
+      if (sendLengths[k] > 0)
+      {
+        controller->Send(out.data(), sendLengths[k], other, tag);
+      }
+    };
+    auto doRecv = [&]() {
+      if (recvLengths[k] > 0)
+      {
+        controller->Receive(in.data(), recvLengths[k], other, tag);
+      }
+    };
+    if (me < other)
+    {
+      doSend();
+      doRecv();
+    }
+    else
+    {
+      doRecv();
+      doSend();
+    }
+    unpack(k, in);
+  }
+}
+
+// Copy of @p src whose tuple k is tuple order[k] of the source, every array, same active
+// attributes.
+void PermuteAttributes(
+  vtkDataSetAttributes* src, vtkDataSetAttributes* dst, const std::vector<vtkIdType>& order)
+{
+  vtkNew<vtkIdList> ids;
+  ids->SetNumberOfIds(static_cast<vtkIdType>(order.size()));
+  std::copy(order.begin(), order.end(), ids->GetPointer(0));
+  for (int a = 0; a < src->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* in = src->GetAbstractArray(a);
+    vtkSmartPointer<vtkAbstractArray> out = vtk::TakeSmartPointer(in->NewInstance());
+    out->SetName(in->GetName());
+    out->SetNumberOfComponents(in->GetNumberOfComponents());
+    out->SetNumberOfTuples(static_cast<vtkIdType>(order.size()));
+    if (!order.empty())
+    {
+      in->GetTuples(ids, out);
+    }
+    dst->AddArray(out);
+  }
+  for (int t = 0; t < vtkDataSetAttributes::NUM_ATTRIBUTES; ++t)
+  {
+    vtkAbstractArray* active = src->GetAbstractAttribute(t);
+    if (active && active->GetName())
+    {
+      dst->SetActiveAttribute(active->GetName(), t);
+    }
+  }
+}
+
+// The piece with points in increasing global id and cells in increasing global cell id (by
+// their sorted point global ids without global cell ids), each cell type on its own. Points
+// sharing a global id are merged into one (the owned copy if there is one), cells sharing a
+// global cell id likewise: ghost layers met from two sides can bring a point or cell twice.
+vtkSmartPointer<vtkPolyData> Renumber(
+  vtkPolyData* input, const std::vector<vtkIdType>& gids, vtkIdType& merged)
+{
+  const vtkIdType numInput = input->GetNumberOfPoints();
+  std::vector<vtkIdType> sorted(static_cast<size_t>(numInput));
+  std::iota(sorted.begin(), sorted.end(), 0);
+  std::stable_sort(
+    sorted.begin(), sorted.end(), [&](vtkIdType a, vtkIdType b) { return gids[a] < gids[b]; });
+  vtkUnsignedCharArray* pointGhosts = input->GetPointGhostArray();
+  auto isGhost = [](vtkUnsignedCharArray* ghosts, vtkIdType id, unsigned char flag) {
+    return ghosts && (ghosts->GetValue(id) & flag) != 0;
+  };
+  std::vector<vtkIdType> order; // representative input point of each output point
+  std::vector<vtkIdType> newId(sorted.size());
+  for (size_t k = 0; k < sorted.size();)
+  {
+    size_t end = k;
+    vtkIdType representative = sorted[k];
+    while (end < sorted.size() && gids[sorted[end]] == gids[sorted[k]])
+    {
+      if (isGhost(pointGhosts, representative, vtkDataSetAttributes::DUPLICATEPOINT) &&
+        !isGhost(pointGhosts, sorted[end], vtkDataSetAttributes::DUPLICATEPOINT))
+      {
+        representative = sorted[end];
+      }
+      newId[sorted[end]] = static_cast<vtkIdType>(order.size());
+      ++end;
+    }
+    order.push_back(representative);
+    k = end;
+  }
+  const vtkIdType numPoints = static_cast<vtkIdType>(order.size());
+  merged = numInput - numPoints;
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  if (vtkPoints* inPoints = input->GetPoints())
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataType(inPoints->GetDataType());
+    points->SetNumberOfPoints(numPoints);
+    vtkNew<vtkIdList> ids;
+    ids->SetNumberOfIds(numPoints);
+    std::copy(order.begin(), order.end(), ids->GetPointer(0));
+    if (numPoints > 0)
+    {
+      inPoints->GetData()->GetTuples(ids, points->GetData());
+    }
+    out->SetPoints(points);
+  }
+  PermuteAttributes(input->GetPointData(), out->GetPointData(), order);
+
+  vtkDataArray* cellIds = input->GetCellData()->GetGlobalIds();
+  if (cellIds && cellIds->GetNumberOfComponents() != 1)
+  {
+    cellIds = nullptr;
+  }
+  std::vector<vtkIdType> cellOrder;
+  vtkIdType first = 0; // id of the block's first cell: verts, lines, polys, strips
+  vtkCellArray* blocks[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(),
+    input->GetStrips() };
+  vtkSmartPointer<vtkCellArray> renumbered[4];
+  for (int b = 0; b < 4; ++b)
+  {
+    renumbered[b] = vtkSmartPointer<vtkCellArray>::New();
+    vtkCellArray* cells = blocks[b];
+    const vtkIdType numCells = cells ? cells->GetNumberOfCells() : 0;
+    std::vector<std::vector<vtkIdType>> keys(static_cast<size_t>(numCells));
+    std::vector<vtkIdType> local(static_cast<size_t>(numCells));
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      cells->GetCellAtId(c, npts, pts);
+      if (cellIds)
+      {
+        keys[c].push_back(static_cast<vtkIdType>(cellIds->GetTuple1(first + c)));
+      }
+      else
+      {
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          keys[c].push_back(gids[pts[k]]);
+        }
+        std::sort(keys[c].begin(), keys[c].end());
+      }
+    }
+    std::iota(local.begin(), local.end(), 0);
+    std::stable_sort(
+      local.begin(), local.end(), [&](vtkIdType a, vtkIdType b) { return keys[a] < keys[b]; });
+    std::vector<vtkIdType> mapped;
+    vtkUnsignedCharArray* cellGhosts = input->GetCellGhostArray();
+    for (size_t k = 0; k < local.size(); ++k)
+    {
+      const vtkIdType c = local[k];
+      if (cellIds && k > 0 && keys[c] == keys[local[k - 1]])
+      {
+        // The same global cell again: keep one (the owned copy when the first is a ghost).
+        if (isGhost(cellGhosts, cellOrder.back(), vtkDataSetAttributes::DUPLICATECELL) &&
+          !isGhost(cellGhosts, first + c, vtkDataSetAttributes::DUPLICATECELL))
+        {
+          cellOrder.back() = first + c;
+        }
+        ++merged;
+        continue;
+      }
+      vtkIdType npts;
+      const vtkIdType* pts;
+      cells->GetCellAtId(c, npts, pts);
+      mapped.resize(static_cast<size_t>(npts));
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        mapped[k] = newId[pts[k]];
+      }
+      renumbered[b]->InsertNextCell(npts, mapped.data());
+      cellOrder.push_back(first + c);
+    }
+    first += numCells;
+  }
+  out->SetVerts(renumbered[0]);
+  out->SetLines(renumbered[1]);
+  out->SetPolys(renumbered[2]);
+  out->SetStrips(renumbered[3]);
+  PermuteAttributes(input->GetCellData(), out->GetCellData(), cellOrder);
+  out->GetFieldData()->ShallowCopy(input->GetFieldData());
+  return out;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkMultiProcessController* GetParallelController()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return (controller && controller->GetNumberOfProcesses() > 1) ? controller : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void RequestGhostLevels(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector, int levels, int port)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* inInfo = inputVector[port]->GetInformationObject(0);
+  if (!inInfo || !outInfo)
+  {
+    return;
+  }
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  if (!GetParallelController())
+  {
+    return; // serial: nothing changes (ghosts would be smoothed as owned points)
+  }
+  const int downstream = outInfo->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  const int upstream = inInfo->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? inInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), std::max({ levels, downstream, upstream }));
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self)
+{
+  this->Piece = nullptr;
+  this->Controller = nullptr;
+  this->NumberOfProcesses = 1;
+  this->LocalProcessId = 0;
+  this->NumberOfGhostPoints = 0;
+  this->Ghost.clear();
+  this->GhostCells.clear();
+  this->GlobalIds.clear();
+  this->Partners.clear();
+  this->Send.clear();
+  this->Recv.clear();
+
+  vtkMultiProcessController* controller = GetParallelController();
+  if (!controller)
+  {
+    return input;
+  }
+  const int size = controller->GetNumberOfProcesses();
+  const int me = controller->GetLocalProcessId();
+  vtkIdType numPoints = input ? input->GetNumberOfPoints() : 0;
+  vtkPolyData* original = input;
+
+  std::vector<vtkIdType> gids(static_cast<size_t>(numPoints), -1);
+  vtkDataArray* globalIds = input ? input->GetPointData()->GetGlobalIds() : nullptr;
+  if (globalIds && globalIds->GetNumberOfComponents() == 1)
+  {
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      gids[p] = static_cast<vtkIdType>(globalIds->GetTuple1(p));
+    }
+    // Work on the canonically numbered piece from here on.
+    vtkIdType merged = 0;
+    this->Piece = Renumber(input, gids, merged);
+    input = this->Piece;
+    numPoints = input->GetNumberOfPoints();
+    std::sort(gids.begin(), gids.end());
+    gids.erase(std::unique(gids.begin(), gids.end()), gids.end());
+  }
+  else
+  {
+    globalIds = nullptr;
+  }
+
+  // Owned and ghost points.
+  std::vector<unsigned char> ghost(static_cast<size_t>(numPoints), 0);
+  vtkUnsignedCharArray* ghosts = input ? input->GetPointGhostArray() : nullptr;
+  std::vector<vtkIdType> ghostPoints;
+  if (ghosts)
+  {
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      if (ghosts->GetValue(p) & vtkDataSetAttributes::DUPLICATEPOINT)
+      {
+        ghost[p] = 1;
+        ghostPoints.push_back(p);
+      }
+    }
+  }
+
+  // Does any rank have ghosts, and does every rank with points have global ids?
+  long long local[3] = { static_cast<long long>(ghostPoints.size()),
+    (numPoints > 0 && !globalIds) ? 1 : 0, numPoints > 0 ? 1 : 0 };
+  long long global[3] = { 0, 0, 0 };
+  controller->AllReduce(local, global, 3, vtkCommunicator::SUM_OP);
+  if (global[0] == 0)
+  {
+    // Nothing to exchange: one rank holds the whole surface, or nobody made ghosts. Reductions
+    // still make the figures global.
+    if (global[2] > 1 && me == 0)
+    {
+      vtkWarningWithObjectMacro(self,
+        << global[2]
+        << " ranks hold pieces of the surface but none has ghost points: each piece is processed "
+           "alone (differing from the serial result near its borders) and points shared by "
+           "pieces are counted by each. Put vtkGhostCellsGenerator (ParaView: Ghost Cells "
+           "Generator) in "
+           "front of the filter.");
+    }
+    this->Controller = controller;
+    this->NumberOfProcesses = size;
+    this->LocalProcessId = me;
+    if (globalIds)
+    {
+      this->GlobalIds.swap(gids);
+    }
+    return input;
+  }
+  if (global[1] > 0)
+  {
+    vtkErrorWithObjectMacro(self,
+      "The distributed input has ghost points but "
+        << global[1]
+        << " ranks have no global point ids (a GlobalIds point array) to match them by. Generate "
+           "them first (vtkGenerateGlobalIds, ParaView's \"Generate Global Ids\"); each "
+           "piece is now processed alone and differs from the serial result near its borders.");
+    this->Piece = nullptr;
+    return original;
+  }
+
+  // All ghost ids of all ranks.
+  std::vector<vtkIdType> lengths(static_cast<size_t>(size), 0);
+  vtkIdType myLength = static_cast<vtkIdType>(ghostPoints.size());
+  controller->AllGather(&myLength, lengths.data(), 1);
+  std::vector<vtkIdType> offsets(static_cast<size_t>(size) + 1, 0);
+  std::partial_sum(lengths.begin(), lengths.end(), offsets.begin() + 1);
+  std::vector<vtkIdType> myGhostIds(ghostPoints.size());
+  for (size_t k = 0; k < ghostPoints.size(); ++k)
+  {
+    myGhostIds[k] = gids[ghostPoints[k]];
+  }
+  std::vector<vtkIdType> allGhostIds(static_cast<size_t>(std::max<vtkIdType>(offsets[size], 1)));
+  controller->AllGatherV(
+    myGhostIds.data(), allGhostIds.data(), myLength, lengths.data(), offsets.data());
+
+  // Which of the other ranks' ghosts do I own?
+  std::unordered_map<vtkIdType, vtkIdType> owned;
+  owned.reserve(static_cast<size_t>(numPoints - myLength));
+  long long duplicates = 0;
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    if (!ghost[p] && !owned.emplace(gids[p], p).second)
+    {
+      ++duplicates;
+    }
+  }
+  std::vector<std::vector<vtkIdType>> sendLocal(static_cast<size_t>(size));
+  std::vector<std::vector<vtkIdType>> sendIndex(static_cast<size_t>(size));
+  for (int s = 0; s < size; ++s)
+  {
+    if (s == me)
+    {
+      continue;
+    }
+    for (vtkIdType k = offsets[s]; k < offsets[s + 1]; ++k)
+    {
+      auto it = owned.find(allGhostIds[k]);
+      if (it != owned.end())
+      {
+        sendLocal[s].push_back(it->second);
+        sendIndex[s].push_back(k - offsets[s]);
+      }
+    }
+  }
+  // counts[r * size + s]: ghosts of s owned by r.
+  std::vector<long long> mine(static_cast<size_t>(size) * size, 0), counts(mine.size(), 0);
+  for (int s = 0; s < size; ++s)
+  {
+    mine[static_cast<size_t>(me) * size + s] = static_cast<long long>(sendLocal[s].size());
+  }
+  controller->AllReduce(
+    mine.data(), counts.data(), static_cast<vtkIdType>(mine.size()), vtkCommunicator::SUM_OP);
+  long long localDuplicates = duplicates, globalDuplicates = 0;
+  controller->AllReduce(&localDuplicates, &globalDuplicates, 1, vtkCommunicator::SUM_OP);
+  long long mismatched = 0;
+  for (int s = 0; s < size; ++s)
+  {
+    long long sum = 0;
+    for (int r = 0; r < size; ++r)
+    {
+      sum += counts[static_cast<size_t>(r) * size + s];
+    }
+    mismatched += std::abs(sum - static_cast<long long>(lengths[s]));
+  }
+
+  std::vector<int> partners;
+  std::vector<vtkIdType> sendLengths, recvLengths;
+  for (int r = 0; r < size; ++r)
+  {
+    const long long out = counts[static_cast<size_t>(me) * size + r];
+    const long long in = counts[static_cast<size_t>(r) * size + me];
+    if (r != me && (out > 0 || in > 0))
+    {
+      partners.push_back(r);
+      sendLengths.push_back(out);
+      recvLengths.push_back(in);
+    }
+  }
+
+  // The requester learns which of its ghosts each partner owns.
+  std::vector<std::vector<vtkIdType>> recvLocal(partners.size());
+  std::vector<unsigned char> received(ghostPoints.size(), 0);
+  long long localMisses = 0;
+  PairwiseExchange<vtkIdType>(
+    controller, partners, sendLengths, recvLengths, SetupTag,
+    [&](size_t k) -> const std::vector<vtkIdType>& { return sendIndex[partners[k]]; },
+    [&](size_t k, const std::vector<vtkIdType>& in) {
+      recvLocal[k].reserve(in.size());
+      for (vtkIdType index : in)
+      {
+        if (index < 0 || index >= myLength || received[index])
+        {
+          ++localMisses;
+          continue;
+        }
+        received[index] = 1;
+        recvLocal[k].push_back(ghostPoints[index]);
+      }
+    });
+  localMisses += std::count(received.begin(), received.end(), 0);
+  long long globalMisses = 0;
+  controller->AllReduce(&localMisses, &globalMisses, 1, vtkCommunicator::SUM_OP);
+  if (mismatched > 0 || globalMisses > 0 || globalDuplicates > 0)
+  {
+    vtkErrorWithObjectMacro(self,
+      "The pieces of the distributed input do not fit together: "
+        << globalDuplicates << " global point ids are owned twice on one rank, and "
+        << std::max(mismatched, globalMisses)
+        << " ghost points are owned by no rank or by several. Each point must be owned (not "
+           "flagged DUPLICATEPOINT) by exactly one rank: vtkGhostCellsGenerator produces such "
+           "pieces. Each piece is now processed alone.");
+    this->Piece = nullptr;
+    return original;
+  }
+
+  this->Controller = controller;
+  this->NumberOfProcesses = size;
+  this->LocalProcessId = me;
+  this->NumberOfGhostPoints = myLength;
+  this->Ghost.swap(ghost);
+  this->GlobalIds.swap(gids);
+  if (vtkUnsignedCharArray* cellGhosts = input ? input->GetCellGhostArray() : nullptr)
+  {
+    this->GhostCells.resize(static_cast<size_t>(input->GetNumberOfCells()));
+    for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+    {
+      this->GhostCells[c] = (cellGhosts->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) != 0;
+    }
+  }
+  this->Partners.swap(partners);
+  this->Send.resize(this->Partners.size());
+  for (size_t k = 0; k < this->Partners.size(); ++k)
+  {
+    this->Send[k].swap(sendLocal[this->Partners[k]]);
+  }
+  this->Recv.swap(recvLocal);
+  return input;
+}
+
+//------------------------------------------------------------------------------
+void DistributedMesh::MaskGhosts(unsigned char* mask) const
+{
+  for (size_t p = 0; p < this->Ghost.size(); ++p)
+  {
+    if (this->Ghost[p])
+    {
+      mask[p] = 0;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+void DistributedMesh::Exchange(T* values, int components) const
+{
+  if (!this->Controller || this->Partners.empty())
+  {
+    return;
+  }
+  std::vector<vtkIdType> sendLengths, recvLengths;
+  for (size_t k = 0; k < this->Partners.size(); ++k)
+  {
+    sendLengths.push_back(static_cast<vtkIdType>(this->Send[k].size()) * components);
+    recvLengths.push_back(static_cast<vtkIdType>(this->Recv[k].size()) * components);
+  }
+  std::vector<T> out;
+  PairwiseExchange<T>(
+    this->Controller, this->Partners, sendLengths, recvLengths, ValuesTag,
+    [&](size_t k) -> const std::vector<T>& {
+      out.clear();
+      for (vtkIdType p : this->Send[k])
+      {
+        out.insert(out.end(), values + components * p, values + components * (p + 1));
+      }
+      return out;
+    },
+    [&](size_t k, const std::vector<T>& in) {
+      const std::vector<vtkIdType>& ids = this->Recv[k];
+      for (size_t j = 0; j < ids.size(); ++j)
+      {
+        std::copy(in.begin() + components * j, in.begin() + components * (j + 1),
+          values + components * ids[j]);
+      }
+    });
+}
+
+void DistributedMesh::UpdateGhosts(double* values, int components) const
+{
+  this->Exchange(values, components);
+}
+
+void DistributedMesh::UpdateGhosts(int* values, int components) const
+{
+  this->Exchange(values, components);
+}
+
+//------------------------------------------------------------------------------
+bool DistributedMesh::Everywhere(bool local) const
+{
+  if (!this->Controller)
+  {
+    return local;
+  }
+  int in = local ? 1 : 0, out = 0;
+  this->Controller->AllReduce(&in, &out, 1, vtkCommunicator::MIN_OP);
+  return out != 0;
+}
+
+void DistributedMesh::Sum(double* values, int n) const
+{
+  if (!this->Controller || n <= 0)
+  {
+    return;
+  }
+  // Reduce and broadcast: bitwise the same result on every rank.
+  std::vector<double> in(values, values + n);
+  this->Controller->Reduce(in.data(), values, n, vtkCommunicator::SUM_OP, 0);
+  this->Controller->Broadcast(values, n, 0);
+}
+
+void DistributedMesh::Max(double* values, int n) const
+{
+  if (!this->Controller || n <= 0)
+  {
+    return;
+  }
+  std::vector<double> in(values, values + n);
+  this->Controller->AllReduce(in.data(), values, n, vtkCommunicator::MAX_OP);
+}
+
+double DistributedMesh::Sum(double local) const
+{
+  this->Sum(&local, 1);
+  return local;
+}
+
+double DistributedMesh::Max(double local) const
+{
+  this->Max(&local, 1);
+  return local;
+}
+
+vtkIdType DistributedMesh::SumCount(vtkIdType local) const
+{
+  if (!this->Controller)
+  {
+    return local;
+  }
+  long long in = local, out = 0;
+  this->Controller->AllReduce(&in, &out, 1, vtkCommunicator::SUM_OP);
+  return static_cast<vtkIdType>(out);
+}
+
+vtkIdType DistributedMesh::MaxCount(vtkIdType local) const
+{
+  if (!this->Controller)
+  {
+    return local;
+  }
+  long long in = local, out = 0;
+  this->Controller->AllReduce(&in, &out, 1, vtkCommunicator::MAX_OP);
+  return static_cast<vtkIdType>(out);
+}
+
+void DistributedMesh::Reduce(
+  std::initializer_list<double*> sums, std::initializer_list<double*> maxima) const
+{
+  if (!this->Controller)
+  {
+    return;
+  }
+  std::vector<double> values;
+  for (double* v : sums)
+  {
+    values.push_back(*v);
+  }
+  this->Sum(values.data(), static_cast<int>(values.size()));
+  size_t k = 0;
+  for (double* v : sums)
+  {
+    *v = values[k++];
+  }
+  values.clear();
+  for (double* v : maxima)
+  {
+    values.push_back(*v);
+  }
+  this->Max(values.data(), static_cast<int>(values.size()));
+  k = 0;
+  for (double* v : maxima)
+  {
+    *v = values[k++];
+  }
+}
+
+//------------------------------------------------------------------------------
+double DistributedMesh::MeanEdgeLength(const MeshTopology& topology, const double* points) const
+{
+  if (!this->Controller)
+  {
+    return topology.GetMeanEdgeLength();
+  }
+  double figures[2] = { 0.0, 0.0 }; // length sum, edge count
+  const bool haveIds = !this->GlobalIds.empty();
+  for (vtkIdType p = 0; p < topology.GetNumberOfPoints(); ++p)
+  {
+    if (!this->IsOwned(p))
+    {
+      continue;
+    }
+    const vtkIdType* ring = topology.NeighborsBegin(p);
+    for (vtkIdType k = 0, n = topology.NeighborCount(p); k < n; ++k)
+    {
+      const vtkIdType q = ring[k];
+      // Without ghosts the pieces share no edge: count each local edge once.
+      if (haveIds ? this->GlobalIds[q] < this->GlobalIds[p] : q < p)
+      {
+        continue;
+      }
+      const double* a = points + 3 * p;
+      const double* b = points + 3 * q;
+      figures[0] += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+        (a[2] - b[2]) * (a[2] - b[2]));
+      figures[1] += 1.0;
+    }
+  }
+  this->Sum(figures, 2);
+  return figures[1] > 0.0 ? figures[0] / figures[1] : 0.0;
+}
+
+//------------------------------------------------------------------------------
+void DistributedMesh::Statistics(const std::vector<double>& values, int percent, vtkIdType& count,
+  double& mean, double& rms, double& maximum, double& percentile) const
+{
+  if (!this->Controller)
+  {
+    return;
+  }
+  std::vector<double> measured;
+  double sums[2] = { 0.0, 0.0 };
+  double largest = 0.0;
+  for (size_t p = 0; p < values.size(); ++p)
+  {
+    if (this->IsOwned(static_cast<vtkIdType>(p)) && std::isfinite(values[p]))
+    {
+      measured.push_back(values[p]);
+      sums[0] += values[p];
+      sums[1] += values[p] * values[p];
+      largest = std::max(largest, values[p]);
+    }
+  }
+  count = this->SumCount(static_cast<vtkIdType>(measured.size()));
+  this->Sum(sums, 2);
+  largest = this->Max(largest);
+  if (count == 0)
+  {
+    mean = rms = maximum = percentile = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  mean = sums[0] / static_cast<double>(count);
+  rms = std::sqrt(sums[1] / static_cast<double>(count));
+  maximum = largest;
+  // The k-th smallest: the least bit pattern b with #{values <= b} >= k (non-negative doubles
+  // order as their bit patterns).
+  const vtkIdType k = (percent * count + 99) / 100;
+  auto bits = [](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
+  };
+  std::uint64_t low = 0, high = bits(largest);
+  while (low < high)
+  {
+    const std::uint64_t middle = low + (high - low) / 2;
+    vtkIdType below = 0;
+    for (double v : measured)
+    {
+      below += bits(v) <= middle;
+    }
+    if (this->SumCount(below) >= k)
+    {
+      high = middle;
+    }
+    else
+    {
+      low = middle + 1;
+    }
+  }
+  std::memcpy(&percentile, &low, sizeof percentile);
+}
+
+//------------------------------------------------------------------------------
+bool DistributedMesh::ClosedVolume(
+  const MeshTopology& topology, const double* points, double& volume) const
+{
+  if (!this->Controller)
+  {
+    return false;
+  }
+  // A point common to all ranks: the owned point of lowest global id.
+  long long lowest = std::numeric_limits<long long>::max(), globalLowest = 0;
+  long long open = 0, faces = 0;
+  for (vtkIdType p = 0; p < topology.GetNumberOfPoints(); ++p)
+  {
+    if (this->IsOwned(p))
+    {
+      if (topology.Flags(p) & NonFinite)
+      {
+        ++open;
+      }
+      else if (topology.IsReferenced(p) && !this->GlobalIds.empty())
+      {
+        lowest = std::min<long long>(lowest, this->GlobalIds[p]);
+      }
+    }
+  }
+  this->Controller->AllReduce(&lowest, &globalLowest, 1, vtkCommunicator::MIN_OP);
+  double origin[3] = { 0.0, 0.0, 0.0 };
+  for (vtkIdType p = 0; p < topology.GetNumberOfPoints(); ++p)
+  {
+    if (this->IsOwned(p) && !this->GlobalIds.empty() && this->GlobalIds[p] == globalLowest)
+    {
+      std::copy(points + 3 * p, points + 3 * p + 3, origin);
+    }
+  }
+  this->Sum(origin, 3); // one rank contributes, the others add zeros
+
+  double sum = 0.0;
+  for (vtkIdType f = 0; f < topology.GetNumberOfFaces(); ++f)
+  {
+    if (!this->IsOwnedCell(topology.FaceCell(f)))
+    {
+      continue;
+    }
+    ++faces;
+    const vtkIdType* ids = topology.FaceBegin(f);
+    const vtkIdType n = topology.FaceSize(f);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      // Faces using edge (a, b): both sorted incidence lists contain them.
+      const vtkIdType a = ids[k], b = ids[(k + 1) % n];
+      const vtkIdType* fa = topology.PointFacesBegin(a);
+      const vtkIdType* fb = topology.PointFacesBegin(b);
+      const vtkIdType na = topology.PointFaceCount(a), nb = topology.PointFaceCount(b);
+      vtkIdType shared = 0;
+      for (vtkIdType i = 0, j = 0; i < na && j < nb;)
+      {
+        if (fa[i] < fb[j])
+        {
+          ++i;
+        }
+        else if (fb[j] < fa[i])
+        {
+          ++j;
+        }
+        else
+        {
+          ++shared;
+          ++i;
+          ++j;
+        }
+      }
+      open += shared != 2;
+    }
+    const double* p0 = points + 3 * ids[0];
+    const double x[3] = { p0[0] - origin[0], p0[1] - origin[1], p0[2] - origin[2] };
+    for (vtkIdType k = 1; k + 1 < n; ++k)
+    {
+      const double* p1 = points + 3 * ids[k];
+      const double* p2 = points + 3 * ids[k + 1];
+      const double y[3] = { p1[0] - origin[0], p1[1] - origin[1], p1[2] - origin[2] };
+      const double z[3] = { p2[0] - origin[0], p2[1] - origin[1], p2[2] - origin[2] };
+      sum += x[0] * (y[1] * z[2] - y[2] * z[1]) + x[1] * (y[2] * z[0] - y[0] * z[2]) +
+        x[2] * (y[0] * z[1] - y[1] * z[0]);
+    }
+  }
+  long long counts[2] = { open, faces }, total[2] = { 0, 0 };
+  this->Controller->AllReduce(counts, total, 2, vtkCommunicator::SUM_OP);
+  sum = this->Sum(sum);
+  if (total[0] > 0 || total[1] == 0)
+  {
+    return false;
+  }
+  volume = sum / 6.0;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType DistributedMesh::CountShortGhostLayers(const MeshTopology& topology, int rings) const
+{
+  if (!this->Controller)
+  {
+    return 0;
+  }
+  const vtkIdType numPoints = topology.GetNumberOfPoints();
+  // A ghost point misses faces when its owner sees more of them.
+  std::vector<int> faces(static_cast<size_t>(numPoints), 0);
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    faces[p] = static_cast<int>(topology.PointFaceCount(p));
+  }
+  this->UpdateGhosts(faces.data(), 1);
+  std::vector<int> distance(static_cast<size_t>(numPoints), -1);
+  std::vector<vtkIdType> front;
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    if (!this->IsOwned(p) && topology.PointFaceCount(p) < faces[p])
+    {
+      distance[p] = 0;
+      front.push_back(p);
+    }
+  }
+  vtkIdType reached = 0;
+  for (int ring = 1; ring <= rings && !front.empty(); ++ring)
+  {
+    std::vector<vtkIdType> next;
+    for (vtkIdType p : front)
+    {
+      const vtkIdType* ids = topology.NeighborsBegin(p);
+      for (vtkIdType k = 0, n = topology.NeighborCount(p); k < n; ++k)
+      {
+        if (distance[ids[k]] < 0)
+        {
+          distance[ids[k]] = ring;
+          next.push_back(ids[k]);
+          reached += this->IsOwned(ids[k]) ? 1 : 0;
+        }
+      }
+    }
+    front.swap(next);
+  }
+  return this->SumCount(reached);
+}
+
+} // namespace polysmooth

@@ -1,0 +1,47 @@
+# Distributed (MPI) tests: every PolySmooth filter on 2 and 3 ranks gives the serial answer.
+# The wrapped classes in plain VTK pipelines under `mpiexec -np N pvbatch --symmetric`
+# (TestDistributed{Smoothing,Measures}.py), and the plugin through paraview.simple under
+# `mpiexec -np N pvbatch` (TestDistributedPlugin.py). Only with an MPI-enabled pvbatch.
+find_program(POLYSMOOTH_PVBATCH pvbatch)
+find_program(POLYSMOOTH_MPIEXEC NAMES mpiexec mpirun)
+if (NOT POLYSMOOTH_HAS_PARAVIEW OR NOT Python3_FOUND OR NOT POLYSMOOTH_PVBATCH OR
+  NOT POLYSMOOTH_MPIEXEC)
+  message(STATUS "PolySmooth: no ParaView, Python, pvbatch or mpiexec: no distributed tests")
+  return ()
+endif ()
+# Debian's Open MPI: runs as root in containers, more ranks than cores.
+set(POLYSMOOTH_MPIEXEC_FLAGS "--allow-run-as-root;--oversubscribe" CACHE STRING
+  "Flags for mpiexec in the distributed tests (a list)")
+
+set(_polysmooth_mpi_output "${POLYSMOOTH_TEST_OUTPUT_DIR}/MPI")
+file(MAKE_DIRECTORY "${_polysmooth_mpi_output}")
+set(_polysmooth_mpi_environment
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${POLYSMOOTH_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}"
+  "POLYSMOOTH_SAMPLE_DIR=${PROJECT_SOURCE_DIR}/Data"
+  "POLYSMOOTH_MPI_OUTPUT=${_polysmooth_mpi_output}"
+  "VTK_SMP_BACKEND_IN_USE=Sequential")
+
+foreach (ranks IN ITEMS 2 3)
+  foreach (name IN ITEMS Smoothing Measures)
+    set(test "PolySmooth::MPI::${name}::np${ranks}")
+    add_test(NAME "${test}"
+      COMMAND "${POLYSMOOTH_MPIEXEC}" ${POLYSMOOTH_MPIEXEC_FLAGS} -np ${ranks}
+        "${POLYSMOOTH_PVBATCH}" --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributed${name}.py")
+    set_tests_properties("${test}" PROPERTIES
+      ENVIRONMENT "${_polysmooth_mpi_environment}"
+      TIMEOUT 300
+      RUN_SERIAL ON)
+  endforeach ()
+  if (TARGET PolySmooth)
+    set(test "PolySmooth::MPI::Plugin::np${ranks}")
+    add_test(NAME "${test}"
+      COMMAND "${POLYSMOOTH_MPIEXEC}" ${POLYSMOOTH_MPIEXEC_FLAGS} -np ${ranks}
+        "${POLYSMOOTH_PVBATCH}" --force-offscreen-rendering
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedPlugin.py"
+        --plugin "$<TARGET_FILE:PolySmooth>" --data "${PROJECT_SOURCE_DIR}/Data")
+    set_tests_properties("${test}" PROPERTIES
+      ENVIRONMENT "${_polysmooth_mpi_environment}"
+      TIMEOUT 300
+      RUN_SERIAL ON)
+  endif ()
+endforeach ()

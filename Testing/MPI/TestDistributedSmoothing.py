@@ -1,0 +1,145 @@
+"""vtkPolynomialSmoothingFilter on N ranks gives the serial answer.
+
+Run: mpirun -np N pvbatch --symmetric TestDistributedSmoothing.py
+For each case the positions of the owned points (matched by global id), the FitResidual and
+NeighborhoodSize arrays must equal the serial ones to 1e-9 of the mean edge length (the
+differences can only come from summation order), and the convergence table and the global
+figures of every rank must equal the serial ones to the same tolerance and each other bitwise.
+"""
+import numpy as np
+
+import polysmooth
+from polysmooth_mpi_testing import (CONTROLLER, RANK, SIZE, check, compare_points, distribute,
+                                    finish, gather, noisy_sphere, owned_arrays, panel, run_parallel,
+                                    run_serial, table_array)
+
+TOLERANCE = 1e-9
+ARRAYS = ["FitResidual", "NeighborhoodSize"]
+
+
+def smoother(start, end, iterations, boundary, scheme=0):
+    def make():
+        f = polysmooth.vtkPolynomialSmoothingFilter()
+        f.SetStartWidth(start)
+        f.SetEndWidth(end)
+        f.SetNumberOfIterations(iterations)
+        f.SetBoundarySmoothing(boundary)
+        f.SetUpdateScheme(scheme)
+        return f
+    return make
+
+
+def figures(f, data):
+    fd = data.GetFieldData()
+    return np.array([fd.GetArray("NumberOfUnmovedVertices").GetValue(0),
+                     fd.GetArray("MeanEdgeLength").GetValue(0), f.GetNumberOfIterationsRun(),
+                     f.GetNumberOfUnmovedVertices()], float)
+
+
+def run_case(case, mesh, how, make, serial_make=None):
+    source = distribute(mesh, how)
+    par = run_parallel(make, source)
+    out = par.GetOutput()
+    mine = owned_arrays(out, ARRAYS)
+    mine["table"] = table_array(par.GetConvergenceTable())
+    mine["figures"] = figures(par, out)
+    pieces = gather(case, mine)
+    if RANK != 0:
+        return
+    ser = run_serial(serial_make or make, mesh)
+    sout = ser.GetOutput()
+    serial = owned_arrays(sout, ARRAYS)
+    edge = sout.GetFieldData().GetArray("MeanEdgeLength").GetValue(0)
+    worst = compare_points(case, pieces, serial, ARRAYS, edge, TOLERANCE)
+    stable = table_array(ser.GetConvergenceTable())
+    sfig = figures(ser, sout)
+    table_diff = 0.0
+    for r, piece in enumerate(pieces):
+        check(piece["table"].shape == stable.shape,
+              "%s: rank %d table shape %s, serial %s" % (case, r, piece["table"].shape,
+                                                          stable.shape))
+        check(np.array_equal(piece["table"], pieces[0]["table"]),
+              "%s: the tables of rank %d and rank 0 differ" % (case, r))
+        check(np.array_equal(piece["figures"], pieces[0]["figures"]),
+              "%s: the figures of rank %d and rank 0 differ" % (case, r))
+        if piece["table"].shape == stable.shape:
+            # Iteration, Width, UnmovedVertices exact; lengths to the tolerance in edges.
+            exact = [0, 1, 6]
+            check(np.array_equal(piece["table"][:, exact], stable[:, exact]),
+                  "%s: rank %d table counts %s, serial %s"
+                  % (case, r, piece["table"][:, exact].tolist(), stable[:, exact].tolist()))
+            table_diff = max(table_diff, float(np.max(np.abs(piece["table"] - stable))) / edge)
+        check(piece["figures"][[0, 2, 3]].tolist() == sfig[[0, 2, 3]].tolist(),
+              "%s: rank %d unmoved/iterations %s, serial %s" % (case, r, piece["figures"], sfig))
+        check(abs(piece["figures"][1] - sfig[1]) <= TOLERANCE * edge,
+              "%s: rank %d MeanEdgeLength %r, serial %r" % (case, r, piece["figures"][1], sfig[1]))
+    check(table_diff <= TOLERANCE, "%s: tables differ from serial by %.3g edges" % (case, table_diff))
+    moved = np.max(np.linalg.norm(serial["xyz"] - vtk_points(mesh), axis=1)) / edge
+    check(moved > 0.01, "%s: the serial run hardly moved anything (%.3g edges)" % (case, moved))
+    print("%s on %d ranks: max difference %s edges, table %.3g edges; points per rank %s; "
+          "unmoved %d; largest serial move %.3g edges"
+          % (case, SIZE, {k: "%.2g" % v for k, v in worst.items()}, table_diff,
+             [len(p["gid"]) for p in pieces], sfig[0], moved), flush=True)
+
+
+def vtk_points(mesh):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    return vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+
+
+def short_ghosts_case(case, mesh):
+    """Counter-check: a piece given directly with 1 ghost level (no pipeline to ask for more)
+    differs from serial near the piece borders, and the filter says so."""
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.vtkConstants import VTK_STRING
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    generator = distribute(mesh, "d3")
+    generator.BuildIfRequiredOff()
+    generator.SetNumberOfGhostLayers(1)
+    generator.UpdatePiece(RANK, SIZE, 1)
+    piece = vtkPolyData()
+    piece.ShallowCopy(generator.GetOutput())
+    make = smoother(3, 3, 2, False)
+    f = make()
+    messages = []
+
+    @calldata_type(VTK_STRING)
+    def on_warning(obj, event, message):
+        messages.append(message)
+
+    f.AddObserver("WarningEvent", on_warning)
+    f.SetInputData(piece)
+    f.UpdatePiece(RANK, SIZE, 0)
+    mine = owned_arrays(f.GetOutput(), [])
+    mine["warned"] = np.array([any("beyond the ghost layers" in m for m in messages)])
+    pieces = gather(case, mine)
+    if RANK != 0:
+        return
+    ser = run_serial(make, mesh)
+    serial = owned_arrays(ser.GetOutput(), [])
+    edge = ser.GetOutput().GetFieldData().GetArray("MeanEdgeLength").GetValue(0)
+    gid = np.concatenate([p["gid"] for p in pieces])
+    xyz = np.concatenate([p["xyz"] for p in pieces])
+    worst = float(np.max(np.linalg.norm(xyz - serial["xyz"][gid], axis=1))) / edge
+    check(worst > 1e-6, "%s: 1 ghost level for width 3 should change the result, max "
+          "difference %.3g edges" % (case, worst))
+    check(bool(pieces[0]["warned"][0]), "%s: no warning about the missing ghost levels" % case)
+    print("%s on %d ranks: max difference %.3g edges, warned %s"
+          % (case, SIZE, worst, bool(pieces[0]["warned"][0])), flush=True)
+
+
+sample = panel()
+sphere = noisy_sphere()
+run_case("panel-width2", sample, "d3", smoother(2, 2, 3, False))
+run_case("panel-width2-boundary", sample, "d3", smoother(2, 2, 3, True))
+run_case("panel-paper-schedule", sample, "d3", smoother(6, 2, 4, False))
+run_case("sphere-paper-schedule", sphere, "d3", smoother(6, 2, 10, False))
+run_case("sphere-width3-boundary", sphere, "d3", smoother(3, 3, 4, True))
+# The last rank holds no cell at all; Gauss-Seidel falls back to Jacobi on several ranks.
+run_case("sphere-empty-rank", sphere, "empty-last", smoother(3, 2, 3, False))
+run_case("panel-empty-rank", sample, "empty-last", smoother(2, 2, 2, True))
+if SIZE > 1:
+    run_case("sphere-gauss-seidel-fallback", sphere, "d3", smoother(3, 2, 3, False, 1),
+             serial_make=smoother(3, 2, 3, False, 0))
+    short_ghosts_case("panel-short-ghost-layers", sample)
+finish()
