@@ -105,7 +105,7 @@ struct ScanPolygons
 {
   template <typename State>
   void operator()(State& state, const unsigned char* pointFlags, vtkIdType numPoints,
-    unsigned char* fates) const
+    bool anyNonFinite, unsigned char* fates) const
   {
     const auto* offsets = state.GetOffsets()->GetPointer(0);
     const auto* ids = state.GetConnectivity()->GetPointer(0);
@@ -113,16 +113,22 @@ struct ScanPolygons
       for (vtkIdType c = begin; c < end; ++c)
       {
         const vtkIdType first = offsets[c], last = offsets[c + 1];
-        unsigned char fate = last - first < 3 ? TooSmall : Kept;
-        for (vtkIdType k = first; k < last && fate == Kept; ++k)
+        if (last - first < 3)
         {
-          fate = (ids[k] < 0 || ids[k] >= numPoints) ? BadIds : Kept;
+          fates[c] = TooSmall;
+          continue;
         }
-        for (vtkIdType k = first; k < last && fate == Kept; ++k)
+        bool outside = false;
+        for (vtkIdType k = first; k < last; ++k)
         {
-          fate = (pointFlags[ids[k]] & NonFinite) ? UsesNonFinite : Kept;
+          outside |= (ids[k] < 0) | (ids[k] >= numPoints);
         }
-        fates[c] = fate;
+        bool nonFinite = false;
+        for (vtkIdType k = first; k < last && anyNonFinite && !outside; ++k)
+        {
+          nonFinite |= (pointFlags[ids[k]] & NonFinite) != 0;
+        }
+        fates[c] = outside ? BadIds : (nonFinite ? UsesNonFinite : Kept);
       }
     });
   }
@@ -228,7 +234,8 @@ bool MeshTopology::Build(vtkPolyData* input, const double* points)
   this->FirstFaceCell = firstPolygon;
   // What each polygon becomes, in parallel.
   std::vector<unsigned char> fates(static_cast<size_t>(numPolys));
-  polys->Visit(ScanPolygons{}, this->PointFlags.data(), numPoints, fates.data());
+  polys->Visit(ScanPolygons{}, this->PointFlags.data(), numPoints,
+    this->NumberOfNonFinitePoints > 0, fates.data());
   vtkIdType kept = 0;
   for (unsigned char fate : fates)
   {
