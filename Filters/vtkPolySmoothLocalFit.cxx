@@ -820,6 +820,34 @@ void ComputeDifferentials(
   direction(out.Minimum, out.MinimumDirection);
 }
 
+bool SetFrameAtVertex(const MeshTopology& topology, const double* points, vtkIdType i,
+  const double normal[3], LocalFrame& frame)
+{
+  const double* xi = points + 3 * i;
+  const vtkIdType* ring = topology.NeighborsBegin(i);
+  double bestEdge[3] = { 0.0, 0.0, 0.0 };
+  double bestSine = -1.0;
+  for (vtkIdType k = 0, nk = topology.NeighborCount(i); k < nk; ++k)
+  {
+    const double* xj = points + 3 * ring[k];
+    const double e[3] = { xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2] };
+    const double len2 = Dot(e, e);
+    if (!(len2 > 0.0))
+    {
+      continue;
+    }
+    double c[3];
+    Cross(normal, e, c);
+    const double sine2 = Dot(c, c) / len2;
+    if (sine2 > bestSine)
+    {
+      bestSine = sine2;
+      std::copy(e, e + 3, bestEdge);
+    }
+  }
+  return bestSine > 1e-12 && frame.Set(xi, normal, bestEdge);
+}
+
 void VertexFitter::Initialize(vtkIdType numberOfPoints)
 {
   this->Collector.Initialize(numberOfPoints);
@@ -876,30 +904,7 @@ POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
   {
     return false;
   }
-  // u from the incident edge most nearly perpendicular to m.
-  const double* xi = points + 3 * i;
-  const vtkIdType* ring = topology.NeighborsBegin(i);
-  double bestEdge[3] = { 0.0, 0.0, 0.0 };
-  double bestSine = -1.0;
-  for (vtkIdType k = 0, nk = topology.NeighborCount(i); k < nk; ++k)
-  {
-    const double* xj = points + 3 * ring[k];
-    const double e[3] = { xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2] };
-    const double len2 = Dot(e, e);
-    if (!(len2 > 0.0))
-    {
-      continue;
-    }
-    double c[3];
-    Cross(m, e, c);
-    const double sine2 = Dot(c, c) / len2;
-    if (sine2 > bestSine)
-    {
-      bestSine = sine2;
-      std::copy(e, e + 3, bestEdge);
-    }
-  }
-  if (!(bestSine > 1e-12) || !frame.Set(xi, m, bestEdge))
+  if (!SetFrameAtVertex(topology, points, i, m, frame))
   {
     return false;
   }

@@ -67,6 +67,14 @@ struct LocalFrame
   void DirectionToGlobal(const double d[3], double out[3]) const;
 };
 
+/**
+ * The frame of vertex @p i: W = @p normal, U from the incident edge most nearly perpendicular to
+ * it (robust when an edge is near-parallel to the normal), origin at the vertex. False when no
+ * incident edge will do.
+ */
+bool SetFrameAtVertex(const MeshTopology& topology, const double* points, vtkIdType i,
+  const double normal[3], LocalFrame& frame);
+
 struct PolynomialFit
 {
   int Order = 0;

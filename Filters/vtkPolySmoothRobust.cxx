@@ -258,30 +258,7 @@ bool RobustVertexUpdater::FitAlong(const MeshTopology& topology, const double* p
   const double* faceNormals, const double* vertexNormals, vtkIdType i, const double w[3],
   const RobustSettings& settings, LocalFrame& frame, PolynomialFit& fit)
 {
-  // u from the incident edge most nearly perpendicular to w.
-  const double* xi = points + 3 * i;
-  const vtkIdType* ring = topology.NeighborsBegin(i);
-  double bestEdge[3] = { 0.0, 0.0, 0.0 };
-  double bestSine = -1.0;
-  for (vtkIdType k = 0, nk = topology.NeighborCount(i); k < nk; ++k)
-  {
-    const double* xj = points + 3 * ring[k];
-    const double e[3] = { xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2] };
-    const double len2 = Dot(e, e);
-    if (!(len2 > 0.0))
-    {
-      continue;
-    }
-    double c[3];
-    Cross(w, e, c);
-    const double sine2 = Dot(c, c) / len2;
-    if (sine2 > bestSine)
-    {
-      bestSine = sine2;
-      std::copy(e, e + 3, bestEdge);
-    }
-  }
-  if (!(bestSine > 1e-12) || !frame.Set(xi, w, bestEdge))
+  if (!SetFrameAtVertex(topology, points, i, w, frame))
   {
     return false;
   }
