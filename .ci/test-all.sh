@@ -6,16 +6,20 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${JOBS:-$(nproc)}
+# -noreset: an X server that resets when its last client leaves drops clients connecting during the
+# reset, and VTK's X render window aborts when its connection is refused (a test process that
+# closes one render window and opens the next, or ParaView's OpenGL probe, can hit that window).
+XVFB_SERVER_ARGS="-screen 0 1280x1024x24 -noreset"
 
 bash .ci/install-deps.sh
 
 echo "== ParaView build"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$JOBS"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build --output-on-failure -j 1
+xvfb-run -a -s "$XVFB_SERVER_ARGS" ctest --test-dir build --output-on-failure -j 1
 
 echo "== Plain VTK build (VTK_DIR=ParaView's bundled VTK, no ParaView)"
 cmake -S . -B build-vtk -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOLYSMOOTH_USE_PARAVIEW=OFF \
   -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk
 cmake --build build-vtk -j "$JOBS"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build-vtk --output-on-failure -j 1
+xvfb-run -a -s "$XVFB_SERVER_ARGS" ctest --test-dir build-vtk --output-on-failure -j 1

@@ -24,9 +24,17 @@ bool CanRender(std::string& error)
   // VTK's X render window aborts the process when it cannot reach the X server.
   const char* display = std::getenv("DISPLAY");
 #ifdef POLYSMOOTH_HAS_X11
-  if (Display* connection = XOpenDisplay(nullptr))
+  // The probe connection stays open until the process ends. An X server resets itself when its
+  // last client disconnects, and a client connecting during that reset is dropped: closing the
+  // probe here would let the render window's own connection, made a moment later, fail on an Xvfb
+  // started without -noreset (xvfb-run's default), and VTK aborts on that.
+  static Display* probe = nullptr;
+  if (!probe)
   {
-    XCloseDisplay(connection);
+    probe = XOpenDisplay(nullptr);
+  }
+  if (probe)
+  {
     return true;
   }
 #else

@@ -32,11 +32,12 @@ if (NOT POLYSMOOTH_TEST_PYTHON)
   return ()
 endif ()
 
-# Rendering needs an X server: each rendering test gets its own virtual one.
+# Rendering needs an X server: each rendering test gets its own virtual one, kept from resetting
+# between clients (see .ci/test-all.sh).
 find_program(POLYSMOOTH_XVFB_RUN xvfb-run)
 set(_polysmooth_display)
 if (POLYSMOOTH_XVFB_RUN)
-  set(_polysmooth_display "${POLYSMOOTH_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
+  set(_polysmooth_display "${POLYSMOOTH_XVFB_RUN}" -a -s "-screen 0 1280x1024x24 -noreset")
 endif ()
 
 set(_polysmooth_cli_environment
