@@ -90,6 +90,7 @@ if (Python3_FOUND)
   add_subdirectory(Python)
 endif ()
 
+add_subdirectory(Utilities/ExpatReparseFix)
 add_subdirectory(Benchmarks)
 add_subdirectory(QualityBenchmark)
 add_subdirectory(Applications)

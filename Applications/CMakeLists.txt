@@ -37,6 +37,12 @@ add_executable(polysmooth
   Report.cxx
   Report.h)
 list(TRANSFORM _polysmooth_cli_components PREPEND "VTK::" OUTPUT_VARIABLE _polysmooth_cli_targets)
+# PolySmoothExpatFix first: as a direct dependency of the executable its XML_ParserCreate comes
+# before expat's for every VTK library (see Utilities/ExpatReparseFix).
+if (POLYSMOOTH_HAS_EXPAT_FIX)
+  target_link_libraries(polysmooth PRIVATE PolySmooth::ExpatFix)
+  target_compile_definitions(polysmooth PRIVATE POLYSMOOTH_HAS_EXPAT_FIX)
+endif ()
 target_link_libraries(polysmooth PRIVATE PolySmooth::Filters ${_polysmooth_cli_targets})
 target_compile_definitions(polysmooth PRIVATE
   "POLYSMOOTH_VERSION=\"${PROJECT_VERSION}\""

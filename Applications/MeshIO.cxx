@@ -19,6 +19,10 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#ifdef POLYSMOOTH_HAS_EXPAT_FIX
+#include "polysmooth_expat_fix.h"
+#endif
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -99,6 +103,10 @@ bool RunReader(vtkAlgorithm* reader, const std::string& path, MeshFormat format,
   {
     error = "cannot read " + Quote(path) + " as " + FormatName(format) + ": " +
       (messages.empty() ? "the reader failed" : messages);
+    if (messages.find("Error parsing XML") != std::string::npos && !ReadsAppendedXML())
+    {
+      error += " (" + XMLReadingNote() + ")";
+    }
     return false;
   }
   return true;
@@ -168,6 +176,27 @@ bool CheckSurface(vtkPolyData* mesh, const std::string& path, std::string& error
   return true;
 }
 
+}
+
+bool ReadsAppendedXML()
+{
+#ifdef POLYSMOOTH_HAS_EXPAT_FIX
+  return polysmooth_expat_fix_active() != 0;
+#else
+  return true; // PolySmoothExpatFix is built wherever expat defers reparsing
+#endif
+}
+
+std::string XMLReadingNote()
+{
+#ifdef POLYSMOOTH_HAS_EXPAT_FIX
+  return ReadsAppendedXML()
+    ? "XML appended data: readable (PolySmoothExpatFix turns expat's reparse deferral off)"
+    : "XML appended data: NOT readable, PolySmoothExpatFix is not in front of expat; "
+      "set LD_PRELOAD to its libPolySmoothExpatFix.so";
+#else
+  return "XML appended data: readable (expat does not defer reparsing)";
+#endif
 }
 
 MeshFormat FormatOfPath(const std::string& path)
@@ -341,8 +370,9 @@ bool WriteSurface(vtkPolyData* mesh, const std::string& path, bool ascii, std::s
     case MeshFormat::VTP:
     {
       auto vtp = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-      // Inline rather than appended data: VTK 9.2 cannot read appended data back with an
-      // expat that defers reparsing (2.6, and Debian 12's security update of 2.5).
+      // Inline rather than appended data: other VTK 9.1/9.2 programs (Debian 12's ParaView
+      // among them) cannot read appended data through an expat that defers reparsing (2.6,
+      // and Debian 12's security update of 2.5) unless they preload PolySmoothExpatFix.
       if (ascii)
       {
         vtp->SetDataModeToAscii();

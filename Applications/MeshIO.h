@@ -37,6 +37,17 @@ const char* KnownExtensions();
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& error);
 
 /**
+ * True when XML files with appended data can be read in this process: PolySmoothExpatFix is in
+ * front of expat (see Utilities/ExpatReparseFix), or expat does not defer reparsing.
+ */
+bool ReadsAppendedXML();
+
+/**
+ * One line on the above for `--version` and for read errors.
+ */
+std::string XMLReadingNote();
+
+/**
  * Writes @p mesh to @p path in the format of its extension (binary unless @p ascii; OBJ is
  * text always). The file is written under a temporary name beside @p path and renamed, so
  * a failed write leaves no partial file. Returns false with a one-line @p error.

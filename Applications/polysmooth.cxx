@@ -357,7 +357,8 @@ int Run(int argc, char* argv[])
   if (options.Help || options.Version)
   {
     std::cout << (options.Help ? polysmooth_cli::HelpText()
-                               : std::string("polysmooth ") + POLYSMOOTH_VERSION + "\n");
+                               : std::string("polysmooth ") + POLYSMOOTH_VERSION + "\n" +
+          polysmooth_cli::XMLReadingNote() + "\n");
     return Success;
   }
   console.SetQuiet(options.Quiet);

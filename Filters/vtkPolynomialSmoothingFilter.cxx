@@ -559,8 +559,11 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   const vtkIdType shortOf = distributed.CountShortGhostLayers(topology, rings);
   if (shortOf > 0 && distributed.GetLocalProcessId() == 0)
   {
+    // Conservative: a point counts when it is within the widest width + 1 rings of a ghost
+    // point missing faces, whether or not its fit ends up using them.
     vtkWarningMacro(<< shortOf << " owned vertices read points whose faces lie beyond the ghost "
-                    "layers of their piece; their results differ from a serial run.");
+                    "layers of their piece; their results can differ from a serial run (more "
+                    "ghost layers upstream help).");
   }
 
   std::vector<unsigned char> movable(static_cast<size_t>(numPoints), 0);

@@ -1,12 +1,15 @@
 """Round trips of every format on the bundled sample: the command writes PLY, STL, OBJ, VTP and
 legacy VTK (binary and text) with the points and cells preserved and the moved points written,
-and reads each format as input with the same result."""
+and reads each format as input with the same result, VTP also with appended data (VTK's and
+ParaView's default, which VTK 9.2 cannot read through Debian 12's expat without
+PolySmoothExpatFix)."""
 import os
 
 import numpy as np
 from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
 from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
 from vtkmodules.vtkIOPLY import vtkPLYWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 from polysmooth_cli_testing import (Checker, arguments, corner_points, points, polygons,
                                     read_mesh, run)
@@ -103,6 +106,24 @@ def main():
         if check.expect(code == 0, "reading %s failed (%d): %s" % (path, code, err)):
             compare(check, "input" + extension, read_mesh(result_path), reference,
                     exact=extension != ".stl")
+
+    # VTP input with appended data, base64 (VTK's default) and raw (ParaView's Save Data), both
+    # compressed; and inline binary.
+    for mode in ("appended", "appended_raw", "binary"):
+        path = os.path.join(args.work, "input_%s.vtp" % mode)
+        writer = vtkXMLPolyDataWriter()
+        if mode == "binary":
+            writer.SetDataModeToBinary()
+        else:
+            writer.SetDataModeToAppended()
+            writer.SetEncodeAppendedData(mode == "appended")
+        writer.SetFileName(path)
+        writer.SetInputData(noisy)
+        check.expect(writer.Write() == 1, "could not write " + path)
+        result_path = os.path.join(args.work, "from_input_%s.vtp" % mode)
+        code, out, err = run(args.polysmooth, [path, "-o", result_path] + QUICK, args.work)
+        if check.expect(code == 0, "reading %s failed (%d): %s" % (path, code, err)):
+            compare(check, "input_%s.vtp" % mode, read_mesh(result_path), reference, exact=True)
 
     # The default output name, beside the input.
     copy = os.path.join(args.work, "copy.ply")

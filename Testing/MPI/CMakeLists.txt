@@ -1,8 +1,11 @@
 # Distributed (MPI) tests: every PolySmooth filter on 2 and 3 ranks gives the serial answer.
 # The wrapped classes in plain VTK pipelines under `mpiexec -np N pvbatch --symmetric`
 # (TestDistributed{Smoothing,Measures}.py), and the plugin through paraview.simple under
-# `mpiexec -np N pvbatch` (TestDistributedPlugin.py). Only with an MPI-enabled pvbatch.
+# `mpiexec -np N pvbatch` and from pvpython connected to `mpiexec -np N pvserver`
+# (TestDistributedPlugin.py). Only with an MPI-enabled pvbatch.
 find_program(POLYSMOOTH_PVBATCH pvbatch)
+find_program(POLYSMOOTH_PVSERVER pvserver)
+find_program(POLYSMOOTH_PVPYTHON pvpython)
 find_program(POLYSMOOTH_MPIEXEC NAMES mpiexec mpirun)
 if (NOT POLYSMOOTH_HAS_PARAVIEW OR NOT Python3_FOUND OR NOT POLYSMOOTH_PVBATCH OR
   NOT POLYSMOOTH_MPIEXEC)
@@ -12,6 +15,13 @@ endif ()
 # Debian's Open MPI: runs as root in containers, more ranks than cores.
 set(POLYSMOOTH_MPIEXEC_FLAGS "--allow-run-as-root;--oversubscribe" CACHE STRING
   "Flags for mpiexec in the distributed tests (a list)")
+
+# RedistributeDataSet sends its pieces as XML with appended data: Debian 12's expat needs
+# PolySmoothExpatFix in front of it in every rank (see Utilities/ExpatReparseFix).
+set(_polysmooth_mpi_preload)
+if (POLYSMOOTH_HAS_EXPAT_FIX)
+  set(_polysmooth_mpi_preload -x "LD_PRELOAD=$<TARGET_FILE:PolySmoothExpatFix>")
+endif ()
 
 set(_polysmooth_mpi_output "${POLYSMOOTH_TEST_OUTPUT_DIR}/MPI")
 file(MAKE_DIRECTORY "${_polysmooth_mpi_output}")
@@ -25,23 +35,41 @@ foreach (ranks IN ITEMS 2 3)
   foreach (name IN ITEMS Smoothing Measures)
     set(test "PolySmooth::MPI::${name}::np${ranks}")
     add_test(NAME "${test}"
-      COMMAND "${POLYSMOOTH_MPIEXEC}" ${POLYSMOOTH_MPIEXEC_FLAGS} -np ${ranks}
-        "${POLYSMOOTH_PVBATCH}" --symmetric "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributed${name}.py")
+      COMMAND "${POLYSMOOTH_MPIEXEC}" ${POLYSMOOTH_MPIEXEC_FLAGS} ${_polysmooth_mpi_preload}
+        -np ${ranks} "${POLYSMOOTH_PVBATCH}" --symmetric
+        "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributed${name}.py")
     set_tests_properties("${test}" PROPERTIES
       ENVIRONMENT "${_polysmooth_mpi_environment}"
       TIMEOUT 300
       RUN_SERIAL ON)
   endforeach ()
   if (TARGET PolySmooth)
-    set(test "PolySmooth::MPI::Plugin::np${ranks}")
-    add_test(NAME "${test}"
-      COMMAND "${POLYSMOOTH_MPIEXEC}" ${POLYSMOOTH_MPIEXEC_FLAGS} -np ${ranks}
-        "${POLYSMOOTH_PVBATCH}" --force-offscreen-rendering
-        "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedPlugin.py"
-        --plugin "$<TARGET_FILE:PolySmooth>" --data "${PROJECT_SOURCE_DIR}/Data")
-    set_tests_properties("${test}" PROPERTIES
-      ENVIRONMENT "${_polysmooth_mpi_environment}"
-      TIMEOUT 300
-      RUN_SERIAL ON)
+    foreach (split IN ITEMS RedistributeDataSet D3)
+      set(test "PolySmooth::MPI::Plugin::${split}::np${ranks}")
+      add_test(NAME "${test}"
+        COMMAND "${POLYSMOOTH_MPIEXEC}" ${POLYSMOOTH_MPIEXEC_FLAGS} ${_polysmooth_mpi_preload}
+          -np ${ranks} "${POLYSMOOTH_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedPlugin.py"
+          --plugin "$<TARGET_FILE:PolySmooth>" --data "${PROJECT_SOURCE_DIR}/Data" --split ${split})
+      set_tests_properties("${test}" PROPERTIES
+        ENVIRONMENT "${_polysmooth_mpi_environment}"
+        TIMEOUT 300
+        RUN_SERIAL ON)
+    endforeach ()
+    # A client-server session: pvpython connects to `mpiexec -np N pvserver`.
+    if (POLYSMOOTH_PVSERVER AND POLYSMOOTH_PVPYTHON)
+      set(_polysmooth_server "${POLYSMOOTH_MPIEXEC}" ${POLYSMOOTH_MPIEXEC_FLAGS}
+        ${_polysmooth_mpi_preload} -np ${ranks} "${POLYSMOOTH_PVSERVER}")
+      string(REPLACE ";" "|" _polysmooth_server "${_polysmooth_server}")
+      set(test "PolySmooth::MPI::PVServer::np${ranks}")
+      add_test(NAME "${test}"
+        COMMAND "${POLYSMOOTH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedPlugin.py"
+          --plugin "$<TARGET_FILE:PolySmooth>" --data "${PROJECT_SOURCE_DIR}/Data"
+          --split RedistributeDataSet --server "${_polysmooth_server}")
+      set_tests_properties("${test}" PROPERTIES
+        ENVIRONMENT "${_polysmooth_mpi_environment}"
+        TIMEOUT 300
+        RUN_SERIAL ON)
+    endif ()
   endif ()
 endforeach ()

@@ -42,6 +42,8 @@ def smoothing():
     f.SetStartWidth(4)
     f.SetEndWidth(2)
     f.SetNumberOfIterations(3)
+    # Double output whatever the split does to the point type (see TestDistributedSmoothing).
+    f.SetOutputPointsPrecision(polysmooth.vtkPolynomialSmoothingFilter.DOUBLE_PRECISION)
     return f
 
 
@@ -150,11 +152,11 @@ def displacement_case(case, mesh, how, mode):
 
 sample = panel()
 sphere = noisy_sphere()
-curvature_case("curvature-fitted-panel", sample, "d3", 1, 2)
+curvature_case("curvature-fitted-panel", sample, "redistribute", 1, 2)
 curvature_case("curvature-fitted-sphere-empty-rank", sphere, "empty-last", 1, 3)
 curvature_case("curvature-one-ring-panel", sample, "d3", 0, 2)
-reflection_case("reflection-fitted-panel", sample, "d3")
-displacement_case("displacement-same-topology-sphere", sphere, "d3", 0)
+reflection_case("reflection-fitted-panel", sample, "redistribute")
+displacement_case("displacement-same-topology-sphere", sphere, "redistribute", 0)
 displacement_case("displacement-same-topology-panel-empty-rank", sample, "empty-last", 0)
 displacement_case("displacement-closest-point-sphere-empty-rank", sphere, "empty-last", 1)
 finish()

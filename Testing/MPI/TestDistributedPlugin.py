@@ -1,28 +1,106 @@
 """The plugin in an MPI pvbatch session (paraview.simple, the script runs on rank 0, the data on
-every rank): the README pipeline D3 -> Extract Surface -> Ghost Cells -> Polynomial Smoothing
-gives the answer of the same filter on the undistributed surface (all of it on rank 0).
+every rank): the README pipeline RedistributeDataSet (or D3) -> Extract Surface -> Ghost Cells ->
+Polynomial Smoothing gives the answer of the same filter on the undistributed surface (all of it
+on rank 0).
 
 Run: mpirun -np N pvbatch TestDistributedPlugin.py --plugin <PolySmooth.so> --data <Data dir>
+       [--split RedistributeDataSet|D3]
+(RedistributeDataSet needs LD_PRELOAD=<build>/lib/libPolySmoothExpatFix.so on Debian 12.)
+
+The same in a client-server session: `pvpython TestDistributedPlugin.py --server "mpiexec|...|
+pvserver" ...` starts that command (arguments separated by '|') with a free port and a connection
+id, connects to it, loads the plugin on both sides, checks, disconnects and stops the server.
 """
 import argparse
+import atexit
+import os
+import random
+import signal
+import socket
+import subprocess
+import threading
+import time
 
 import numpy as np
 from paraview import servermanager
-from paraview.simple import (D3, ExtractSurface, GenerateGlobalIds, GhostCellsGenerator,
-                             LoadPlugin, XMLPolyDataReader)
+from paraview.simple import (Connect, D3, Disconnect, ExtractSurface, GenerateGlobalIds,
+                             GhostCellsGenerator, LoadPlugin, RedistributeDataSet,
+                             XMLPolyDataReader)
+from paraview.modules.vtkRemotingCore import vtkRemotingCoreConfiguration
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 parser = argparse.ArgumentParser()
 parser.add_argument("--plugin", required=True)
 parser.add_argument("--data", required=True)
+parser.add_argument("--split", choices=("RedistributeDataSet", "D3"), default="RedistributeDataSet")
+parser.add_argument("--server", help="pvserver command line, arguments separated by '|'")
 args, _ = parser.parse_known_args()
-LoadPlugin(args.plugin, ns=globals())
+
+
+def start_server(command):
+    """The server listening on a free port; returns the process and the port."""
+    with socket.socket() as probe:
+        probe.bind(("localhost", 0))
+        port = probe.getsockname()[1]
+    connect_id = random.randint(1, 1 << 30)
+    # pvpython initialised MPI as a singleton: its Open MPI variables would make the server's
+    # mpiexec take itself for a child of this process and stop.
+    environment = {k: v for k, v in os.environ.items()
+                   if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
+    server = subprocess.Popen(
+        command.split("|") + ["--server-port=%d" % port, "--connect-id=%d" % connect_id],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True,
+        env=environment)
+    ready = threading.Event()
+    lines = []
+
+    def follow():
+        for line in server.stdout:
+            lines.append(line)
+            if not STOPPING.is_set():  # not the report of the SIGTERM that ends it
+                print("pvserver: " + line, end="", flush=True)
+            if "Accepting connection" in line:
+                ready.set()
+    threading.Thread(target=follow, daemon=True).start()
+    deadline = time.time() + 120
+    while not ready.wait(0.2):
+        if server.poll() is not None or time.time() > deadline:
+            stop_server(server)
+            raise RuntimeError("pvserver did not start: %s" % "".join(lines[-20:]))
+    return server, port, connect_id
+
+
+STOPPING = threading.Event()
+
+
+def stop_server(server):
+    STOPPING.set()
+    if server.poll() is None:
+        os.killpg(server.pid, signal.SIGTERM)
+        try:
+            server.wait(30)
+        except subprocess.TimeoutExpired:
+            os.killpg(server.pid, signal.SIGKILL)
+            server.wait()
+
+
+server = None
+if args.server:
+    server, port, connect_id = start_server(args.server)
+    atexit.register(stop_server, server)  # on failures too
+    vtkRemotingCoreConfiguration.GetInstance().SetConnectID(connect_id)
+    Connect("localhost", port)
+# On the server (the proxies' definitions come back to the client from there), or in pvbatch.
+LoadPlugin(args.plugin, remote=server is not None, ns=globals())
 
 ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 reader = XMLPolyDataReader(FileName=[args.data + "/panel_noisy.vtp"])
 ids = GenerateGlobalIds(Input=reader)
-distributed = GhostCellsGenerator(Input=ExtractSurface(Input=D3(Input=ids)))
-settings = dict(StartWidth=3, EndWidth=2, NumberOfIterations=3)
+split_filter = RedistributeDataSet if args.split == "RedistributeDataSet" else D3
+distributed = GhostCellsGenerator(Input=ExtractSurface(Input=split_filter(Input=ids)))
+# Double output: RedistributeDataSet turns the float points into double ones, and "same as
+# input" would then compare double positions with float ones.
+settings = dict(StartWidth=3, EndWidth=2, NumberOfIterations=3, OutputPointsPrecision="Double")
 whole = PolynomialSmoothing(Input=ids, **settings)  # noqa: F821 (from the plugin)
 split = PolynomialSmoothing(Input=distributed, **settings)  # noqa: F821
 
@@ -40,6 +118,8 @@ def owned(proxy):
 
 
 failures = []
+if ranks < 2:
+    failures.append("the session has %d data partition(s): nothing was distributed" % ranks)
 for proxy in (whole, split):
     proxy.UpdatePipeline()
     proxy.UpdatePropertyInformation()
@@ -50,7 +130,8 @@ if not np.array_equal(gw, gs) or len(np.unique(gs)) != 50052:
                     % (len(gw), len(gs), len(np.unique(gs))))
 else:
     worst = float(np.max(np.abs(xw - xs))) / edge
-    print("plugin on %d ranks: max difference %.3g edges" % (ranks, worst), flush=True)
+    print("plugin on %d ranks split by %s: max difference %.3g edges" % (ranks, args.split, worst),
+          flush=True)
     if not worst <= 1e-9:
         failures.append("positions differ by %.3g edges" % worst)
 if abs(edge - edge_split) > 1e-12 * edge:
@@ -59,5 +140,7 @@ unmoved = [p.GetPropertyValue("NumberOfUnmovedVertices") for p in (whole, split)
 if unmoved[0] != unmoved[1]:
     failures.append("NumberOfUnmovedVertices %s" % unmoved)
 print("unmoved %s" % unmoved, flush=True)
+if server is not None:
+    Disconnect()
 if failures:
     raise RuntimeError("; ".join(failures))

@@ -25,6 +25,9 @@ def smoother(start, end, iterations, boundary, scheme=0):
         f.SetNumberOfIterations(iterations)
         f.SetBoundarySmoothing(boundary)
         f.SetUpdateScheme(scheme)
+        # RedistributeDataSet hands float points on as double, so "same as input" would give
+        # double there and float in the serial run: compare the computed positions instead.
+        f.SetOutputPointsPrecision(polysmooth.vtkPolynomialSmoothingFilter.DOUBLE_PRECISION)
         return f
     return make
 
@@ -130,10 +133,11 @@ def short_ghosts_case(case, mesh):
 
 sample = panel()
 sphere = noisy_sphere()
-run_case("panel-width2", sample, "d3", smoother(2, 2, 3, False))
-run_case("panel-width2-boundary", sample, "d3", smoother(2, 2, 3, True))
-run_case("panel-paper-schedule", sample, "d3", smoother(6, 2, 4, False))
-run_case("sphere-paper-schedule", sphere, "d3", smoother(6, 2, 10, False))
+run_case("panel-width2", sample, "redistribute", smoother(2, 2, 3, False))
+run_case("panel-width2-boundary", sample, "redistribute", smoother(2, 2, 3, True))
+run_case("panel-paper-schedule", sample, "redistribute", smoother(6, 2, 4, False))
+run_case("sphere-paper-schedule", sphere, "redistribute", smoother(6, 2, 10, False))
+# D3 splits differently (kd-tree); the answer must not depend on the split.
 run_case("sphere-width3-boundary", sphere, "d3", smoother(3, 3, 4, True))
 # The last rank holds no cell at all; Gauss-Seidel falls back to Jacobi on several ranks.
 run_case("sphere-empty-rank", sphere, "empty-last", smoother(3, 2, 3, False))

@@ -1,7 +1,8 @@
 """Shared pieces of the distributed (MPI) tests, run as `mpirun -np N pvbatch --symmetric <test>.py`.
 
 Every rank builds the same full surface with global point ids 0..n-1. The distributed run splits
-it over the ranks (D3, or a split by cell centre that can leave ranks empty), generates ghost
+it over the ranks (RedistributeDataSet's vtkRedistributeDataSetFilter, D3's
+vtkPDistributedDataFilter, or a split by cell centre that can leave ranks empty), generates ghost
 cells on request (vtkGhostCellsGenerator, BuildIfRequired) and runs the filter on every rank. The
 serial reference runs on rank 0 with a vtkDummyController as the global controller. Every rank
 writes what it owns to a .npz file; rank 0 matches the points by global id and compares.
@@ -15,7 +16,7 @@ from vtkmodules.vtkCommonCore import VTK_ID_TYPE, vtkIdList, vtkIntArray, vtkPoi
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkExtractCells
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
-from vtkmodules.vtkFiltersParallelDIY2 import vtkGhostCellsGenerator
+from vtkmodules.vtkFiltersParallelDIY2 import vtkGhostCellsGenerator, vtkRedistributeDataSetFilter
 from vtkmodules.vtkFiltersParallelGeometry import vtkPDistributedDataFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from vtkmodules.vtkParallelCore import vtkCommunicator, vtkDummyController, vtkMultiProcessController
@@ -108,9 +109,17 @@ def mean_edge(mesh):
 
 
 def distribute(mesh, how):
-    """This rank's piece, before ghost cells: 'd3' (D3 from rank 0) or 'empty-last' (a split by
-    cell centre x over ranks 0..SIZE-2, the last rank holding no cell at all)."""
-    if how == "d3":
+    """This rank's piece, before ghost cells: 'redistribute' (RedistributeDataSet from rank 0;
+    its pieces travel between ranks as XML with appended data, which needs PolySmoothExpatFix on
+    Debian 12), 'd3' (D3 from rank 0) or 'empty-last' (a split by cell centre x over ranks
+    0..SIZE-2, the last rank holding no cell at all)."""
+    if how == "redistribute":
+        local = mesh if RANK == 0 else vtkPolyData()
+        redistribute = vtkRedistributeDataSetFilter()
+        redistribute.SetController(CONTROLLER)
+        redistribute.SetInputData(local)
+        source = redistribute
+    elif how == "d3":
         local = mesh if RANK == 0 else vtkPolyData()
         d3 = vtkPDistributedDataFilter()
         d3.SetController(CONTROLLER)
