@@ -137,6 +137,7 @@ run_case("panel-width2", sample, "redistribute", smoother(2, 2, 3, False))
 run_case("panel-width2-boundary", sample, "redistribute", smoother(2, 2, 3, True))
 run_case("panel-paper-schedule", sample, "redistribute", smoother(6, 2, 4, False))
 run_case("sphere-paper-schedule", sphere, "redistribute", smoother(6, 2, 10, False))
+run_case("sphere-width3", sphere, "redistribute", smoother(3, 3, 4, False))
 # D3 splits differently (kd-tree); the answer must not depend on the split.
 run_case("sphere-width3-boundary", sphere, "d3", smoother(3, 3, 4, True))
 # The last rank holds no cell at all; Gauss-Seidel falls back to Jacobi on several ranks.
