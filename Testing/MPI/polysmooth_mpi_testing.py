@@ -113,18 +113,11 @@ def distribute(mesh, how):
     its pieces travel between ranks as XML with appended data, which needs PolySmoothExpatFix on
     Debian 12), 'd3' (D3 from rank 0) or 'empty-last' (a split by cell centre x over ranks
     0..SIZE-2, the last rank holding no cell at all)."""
-    if how == "redistribute":
-        local = mesh if RANK == 0 else vtkPolyData()
-        redistribute = vtkRedistributeDataSetFilter()
-        redistribute.SetController(CONTROLLER)
-        redistribute.SetInputData(local)
-        source = redistribute
-    elif how == "d3":
-        local = mesh if RANK == 0 else vtkPolyData()
-        d3 = vtkPDistributedDataFilter()
-        d3.SetController(CONTROLLER)
-        d3.SetInputData(local)
-        source = d3
+    if how in ("redistribute", "d3"):
+        split = {"redistribute": vtkRedistributeDataSetFilter, "d3": vtkPDistributedDataFilter}
+        source = split[how]()
+        source.SetController(CONTROLLER)
+        source.SetInputData(mesh if RANK == 0 else vtkPolyData())
     else:
         xyz = vtk_to_numpy(mesh.GetPoints().GetData())
         conn = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
