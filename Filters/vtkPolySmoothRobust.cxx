@@ -110,7 +110,7 @@ void FilterFaceNormals(const MeshTopology& topology, const FaceNeighborhoods& ne
   }
   std::vector<double> areas, centroids;
   FaceAreasAndCentroids(topology, points, areas, centroids);
-  const double sigmaS = settings.SpatialSigma * topology.GetMeanEdgeLength();
+  const double sigmaS = settings.SpatialSigma * settings.MeanEdgeLength;
   const double spatial = sigmaS > 0.0 ? 1.0 / (2.0 * sigmaS * sigmaS) : 0.0;
   const double range =
     settings.RangeSigma > 0.0 ? 1.0 / (2.0 * settings.RangeSigma * settings.RangeSigma) : 0.0;

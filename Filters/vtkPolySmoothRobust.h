@@ -12,7 +12,7 @@
  *  - FilterFaceNormals(): bilateral filtering of the face normals. Each pass replaces n_f by
  *    the normalised sum over the faces g sharing a vertex with f (f included) of
  *    A_g exp(-|c_f - c_g|^2 / 2 s_s^2) exp(-|n_f - n_g|^2 / 2 s_r^2) n_g, with A the face area,
- *    c the centroid, s_s = SpatialSigma mean edge lengths and s_r = RangeSigma (a chord length
+ *    c the centroid, s_s = SpatialSigma x MeanEdgeLength and s_r = RangeSigma (a chord length
  *    between unit normals). Jacobi passes: the result does not depend on the number of threads.
  *    Vertex normals, median normals and erosion then use the filtered normals; the fit still
  *    uses the vertex positions.
@@ -69,6 +69,7 @@ struct NormalFilterSettings
   int Passes = 20;
   double SpatialSigma = 1.0; // mean edge lengths
   double RangeSigma = 0.5;   // chord |n_f - n_g| between unit normals
+  double MeanEdgeLength = 1.0; // the unit of SpatialSigma (global when distributed)
 };
 
 /**

@@ -3,6 +3,7 @@
 #include "vtkPolySmoothDistributed.h"
 #include "vtkPolySmoothLocalFit.h"
 #include "vtkPolySmoothNormals.h"
+#include "vtkPolySmoothRobust.h"
 #include "vtkPolySmoothTopology.h"
 
 #include "vtkCellData.h"
@@ -447,12 +448,88 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
   output->GetFieldData()->AddArray(meanEdge);
 }
 
+// The robust mode's per-vertex outcomes in the arrays the paper mode fills.
+void StoreOutcomes(const std::vector<polysmooth::RobustOutcome>& outcomes,
+  const std::vector<unsigned char>& movable, std::vector<double>& residual,
+  std::vector<int>& neighborhoodSize, std::vector<unsigned char>& failed)
+{
+  for (size_t p = 0; p < outcomes.size(); ++p)
+  {
+    const polysmooth::RobustOutcome& outcome = outcomes[p];
+    residual[p] = outcome.Residual;
+    neighborhoodSize[p] = outcome.NumberOfPoints;
+    failed[p] = (movable[p] && !outcome.Fitted ? NotFitted : 0) |
+      (outcome.CoveredComponent ? CoveredComponent : 0);
+  }
+}
+
+double MeanResidual(const std::vector<double>& residual, const std::vector<int>& size)
+{
+  double sum = 0.0;
+  vtkIdType count = 0;
+  for (size_t p = 0; p < residual.size(); ++p)
+  {
+    if (size[p] > 0)
+    {
+      sum += residual[p];
+      ++count;
+    }
+  }
+  return count ? sum / count : 0.0;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
 vtkPolynomialSmoothingFilter::vtkPolynomialSmoothingFilter()
 {
   this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+void vtkPolynomialSmoothingFilter::SetPreset(int preset)
+{
+  const int from = this->Preset;
+  const int to = std::min(std::max(preset, static_cast<int>(PAPER)), static_cast<int>(ROBUST));
+  if (to == from)
+  {
+    return;
+  }
+  // Only the knobs still at the old preset's value follow: the result does not depend on the
+  // order in which the preset and the other knobs are set (ParaView pushes properties in its
+  // own order, and a state file holds only the changed ones).
+  auto follow = [&](auto& knob, int paper, int robust) {
+    if (knob == (from == ROBUST ? robust : paper))
+    {
+      knob = to == ROBUST ? robust : paper;
+    }
+  };
+  follow(this->PolynomialOrder, 3, 2);
+  follow(this->NumberOfIterations, 10, 20);
+  follow(this->EndWidth, 2, 3);
+  follow(this->NormalFiltering, 0, 1);
+  follow(this->FaceBasedErosion, 0, 1);
+  follow(this->ConnectedErosion, 0, 1);
+  follow(this->MultiSurfaceUpdate, 0, 1);
+  this->Preset = to;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPolynomialSmoothingFilter::UsesRobustMode() const
+{
+  return this->NormalFiltering || this->FaceBasedErosion || this->ConnectedErosion ||
+    this->MultiSurfaceUpdate || this->AutomaticParameters;
+}
+
+//------------------------------------------------------------------------------
+int vtkPolynomialSmoothingFilter::GetNumberOfRingsRead() const
+{
+  // The widest width + 1 (growth fallback); each pass of the normal filtering reads one ring of
+  // faces further.
+  const int rings = std::max(this->StartWidth, this->EndWidth) + 1;
+  const bool filtering = this->UsesRobustMode() && this->NormalFiltering;
+  return rings +
+    (filtering ? std::max(this->NormalFilteringFirstPasses, this->NormalFilteringPasses) : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -555,7 +632,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     return 1;
   }
   ReportTopology(this, topology, original);
-  const int rings = std::max(this->StartWidth, this->EndWidth) + 1;
+  const int rings = this->GetNumberOfRingsRead();
   const vtkIdType shortOf = distributed.CountShortGhostLayers(topology, rings);
   if (shortOf > 0 && distributed.GetLocalProcessId() == 0)
   {
@@ -594,6 +671,50 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   vtkIdType covered = 0;
   vtkSMPThreadLocal<polysmooth::VertexFitter> fitters;
 
+  // The robust mode: its own iteration (filtered normals, face-based connected erosion,
+  // multi-surface update), Jacobi only.
+  const bool robust = this->UsesRobustMode();
+  polysmooth::RobustIteration robustIteration;
+  polysmooth::RobustSettings robustSettings;
+  polysmooth::NormalFilterSettings normalFilter;
+  std::vector<polysmooth::RobustOutcome> outcomes;
+  double erosionAngle = this->ErosionAngle;
+  this->EstimatedNoiseLevel = 0.0;
+  if (robust)
+  {
+    if (this->UpdateScheme == GAUSS_SEIDEL)
+    {
+      vtkWarningMacro("The robust knobs (NormalFiltering, FaceBasedErosion, ConnectedErosion, "
+                      "MultiSurfaceUpdate, AutomaticParameters) update Jacobi only: UpdateScheme "
+                      "Gauss-Seidel is ignored.");
+    }
+    robustIteration.Initialize(topology);
+    robustSettings.FaceBasedErosion = this->FaceBasedErosion;
+    robustSettings.ConnectedErosion = this->ConnectedErosion;
+    robustSettings.MultiSurfaceUpdate = this->MultiSurfaceUpdate;
+    robustSettings.ClusterAngle = this->ClusterAngle;
+    robustSettings.MaximumSurfaceMove = this->MaximumSurfaceMove;
+    robustSettings.MaximumErosionAngle = this->MaximumErosionAngle;
+    robustSettings.MinimumPointsFactor = this->MinimumPointsPerCoefficient;
+    robustSettings.MeanEdgeLength = meanEdge;
+    normalFilter.SpatialSigma = this->NormalFilteringSpatialSigma;
+    normalFilter.MeanEdgeLength = meanEdge;
+    normalFilter.RangeSigma = this->NormalFilteringRangeSigma;
+    if (this->AutomaticParameters && this->NumberOfIterations > 0)
+    {
+      // A first iteration whose positions are discarded: its residuals measure the noise.
+      robustSettings.Fit.Order = this->PolynomialOrder;
+      robustSettings.Fit.Width = this->GetWidthOfIteration(0);
+      robustSettings.Fit.ErosionAngle = this->ErosionAngle;
+      normalFilter.Passes = this->NormalFiltering ? this->NormalFilteringFirstPasses : 0;
+      robustIteration.Run(topology, current.data(), next.data(), movable.data(), normalFilter,
+        robustSettings, outcomes);
+      this->EstimatedNoiseLevel = polysmooth::EstimateNoiseLevel(outcomes, meanEdge);
+      erosionAngle = polysmooth::ErosionAngleForNoiseLevel(this->EstimatedNoiseLevel);
+    }
+  }
+  double previousResidual = -1.0;
+
   for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
   {
 #if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
@@ -607,21 +728,38 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     polysmooth::FitSettings settings;
     settings.Order = this->PolynomialOrder;
     settings.Width = this->GetWidthOfIteration(iteration);
-    settings.ErosionAngle = this->ErosionAngle;
+    settings.ErosionAngle = erosionAngle;
 
-    const vtkIdType degenerate =
-      polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals);
+    vtkIdType degenerate = 0;
+    if (robust)
+    {
+      robustSettings.Fit = settings;
+      normalFilter.Passes = !this->NormalFiltering ? 0
+        : iteration == 0                           ? this->NormalFilteringFirstPasses
+                                                   : this->NormalFilteringPasses;
+      degenerate = robustIteration.Run(topology, current.data(), next.data(), movable.data(),
+        normalFilter, robustSettings, outcomes);
+      StoreOutcomes(outcomes, movable, residual, neighborhoodSize, failed);
+    }
+    else
+    {
+      degenerate = polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals);
+      polysmooth::ComputeVertexNormals(topology, current.data(), faceNormals.data(), vertexNormals);
+      polysmooth::ComputeMedianNormals(
+        topology, faceNormals.data(), vertexNormals.data(), medianNormals);
+    }
     if (iteration == 0 && degenerate > 0)
     {
       vtkWarningMacro(<< degenerate
                       << " faces have zero area; they are left out of the normals (their "
                          "vertices still take part through their other faces).");
     }
-    polysmooth::ComputeVertexNormals(topology, current.data(), faceNormals.data(), vertexNormals);
-    polysmooth::ComputeMedianNormals(
-      topology, faceNormals.data(), vertexNormals.data(), medianNormals);
 
-    if (this->UpdateScheme == JACOBI || distributed.IsParallel())
+    if (robust)
+    {
+      // Done above: the robust iteration has its own vertex loop.
+    }
+    else if (this->UpdateScheme == JACOBI || distributed.IsParallel())
     {
       JacobiUpdate update(topology, current.data(), next.data(), vertexNormals.data(),
         medianNormals.data(), movable.data(), settings, residual.data(), neighborhoodSize.data(),
@@ -692,6 +830,16 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       break;
     }
+    if (this->ResidualTolerance > 0.0)
+    {
+      const double meanResidual = MeanResidual(residual, neighborhoodSize);
+      if (previousResidual >= 0.0 &&
+        std::abs(previousResidual - meanResidual) <= this->ResidualTolerance * previousResidual)
+      {
+        break;
+      }
+      previousResidual = meanResidual;
+    }
   }
   if (covered > 0)
   {
@@ -710,6 +858,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   distributed.UpdateGhosts(residual.data(), 1);
   distributed.UpdateGhosts(neighborhoodSize.data(), 1);
   WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize);
+  if (robust && this->AutomaticParameters)
+  {
+    vtkNew<vtkDoubleArray> level;
+    level->SetName("EstimatedNoiseLevel");
+    level->InsertNextValue(this->EstimatedNoiseLevel);
+    output->GetFieldData()->AddArray(level);
+  }
   if (distributed.IsParallel())
   {
     output->GetFieldData()->GetArray("MeanEdgeLength")->SetTuple1(0, meanEdge);
@@ -721,10 +876,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
 int vtkPolynomialSmoothingFilter::RequestUpdateExtent(vtkInformation* request,
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // Distributed: rings up to the widest width + 1 (growth fallback), and all faces of their points.
+  // Distributed: the rings a vertex reads, and all faces of their points.
   this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
-  polysmooth::RequestGhostLevels(
-    inputVector, outputVector, std::max(this->StartWidth, this->EndWidth) + 2);
+  polysmooth::RequestGhostLevels(inputVector, outputVector, this->GetNumberOfRingsRead() + 1);
   return 1;
 }
 
@@ -746,6 +900,22 @@ void vtkPolynomialSmoothingFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GenerateFitResidual: " << (this->GenerateFitResidual ? "On" : "Off") << "\n";
   os << indent << "GenerateNeighborhoodSize: " << (this->GenerateNeighborhoodSize ? "On" : "Off")
      << "\n";
+  os << indent << "Preset: " << (this->Preset == ROBUST ? "Robust" : "Paper") << "\n";
+  os << indent << "NormalFiltering: " << (this->NormalFiltering ? "On" : "Off") << "\n";
+  os << indent << "NormalFilteringFirstPasses: " << this->NormalFilteringFirstPasses << "\n";
+  os << indent << "NormalFilteringPasses: " << this->NormalFilteringPasses << "\n";
+  os << indent << "NormalFilteringSpatialSigma: " << this->NormalFilteringSpatialSigma << "\n";
+  os << indent << "NormalFilteringRangeSigma: " << this->NormalFilteringRangeSigma << "\n";
+  os << indent << "FaceBasedErosion: " << (this->FaceBasedErosion ? "On" : "Off") << "\n";
+  os << indent << "ConnectedErosion: " << (this->ConnectedErosion ? "On" : "Off") << "\n";
+  os << indent << "MultiSurfaceUpdate: " << (this->MultiSurfaceUpdate ? "On" : "Off") << "\n";
+  os << indent << "ClusterAngle: " << this->ClusterAngle << "\n";
+  os << indent << "MaximumSurfaceMove: " << this->MaximumSurfaceMove << "\n";
+  os << indent << "MaximumErosionAngle: " << this->MaximumErosionAngle << "\n";
+  os << indent << "MinimumPointsPerCoefficient: " << this->MinimumPointsPerCoefficient << "\n";
+  os << indent << "AutomaticParameters: " << (this->AutomaticParameters ? "On" : "Off") << "\n";
+  os << indent << "ResidualTolerance: " << this->ResidualTolerance << "\n";
+  os << indent << "EstimatedNoiseLevel: " << this->EstimatedNoiseLevel << "\n";
   os << indent << "NumberOfIterationsRun: " << this->NumberOfIterationsRun << "\n";
   os << indent << "NumberOfUnmovedVertices: " << this->NumberOfUnmovedVertices << "\n";
 }

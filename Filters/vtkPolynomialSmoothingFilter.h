@@ -61,6 +61,33 @@
  * "MaxMove" (the mean and largest move within that iteration) and "UnmovedVertices" (vertices
  * no fit could be made for in that iteration).
  *
+ * Robust mode (beyond the paper; SetPresetToRobust() turns it on). At strong noise (vertex
+ * normals tens of degrees off) the paper's erosion either empties the neighbourhoods or, with a
+ * large angle, smooths over the creases. The robust knobs keep the recipe (every vertex moves
+ * onto a local polynomial) and change what chooses the neighbourhood and where the vertex goes:
+ *  - NormalFiltering: before each iteration the face normals are bilaterally filtered (weights:
+ *    face area x spatial Gaussian on the centroid distance x range Gaussian on the normal
+ *    difference); vertex normals, median normals and erosion use the filtered normals, the fit
+ *    still uses the positions;
+ *  - FaceBasedErosion: neighbour j is kept when one of its faces has a normal within
+ *    ErosionAngle of m_i (instead of its vertex normal);
+ *  - ConnectedErosion: only neighbours reachable from i through kept vertices are used;
+ *  - MultiSurfaceUpdate: at creases and corners (the faces around i fall into two or three
+ *    clusters of normals more than ClusterAngle apart) one eroded polynomial is fitted per
+ *    cluster and i moves to the least-squares intersection of their tangent planes; when that
+ *    is more than MaximumSurfaceMove mean edge lengths away, the single-surface update is used;
+ *  - AutomaticParameters: the erosion angle is chosen from the noise level that the fit
+ *    residuals of a first, discarded iteration estimate (field data "EstimatedNoiseLevel");
+ *  - ResidualTolerance: stop when the mean fit residual changes by less than this fraction
+ *    between two iterations.
+ * Any of NormalFiltering, FaceBasedErosion, ConnectedErosion, MultiSurfaceUpdate and
+ * AutomaticParameters on switches the iteration to the robust code path, which is Jacobi only
+ * (a Gauss-Seidel request is reported and run as Jacobi) and also applies the erosion widening
+ * (MaximumErosionAngle). With all five off the results are exactly the paper mode's, to the
+ * bit. The quality benchmark (QualityBenchmark/) measures both presets. Distributed, the normal
+ * filtering widens the ghost layers the filter asks for by its number of passes, and
+ * AutomaticParameters estimates the noise from each piece's own fits.
+ *
  * The vertex loop runs with vtkSMPTools; Jacobi results do not depend on the number of threads.
  * Gauss-Seidel updates, where each vertex sees the newest positions of the vertices before it,
  * run on one thread.
@@ -205,6 +232,137 @@ public:
   vtkBooleanMacro(GenerateNeighborhoodSize, vtkTypeBool);
   ///@}
 
+  enum Presets
+  {
+    PAPER = 0, // the paper's method and settings: the defaults
+    ROBUST = 1 // filtered normals, face-based connected erosion, multi-surface update
+  };
+
+  ///@{
+  /**
+   * The method's preset, PAPER (default) or ROBUST; other values are clamped. The presets
+   * differ in seven knobs: PAPER has order 3, 10 iterations, EndWidth 2 and NormalFiltering,
+   * FaceBasedErosion, ConnectedErosion and MultiSurfaceUpdate off (the paper's method and
+   * settings, the constructor's values); ROBUST has order 2, 20 iterations, EndWidth 3 and
+   * those four on. Every other knob has the same default in both (ErosionAngle 5, StartWidth
+   * 6, 20 then 5 filtering passes, spatial sigma 1, range sigma 0.5, ClusterAngle 20,
+   * MaximumSurfaceMove 2, widening up to 20 degrees below 2 points a coefficient,
+   * AutomaticParameters off, ResidualTolerance 0). Changing the preset moves each of the seven
+   * knobs that still holds the old preset's value to the new preset's value and leaves the
+   * knobs set to something else alone, so the result does not depend on whether a knob was
+   * set before or after the preset (ParaView pushes properties in an order of its own).
+   */
+  void SetPreset(int preset);
+  vtkGetMacro(Preset, int);
+  void SetPresetToPaper() { this->SetPreset(PAPER); }
+  void SetPresetToRobust() { this->SetPreset(ROBUST); }
+  ///@}
+
+  ///@{
+  /**
+   * Bilateral filtering of the face normals before each iteration (default off). The first
+   * iteration runs NormalFilteringFirstPasses passes (0 to 1000, default 20), the others
+   * NormalFilteringPasses (0 to 1000, default 5). NormalFilteringSpatialSigma is the width of
+   * the spatial Gaussian on centroid distances, in mean edge lengths (0.01 to 100, default 1);
+   * NormalFilteringRangeSigma that of the range Gaussian on |n_f - n_g| between unit normals
+   * (0.01 to 2, default 0.5): smaller keeps sharper creases but also more noise.
+   */
+  vtkSetMacro(NormalFiltering, vtkTypeBool);
+  vtkGetMacro(NormalFiltering, vtkTypeBool);
+  vtkBooleanMacro(NormalFiltering, vtkTypeBool);
+  vtkSetClampMacro(NormalFilteringFirstPasses, int, 0, 1000);
+  vtkGetMacro(NormalFilteringFirstPasses, int);
+  vtkSetClampMacro(NormalFilteringPasses, int, 0, 1000);
+  vtkGetMacro(NormalFilteringPasses, int);
+  vtkSetClampMacro(NormalFilteringSpatialSigma, double, 0.01, 100.0);
+  vtkGetMacro(NormalFilteringSpatialSigma, double);
+  vtkSetClampMacro(NormalFilteringRangeSigma, double, 0.01, 2.0);
+  vtkGetMacro(NormalFilteringRangeSigma, double);
+  ///@}
+
+  ///@{
+  /**
+   * Erode by face normals: keep neighbour j when any face incident to j has a normal within
+   * ErosionAngle of the median normal (default off: j's vertex normal decides, as in the paper).
+   */
+  vtkSetMacro(FaceBasedErosion, vtkTypeBool);
+  vtkGetMacro(FaceBasedErosion, vtkTypeBool);
+  vtkBooleanMacro(FaceBasedErosion, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Keep only the neighbours reachable from the vertex through kept vertices within the width
+   * (default off).
+   */
+  vtkSetMacro(ConnectedErosion, vtkTypeBool);
+  vtkGetMacro(ConnectedErosion, vtkTypeBool);
+  vtkBooleanMacro(ConnectedErosion, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Multi-surface update at creases and corners (default off). ClusterAngle (degrees, 1 to 90,
+   * default 20) separates the clusters of incident face normals; MaximumSurfaceMove (mean edge
+   * lengths, 0 to 100, default 2) bounds the move to the planes' intersection, beyond which the
+   * single-surface update is used.
+   */
+  vtkSetMacro(MultiSurfaceUpdate, vtkTypeBool);
+  vtkGetMacro(MultiSurfaceUpdate, vtkTypeBool);
+  vtkBooleanMacro(MultiSurfaceUpdate, vtkTypeBool);
+  vtkSetClampMacro(ClusterAngle, double, 1.0, 90.0);
+  vtkGetMacro(ClusterAngle, double);
+  vtkSetClampMacro(MaximumSurfaceMove, double, 0.0, 100.0);
+  vtkGetMacro(MaximumSurfaceMove, double);
+  ///@}
+
+  ///@{
+  /**
+   * Erosion widening (robust code path only): when erosion leaves fewer than
+   * MinimumPointsPerCoefficient points per polynomial coefficient (1 to 100, default 2), the
+   * erosion angle is doubled, up to MaximumErosionAngle degrees (0 to 180, default 20), before
+   * the neighbourhood grows or the order is lowered. A lopsided handful of neighbours on a
+   * coarse curved patch pulls the vertex off the surface. A MaximumErosionAngle at or below
+   * ErosionAngle disables the widening.
+   */
+  vtkSetClampMacro(MaximumErosionAngle, double, 0.0, 180.0);
+  vtkGetMacro(MaximumErosionAngle, double);
+  vtkSetClampMacro(MinimumPointsPerCoefficient, int, 1, 100);
+  vtkGetMacro(MinimumPointsPerCoefficient, int);
+  ///@}
+
+  ///@{
+  /**
+   * Choose ErosionAngle from the noise level estimated by the median fit residual of a first,
+   * discarded robust iteration (default off; robust code path only): 5 degrees up to an
+   * estimate of 0.25 mean edge lengths, 10 at 0.35 and above. The estimate is in the output's
+   * field data "EstimatedNoiseLevel" and in GetEstimatedNoiseLevel().
+   */
+  vtkSetMacro(AutomaticParameters, vtkTypeBool);
+  vtkGetMacro(AutomaticParameters, vtkTypeBool);
+  vtkBooleanMacro(AutomaticParameters, vtkTypeBool);
+  vtkGetMacro(EstimatedNoiseLevel, double);
+  ///@}
+
+  ///@{
+  /**
+   * Stop early when the mean fit residual of an iteration differs from the previous one's by
+   * less than this fraction of it, 0 to 1 (default 0: no such test).
+   */
+  vtkSetClampMacro(ResidualTolerance, double, 0.0, 1.0);
+  vtkGetMacro(ResidualTolerance, double);
+  ///@}
+
+  /// True when a robust knob is on, so that the robust code path runs.
+  bool UsesRobustMode() const;
+
+  /**
+   * Rings of neighbours the update of a vertex reads: the widest width + 1, plus the passes of
+   * the normal filtering on the robust path. Distributed, the filter asks for one ghost level
+   * more.
+   */
+  int GetNumberOfRingsRead() const;
+
   /// The convergence table of the last execution (output port 1).
   vtkTable* GetConvergenceTable();
 
@@ -234,6 +392,23 @@ protected:
   vtkTypeBool GenerateDisplacement = true;
   vtkTypeBool GenerateFitResidual = true;
   vtkTypeBool GenerateNeighborhoodSize = true;
+
+  int Preset = PAPER;
+  vtkTypeBool NormalFiltering = false;
+  int NormalFilteringFirstPasses = 20;
+  int NormalFilteringPasses = 5;
+  double NormalFilteringSpatialSigma = 1.0;
+  double NormalFilteringRangeSigma = 0.5;
+  vtkTypeBool FaceBasedErosion = false;
+  vtkTypeBool ConnectedErosion = false;
+  vtkTypeBool MultiSurfaceUpdate = false;
+  double ClusterAngle = 20.0;
+  double MaximumSurfaceMove = 2.0;
+  double MaximumErosionAngle = 20.0;
+  int MinimumPointsPerCoefficient = 2;
+  vtkTypeBool AutomaticParameters = false;
+  double ResidualTolerance = 0.0;
+  double EstimatedNoiseLevel = 0.0;
 
   int NumberOfIterationsRun = 0;
   vtkIdType NumberOfUnmovedVertices = 0;

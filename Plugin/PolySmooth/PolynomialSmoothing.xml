@@ -43,6 +43,29 @@
         </Documentation>
       </InputProperty>
 
+      <IntVectorProperty name="Preset"
+                         command="SetPreset"
+                         label="Preset"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper"/>
+          <Entry value="1" text="Robust"/>
+        </EnumerationDomain>
+        <Documentation>
+          The method's preset. Paper (default): the paper's method and settings. Robust:
+          beyond the paper, for strong noise (normals tens of degrees off): bilateral
+          normal filtering, face-based connected erosion with widening, and the multi-
+          surface update at creases and corners. The presets differ in seven properties:
+          Paper has Polynomial Order 3, 10 iterations, End Width 2 and Normal Filtering,
+          Face Based Erosion, Connected Erosion and Multi Surface Update off; Robust has
+          order 2, 20 iterations, End Width 3 and those four on. Changing the preset moves
+          each of them that still holds the old preset's value to the new one's and leaves
+          the others alone; the panel keeps showing the values it had, so set those seven
+          explicitly to see them.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="PolynomialOrder"
                          command="SetPolynomialOrder"
                          label="Polynomial Order"
@@ -211,6 +234,200 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="NormalFiltering"
+                         command="SetNormalFiltering"
+                         label="Normal Filtering"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Bilateral filtering of the face normals before each iteration (robust path).
+          Weights: face area x spatial Gaussian on the centroid distance x range Gaussian
+          on the normal difference, over the faces sharing a vertex. Vertex normals,
+          median normals and erosion then use the filtered normals; the fit still uses the
+          positions. Default off (on in the Robust preset).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NormalFilteringFirstPasses"
+                         command="SetNormalFilteringFirstPasses"
+                         label="Normal Filtering First Passes"
+                         number_of_elements="1"
+                         default_values="20"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          Filtering passes before the first iteration, 0 to 1000 (default 20).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NormalFilteringPasses"
+                         command="SetNormalFilteringPasses"
+                         label="Normal Filtering Passes"
+                         number_of_elements="1"
+                         default_values="5"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          Filtering passes before every later iteration, 0 to 1000 (default 5).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="NormalFilteringSpatialSigma"
+                            command="SetNormalFilteringSpatialSigma"
+                            label="Normal Filtering Spatial Sigma"
+                            number_of_elements="1"
+                            default_values="1.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100.0"/>
+        <Documentation>
+          Width of the spatial Gaussian on the distance between face centroids, in mean
+          edge lengths, 0.01 to 100 (default 1).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="NormalFilteringRangeSigma"
+                            command="SetNormalFilteringRangeSigma"
+                            label="Normal Filtering Range Sigma"
+                            number_of_elements="1"
+                            default_values="0.5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="2.0"/>
+        <Documentation>
+          Width of the range Gaussian on |n_f - n_g| between unit face normals (a chord
+          length), 0.01 to 2 (default 0.5). Smaller keeps sharper creases but also more
+          noise.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="FaceBasedErosion"
+                         command="SetFaceBasedErosion"
+                         label="Face Based Erosion"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep neighbour j when any face incident to j has a normal within the Erosion
+          Angle of the median normal, instead of testing j's vertex normal (robust path).
+          Default off (on in the Robust preset).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ConnectedErosion"
+                         command="SetConnectedErosion"
+                         label="Connected Erosion"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep only the neighbours reachable from the vertex through kept vertices within
+          the width, so a sheet across a thin slot is not picked up (robust path). Default
+          off (on in the Robust preset).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MultiSurfaceUpdate"
+                         command="SetMultiSurfaceUpdate"
+                         label="Multi Surface Update"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          At creases and corners, where the filtered normals of the faces around a vertex
+          fall into two or three clusters more than the Cluster Angle apart, fit one
+          eroded polynomial per cluster and move the vertex to the least-squares
+          intersection of their tangent planes (robust path). Default off (on in the
+          Robust preset).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ClusterAngle"
+                            command="SetClusterAngle"
+                            label="Cluster Angle"
+                            number_of_elements="1"
+                            default_values="20.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1.0" max="90.0"/>
+        <Documentation>
+          Angle in degrees, 1 to 90 (default 20), beyond which a face normal around a
+          vertex starts a new cluster (a second surface) for the Multi Surface Update.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumSurfaceMove"
+                            command="SetMaximumSurfaceMove"
+                            label="Maximum Surface Move"
+                            number_of_elements="1"
+                            default_values="2.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="100.0"/>
+        <Documentation>
+          Largest move to the intersection of the tangent planes, in mean edge lengths, 0
+          to 100 (default 2); beyond it (nearly parallel planes, a bad fit) the single-
+          surface update is used.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaximumErosionAngle"
+                            command="SetMaximumErosionAngle"
+                            label="Maximum Erosion Angle"
+                            number_of_elements="1"
+                            default_values="20.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="180.0"/>
+        <Documentation>
+          Erosion widening (robust path): when erosion leaves fewer than Minimum Points
+          Per Coefficient points per polynomial coefficient, the erosion angle is doubled,
+          up to this angle in degrees, 0 to 180 (default 20). At or below the Erosion
+          Angle it disables the widening.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MinimumPointsPerCoefficient"
+                         command="SetMinimumPointsPerCoefficient"
+                         label="Minimum Points Per Coefficient"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>
+          Points per polynomial coefficient below which erosion is widened, 1 to 100
+          (default 2).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AutomaticParameters"
+                         command="SetAutomaticParameters"
+                         label="Automatic Parameters"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Choose the erosion angle from the noise level estimated by the median fit
+          residual of a first, discarded robust iteration: 5 degrees up to an estimate of
+          0.25 mean edge lengths, 10 at 0.35 and above (robust path). The estimate is in
+          the field data EstimatedNoiseLevel. Default off.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="ResidualTolerance"
+                            command="SetResidualTolerance"
+                            label="Residual Tolerance"
+                            number_of_elements="1"
+                            default_values="0.0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0" max="1.0"/>
+        <Documentation>
+          Stop early when the mean fit residual of an iteration differs from the previous
+          one's by less than this fraction of it, 0 to 1 (default 0: no such test).
+        </Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="NumberOfIterationsRun"
                          command="GetNumberOfIterationsRun"
                          information_only="1">
@@ -231,7 +448,18 @@
         </Documentation>
       </IdTypeVectorProperty>
 
+      <DoubleVectorProperty name="EstimatedNoiseLevel"
+                            command="GetEstimatedNoiseLevel"
+                            information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>
+          Noise level, in mean edge lengths, estimated by the last execution with Automatic
+          Parameters on (0 otherwise).
+        </Documentation>
+      </DoubleVectorProperty>
+
       <PropertyGroup label="Polynomial Fit">
+        <Property name="Preset"/>
         <Property name="PolynomialOrder"/>
         <Property name="ErosionAngle"/>
         <Property name="BoundarySmoothing"/>
@@ -242,6 +470,22 @@
         <Property name="EndWidth"/>
         <Property name="ConvergenceTolerance"/>
         <Property name="UpdateScheme"/>
+      </PropertyGroup>
+      <PropertyGroup label="Robust Mode">
+        <Property name="NormalFiltering"/>
+        <Property name="NormalFilteringFirstPasses"/>
+        <Property name="NormalFilteringPasses"/>
+        <Property name="NormalFilteringSpatialSigma"/>
+        <Property name="NormalFilteringRangeSigma"/>
+        <Property name="FaceBasedErosion"/>
+        <Property name="ConnectedErosion"/>
+        <Property name="MaximumErosionAngle"/>
+        <Property name="MinimumPointsPerCoefficient"/>
+        <Property name="MultiSurfaceUpdate"/>
+        <Property name="ClusterAngle"/>
+        <Property name="MaximumSurfaceMove"/>
+        <Property name="AutomaticParameters"/>
+        <Property name="ResidualTolerance"/>
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="OutputPointsPrecision"/>
