@@ -1,5 +1,6 @@
 #include "CommandLine.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -81,6 +82,14 @@ const std::vector<OptionSpec>& Specs()
       {
         o.Output = v;
         return !v.empty();
+      } },
+    { { "--preset" }, "paper|robust",
+      "paper's method (default) or robust for strong noise (order 2, width 6:3, 20 it.)",
+      "paper or robust",
+      [](const std::string& v, Options& o)
+      {
+        o.Preset = v == "robust" ? 1 : 0;
+        return v == "paper" || v == "robust";
       } },
     { { "--order" }, "M", "total order of the fitted polynomial, 1-6 (default 3)",
       "an integer from 1 to 6",
@@ -258,6 +267,7 @@ bool ParseCommandLine(int argc, char* argv[], Options& options, std::string& err
   options.CommandLine = line.str();
 
   bool onlyFiles = false;
+  std::vector<const OptionSpec*> given;
   for (int i = 1; i < argc; ++i)
   {
     std::string argument = argv[i];
@@ -309,10 +319,29 @@ bool ParseCommandLine(int argc, char* argv[], Options& options, std::string& err
       }
       value = argv[++i];
     }
+    given.push_back(spec);
     if (!spec->Apply(value, options))
     {
       error = "bad value " + Quote(value) + " for " + argument + ": expected " + spec->Expected;
       return false;
+    }
+  }
+  if (options.Preset == 1)
+  {
+    // The robust preset's values (vtkPolynomialSmoothingFilter::SetPreset) where not given.
+    auto isGiven = [&](const char* name)
+    { return std::find(given.begin(), given.end(), FindSpec(name)) != given.end(); };
+    if (!isGiven("--order"))
+    {
+      options.Order = 2;
+    }
+    if (!isGiven("--width"))
+    {
+      options.EndWidth = 3;
+    }
+    if (!isGiven("--iterations"))
+    {
+      options.Iterations = 20;
     }
   }
   if (options.NoReport && !options.ReportDirectory.empty())
@@ -371,7 +400,7 @@ std::string HelpText()
 std::string DescribeSmoothing(const Options& o)
 {
   std::ostringstream text;
-  text << "order " << o.Order << ", width ";
+  text << (o.Preset == 1 ? "robust" : "paper") << " preset, order " << o.Order << ", width ";
   if (o.StartWidth == o.EndWidth)
   {
     text << o.StartWidth;

@@ -19,7 +19,9 @@ struct Options
   bool OverwriteInput = false;
   bool ASCII = false;
 
-  // Smoothing (vtkPolynomialSmoothingFilter).
+  // Smoothing (vtkPolynomialSmoothingFilter). With --preset robust, the order, end width and
+  // iterations not given on the command line take the robust preset's values.
+  int Preset = 0; // vtkPolynomialSmoothingFilter::PAPER
   int Order = 3;
   int StartWidth = 6;
   int EndWidth = 2;

@@ -760,6 +760,7 @@ std::string ParameterRows(const Options& o, const ReportData& d)
   std::ostringstream rows;
   auto row = [&rows](const std::string& name, const std::string& value)
   { rows << "<tr><th>" << Escape(name) << "</th><td>" << Escape(value) << "</td></tr>\n"; };
+  row("Preset", o.Preset == 1 ? "robust" : "paper");
   row("Polynomial order", std::to_string(o.Order));
   row("Neighbourhood width (rings)",
     o.StartWidth == o.EndWidth

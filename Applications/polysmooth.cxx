@@ -243,6 +243,7 @@ bool MakePlan(const Options& options, Plan& plan, std::string& error)
 
 void Configure(vtkPolynomialSmoothingFilter* smoother, const Options& options)
 {
+  smoother->SetPreset(options.Preset); // first: the knobs below override it
   smoother->SetPolynomialOrder(options.Order);
   smoother->SetStartWidth(options.StartWidth);
   smoother->SetEndWidth(options.EndWidth);
