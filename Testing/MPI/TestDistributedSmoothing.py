@@ -29,6 +29,17 @@ def smoother(start, end, iterations, boundary, scheme=0):
     return make
 
 
+def robust(iterations, passes):
+    """The robust preset, fewer iterations; the ghost layers must cover the filtering passes."""
+    def make():
+        f = polysmooth.vtkPolynomialSmoothingFilter()
+        f.SetPresetToRobust()
+        f.SetNumberOfIterations(iterations)
+        f.SetNormalFilteringFirstPasses(passes)
+        return f
+    return make
+
+
 def figures(f, data):
     fd = data.GetFieldData()
     return np.array([fd.GetArray("NumberOfUnmovedVertices").GetValue(0),
@@ -135,6 +146,7 @@ run_case("panel-width2-boundary", sample, "d3", smoother(2, 2, 3, True))
 run_case("panel-paper-schedule", sample, "d3", smoother(6, 2, 4, False))
 run_case("sphere-paper-schedule", sphere, "d3", smoother(6, 2, 10, False))
 run_case("sphere-width3-boundary", sphere, "d3", smoother(3, 3, 4, True))
+run_case("sphere-robust", sphere, "d3", robust(3, 8))
 # The last rank holds no cell at all; Gauss-Seidel falls back to Jacobi on several ranks.
 run_case("sphere-empty-rank", sphere, "empty-last", smoother(3, 2, 3, False))
 run_case("panel-empty-rank", sample, "empty-last", smoother(2, 2, 2, True))

@@ -1,0 +1,504 @@
+// The robust preset (issue 7): on a cube with noise of 0.3 mean edge lengths along the normals
+// the sharp edges come back (where the paper preset leaves the noise) and every corner sits at
+// the intersection of its three smoothed planes; a noisy sphere and cylinder keep their radius
+// and volume within stated bounds; the presets move only the knobs still at their values;
+// Sequential and 2 STDThread threads give the same bits; the input is never modified.
+#include "PolySmoothTestUtilities.h"
+#include "vtkPolynomialSmoothingFilter.h"
+
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <cstring>
+
+using namespace polysmooth_test;
+
+namespace
+{
+// Closed cube [-1, 1]^3, n x n squares a side, each cut along alternating diagonals, shared
+// points merged, outward triangles.
+vtkSmartPointer<vtkPolyData> MakeCube(int n)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  std::map<std::array<long, 3>, vtkIdType> ids;
+  auto point = [&](double x, double y, double z) {
+    const std::array<long, 3> key = { std::lround(x * n), std::lround(y * n), std::lround(z * n) };
+    auto it = ids.find(key);
+    if (it != ids.end())
+    {
+      return it->second;
+    }
+    const vtkIdType id = points->InsertNextPoint(x, y, z);
+    ids[key] = id;
+    return id;
+  };
+  vtkNew<vtkCellArray> polys;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side : { -1, 1 })
+    {
+      // (a, b, normal) right-handed so that the faces point outwards.
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      for (int i = 0; i < n; ++i)
+      {
+        for (int j = 0; j < n; ++j)
+        {
+          vtkIdType corner[4];
+          const int di[4] = { 0, 1, 1, 0 }, dj[4] = { 0, 0, 1, 1 };
+          for (int k = 0; k < 4; ++k)
+          {
+            double x[3];
+            x[axis] = side;
+            x[a] = -1.0 + 2.0 * (i + di[k]) / n;
+            x[b] = -1.0 + 2.0 * (j + dj[k]) / n;
+            corner[k] = point(x[0], x[1], x[2]);
+          }
+          if (side < 0)
+          {
+            std::swap(corner[1], corner[3]);
+          }
+          if ((i + j) % 2 == 0)
+          {
+            const vtkIdType t1[3] = { corner[0], corner[1], corner[2] };
+            const vtkIdType t2[3] = { corner[0], corner[2], corner[3] };
+            polys->InsertNextCell(3, t1);
+            polys->InsertNextCell(3, t2);
+          }
+          else
+          {
+            const vtkIdType t1[3] = { corner[0], corner[1], corner[3] };
+            const vtkIdType t2[3] = { corner[1], corner[2], corner[3] };
+            polys->InsertNextCell(3, t1);
+            polys->InsertNextCell(3, t2);
+          }
+        }
+      }
+    }
+  }
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return vtkSmartPointer<vtkPolyData>(mesh.GetPointer());
+}
+
+// Open tube of radius r around z, z in [0, height], nu points around, nv rows.
+vtkSmartPointer<vtkPolyData> MakeTube(double r, double height, int nu, int nv)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const double phi = 2.0 * vtkMath::Pi() * i / nu;
+      points->InsertNextPoint(r * std::cos(phi), r * std::sin(phi), height * j / (nv - 1));
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  for (int j = 0; j + 1 < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const vtkIdType a = j * nu + i, b = j * nu + (i + 1) % nu, c = b + nu, d = a + nu;
+      const vtkIdType t1[3] = { a, b, c }, t2[3] = { a, c, d };
+      polys->InsertNextCell(3, t1);
+      polys->InsertNextCell(3, t2);
+    }
+  }
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return vtkSmartPointer<vtkPolyData>(mesh.GetPointer());
+}
+
+vtkSmartPointer<vtkPolyData> Smooth(vtkPolyData* input, bool robust)
+{
+  vtkNew<vtkPolynomialSmoothingFilter> filter;
+  if (robust)
+  {
+    filter->SetPresetToRobust();
+  }
+  filter->SetInputData(input);
+  filter->Update();
+  vtkNew<vtkPolyData> copy;
+  copy->DeepCopy(filter->GetOutput());
+  return vtkSmartPointer<vtkPolyData>(copy.GetPointer());
+}
+
+std::array<double, 3> FaceNormal(vtkPolyData* mesh, vtkIdType cell)
+{
+  const vtkIdType* ids;
+  vtkIdType n;
+  mesh->GetCellPoints(cell, n, ids);
+  double a[3], b[3], c[3], u[3], v[3], w[3];
+  mesh->GetPoint(ids[0], a);
+  mesh->GetPoint(ids[1], b);
+  mesh->GetPoint(ids[2], c);
+  vtkMath::Subtract(b, a, u);
+  vtkMath::Subtract(c, a, v);
+  vtkMath::Cross(u, v, w);
+  vtkMath::Normalize(w);
+  return { w[0], w[1], w[2] };
+}
+
+// Mean angle in degrees between the face normals of @p mesh and @p truth over the faces that
+// touch a point with @p touches(point) true.
+double MeanNormalError(vtkPolyData* mesh, vtkPolyData* truth,
+  const std::function<bool(const double*)>& touches)
+{
+  double sum = 0.0;
+  int count = 0;
+  for (vtkIdType cell = 0; cell < truth->GetNumberOfCells(); ++cell)
+  {
+    const vtkIdType* ids;
+    vtkIdType n;
+    truth->GetCellPoints(cell, n, ids);
+    bool near = false;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      double x[3];
+      truth->GetPoint(ids[k], x);
+      near = near || touches(x);
+    }
+    if (!near)
+    {
+      continue;
+    }
+    const auto a = FaceNormal(mesh, cell), b = FaceNormal(truth, cell);
+    sum += vtkMath::DegreesFromRadians(vtkMath::AngleBetweenVectors(a.data(), b.data()));
+    ++count;
+  }
+  return count ? sum / count : 0.0;
+}
+
+// Mean distance, in edge lengths, of the corners of @p mesh (a smoothed cube from MakeCube) to
+// the intersection of the three planes fitted (least squares, through the centroid along the
+// smallest principal direction) to the mesh's vertices of each adjacent cube face within 4 edges
+// of the corner, vertices on the cube's edges left out. @p cube gives the clean positions.
+double MeanCornerGap(vtkPolyData* cube, vtkPolyData* mesh, double edge)
+{
+  double sum = 0.0;
+  int corners = 0;
+  for (vtkIdType p = 0; p < cube->GetNumberOfPoints(); ++p)
+  {
+    double c[3];
+    cube->GetPoint(p, c);
+    if (std::abs(std::abs(c[0]) - 1) + std::abs(std::abs(c[1]) - 1) + std::abs(std::abs(c[2]) - 1) >
+      1e-9)
+    {
+      continue;
+    }
+    double a[3][3] = {}, rhs[3] = {};
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      std::vector<std::array<double, 3>> points;
+      for (vtkIdType q = 0; q < cube->GetNumberOfPoints(); ++q)
+      {
+        double x[3];
+        cube->GetPoint(q, x);
+        bool on = std::abs(x[axis] - c[axis]) < 1e-9;
+        for (int d = 0; d < 3 && on; ++d)
+        {
+          on = d == axis ||
+            (std::abs(x[d] - c[d]) <= 4.0 * edge + 1e-9 && std::abs(std::abs(x[d]) - 1) > 1e-9);
+        }
+        if (on)
+        {
+          std::array<double, 3> y;
+          mesh->GetPoint(q, y.data());
+          points.push_back(y);
+        }
+      }
+      double mean[3] = { 0.0, 0.0, 0.0 };
+      for (const auto& y : points)
+      {
+        vtkMath::Add(mean, y.data(), mean);
+      }
+      vtkMath::MultiplyScalar(mean, 1.0 / points.size());
+      double scatter[3][3] = {};
+      for (const auto& y : points)
+      {
+        for (int r = 0; r < 3; ++r)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            scatter[r][k] += (y[r] - mean[r]) * (y[k] - mean[k]);
+          }
+        }
+      }
+      double values[3], vectors[3][3];
+      vtkMath::Diagonalize3x3(scatter, values, vectors);
+      const int smallest = static_cast<int>(std::min_element(values, values + 3) - values);
+      const double n[3] = { vectors[0][smallest], vectors[1][smallest], vectors[2][smallest] };
+      const double offset = vtkMath::Dot(n, mean);
+      for (int r = 0; r < 3; ++r)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          a[r][k] += n[r] * n[k];
+        }
+        rhs[r] += n[r] * offset;
+      }
+    }
+    double meet[3];
+    vtkMath::LinearSolve3x3(a, rhs, meet);
+    double y[3];
+    mesh->GetPoint(p, y);
+    sum += std::sqrt(vtkMath::Distance2BetweenPoints(meet, y)) / edge;
+    ++corners;
+  }
+  return corners ? sum / corners : 0.0;
+}
+
+double SignedVolume(vtkPolyData* mesh)
+{
+  double volume = 0.0;
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
+    const vtkIdType* ids;
+    vtkIdType n;
+    mesh->GetCellPoints(cell, n, ids);
+    double a[3], b[3], c[3], bc[3];
+    mesh->GetPoint(ids[0], a);
+    mesh->GetPoint(ids[1], b);
+    mesh->GetPoint(ids[2], c);
+    vtkMath::Cross(b, c, bc);
+    volume += vtkMath::Dot(a, bc) / 6.0;
+  }
+  return volume;
+}
+
+bool BitIdentical(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
+  {
+    return false;
+  }
+  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
+  {
+    double x[3], y[3];
+    a->GetPoint(p, x);
+    b->GetPoint(p, y);
+    if (std::memcmp(x, y, sizeof(x)) != 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+void TestCube(Checker& check)
+{
+  const int n = 16;
+  auto cube = MakeCube(n);
+  const double edge = MeanEdgeLength(cube);
+  // Noise along the clean angle-weighted normals: (sign of the coordinates at +-1), normalised.
+  auto noisy = AddNoise(cube, 0.3 * edge, 7, [](const double* x) {
+    std::array<double, 3> d = { 0.0, 0.0, 0.0 };
+    for (int c = 0; c < 3; ++c)
+    {
+      d[c] = std::abs(std::abs(x[c]) - 1.0) < 1e-9 ? (x[c] > 0 ? 1.0 : -1.0) : 0.0;
+    }
+    vtkMath::Normalize(d.data());
+    return d;
+  });
+  // Faces with a vertex on a sharp edge: two coordinates at +-1.
+  auto onEdge = [](const double* x) {
+    int count = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      count += std::abs(std::abs(x[c]) - 1.0) < 1e-9 ? 1 : 0;
+    }
+    return count >= 2;
+  };
+  auto robust = Smooth(noisy, true);
+  auto paper = Smooth(noisy, false);
+  const double before = MeanNormalError(noisy, cube, onEdge);
+  const double robustError = MeanNormalError(robust, cube, onEdge);
+  const double paperError = MeanNormalError(paper, cube, onEdge);
+  const double allError = MeanNormalError(robust, cube, [](const double*) { return true; });
+  check.Info(Format("cube: normal error at the edges %.2f (noisy), %.2f (paper), %.2f (robust)",
+    before, paperError, robustError));
+  check.Info(Format("cube: normal error over all faces %.2f (robust)", allError));
+  check.Expect(robustError < 3.0, Format("robust: edge faces within 3 degrees (%.2f)", robustError));
+  check.Expect(allError < 2.0, Format("robust: all faces within 2 degrees (%.2f)", allError));
+  check.Expect(paperError > 0.5 * before,
+    Format("paper preset leaves the noise at the edges (%.2f of %.2f)", paperError, before));
+
+  // Corners: the multi-surface update moves them towards the intersection of their planes.
+  double corner[2] = { 0.0, 0.0 };
+  int corners = 0;
+  for (vtkIdType p = 0; p < cube->GetNumberOfPoints(); ++p)
+  {
+    double x[3], y[3], z[3];
+    cube->GetPoint(p, x);
+    if (std::abs(std::abs(x[0]) - 1) + std::abs(std::abs(x[1]) - 1) + std::abs(std::abs(x[2]) - 1) >
+      1e-9)
+    {
+      continue;
+    }
+    noisy->GetPoint(p, y);
+    robust->GetPoint(p, z);
+    corner[0] += std::sqrt(vtkMath::Distance2BetweenPoints(x, y)) / edge;
+    corner[1] += std::sqrt(vtkMath::Distance2BetweenPoints(x, z)) / edge;
+    ++corners;
+  }
+  check.Expect(corners == 8, "the cube has 8 corners");
+  const double robustGap = MeanCornerGap(cube, robust, edge);
+  const double paperGap = MeanCornerGap(cube, paper, edge);
+  check.Info(Format("cube: mean corner distance to the intersection of its three smoothed planes "
+                    "%.4f edges (paper preset %.4f)", robustGap, paperGap));
+  // Measured 0.032 (paper preset 0.53): the multi-surface update puts each corner where its
+  // three smoothed planes meet.
+  check.Expect(robustGap < 0.05, Format("corners within 0.05 edge of their planes' intersection "
+                                        "(%.4f)", robustGap));
+  check.Expect(paperGap > 2.0 * robustGap, "the paper preset leaves the corners off");
+  corner[0] /= corners;
+  corner[1] /= corners;
+  check.Info(Format("cube: mean corner distance to the truth %.4f edges (noisy %.4f)", corner[1],
+    corner[0]));
+  // Measured 0.20 (noisy 0.19): the three fitted planes meet near the truth, but no closer than
+  // the noise put the corners; see the report of issue 7.
+  check.Expect(corner[1] < 0.25, Format("corners within 0.25 edge of the truth (%.4f)", corner[1]));
+  const double volumeChange = SignedVolume(robust) / SignedVolume(cube) - 1.0;
+  check.Info(Format("cube: volume change %.4f %%", 100.0 * volumeChange));
+  check.Expect(std::abs(volumeChange) < 0.01, "cube: volume within 1 % (measured -0.72 %)");
+}
+
+void TestSphereAndTube(Checker& check)
+{
+  auto sphere = MakeSphere(1.0, 5);
+  const double edge = MeanEdgeLength(sphere);
+  auto radial = [](const double* x) {
+    const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    return std::array<double, 3>{ x[0] / r, x[1] / r, x[2] / r };
+  };
+  auto noisy = AddNoise(sphere, 0.3 * edge, 11, radial);
+  auto robust = Smooth(noisy, true);
+  double sum = 0.0;
+  for (vtkIdType p = 0; p < robust->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    robust->GetPoint(p, x);
+    sum += std::abs(vtkMath::Norm(x) - 1.0);
+  }
+  const double radiusError = sum / robust->GetNumberOfPoints();
+  const double volumeChange = SignedVolume(robust) / SignedVolume(sphere) - 1.0;
+  check.Info(Format("sphere: mean radius error %.4f edges, volume change %.4f %%",
+    radiusError / edge, 100.0 * volumeChange));
+  // A 5 degree erosion on a surface turning 2.2 degrees an edge keeps neighbours selectively:
+  // the sphere shrinks by about 1 % (radius 0.1 edge) at this noise.
+  check.Expect(radiusError < 0.15 * edge, "sphere: mean radius error below 0.15 edge");
+  check.Expect(std::abs(volumeChange) < 0.015, "sphere: volume within 1.5 %");
+
+  auto tube = MakeTube(1.0, 3.0, 128, 61);
+  const double tubeEdge = MeanEdgeLength(tube);
+  auto noisyTube = AddNoise(tube, 0.3 * tubeEdge, 13, [](const double* x) {
+    const double r = std::sqrt(x[0] * x[0] + x[1] * x[1]);
+    return std::array<double, 3>{ x[0] / r, x[1] / r, 0.0 };
+  });
+  auto robustTube = Smooth(noisyTube, true);
+  double signedSum = 0.0, absSum = 0.0;
+  int count = 0;
+  for (vtkIdType p = 0; p < robustTube->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    robustTube->GetPoint(p, x);
+    if (x[2] < 0.5 || x[2] > 2.5)
+    {
+      continue; // away from the fixed rims
+    }
+    const double d = std::sqrt(x[0] * x[0] + x[1] * x[1]) - 1.0;
+    signedSum += d;
+    absSum += std::abs(d);
+    ++count;
+  }
+  check.Info(Format("tube: mean radius bias %.4f edges, mean radius error %.4f edges",
+    signedSum / count / tubeEdge, absSum / count / tubeEdge));
+  check.Expect(std::abs(signedSum / count) < 0.05 * tubeEdge, "tube: radius bias below 0.05 edge");
+  check.Expect(absSum / count < 0.06 * tubeEdge, "tube: mean radius error below 0.06 edge");
+  check.Expect(absSum / count < 0.5 * 0.3 * std::sqrt(2.0 / vtkMath::Pi()) * tubeEdge,
+    "tube: mean radius error below half the noise's");
+}
+
+void TestThreadsAndInput(Checker& check)
+{
+  auto cube = MakeCube(10);
+  const double edge = MeanEdgeLength(cube);
+  auto noisy = AddNoise(cube, 0.3 * edge, 5, [](const double* x) {
+    const double r = vtkMath::Norm(x);
+    return std::array<double, 3>{ x[0] / r, x[1] / r, x[2] / r };
+  });
+  vtkNew<vtkPolyData> pristine;
+  pristine->DeepCopy(noisy);
+  const vtkMTimeType mtime = noisy->GetMTime();
+  vtkSMPTools::SetBackend("Sequential");
+  auto one = Smooth(noisy, true);
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(2);
+  auto two = Smooth(noisy, true);
+  vtkSMPTools::Initialize(0);
+  check.Expect(BitIdentical(one, two),
+    "robust preset: the Sequential backend and 2 STDThread threads give the same bits");
+  check.Expect(BitIdentical(noisy, pristine) && noisy->GetMTime() == mtime,
+    "robust preset: the input is not modified");
+  check.Expect(MaxPointDistance(one, noisy) > 0.01 * edge, "robust preset moved the points");
+}
+
+void TestPresets(Checker& check)
+{
+  vtkNew<vtkPolynomialSmoothingFilter> paper, filter;
+  filter->SetPresetToRobust();
+  check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::ROBUST, "preset is Robust");
+  check.Expect(filter->GetNormalFiltering() && filter->GetFaceBasedErosion() &&
+      filter->GetConnectedErosion() && filter->GetMultiSurfaceUpdate(),
+    "Robust turns the robust knobs on");
+  filter->SetPresetToPaper();
+  check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::PAPER &&
+      filter->GetPolynomialOrder() == paper->GetPolynomialOrder() &&
+      filter->GetErosionAngle() == paper->GetErosionAngle() &&
+      filter->GetNumberOfIterations() == paper->GetNumberOfIterations() &&
+      filter->GetStartWidth() == paper->GetStartWidth() &&
+      filter->GetEndWidth() == paper->GetEndWidth() && !filter->GetNormalFiltering() &&
+      !filter->GetFaceBasedErosion() && !filter->GetConnectedErosion() &&
+      !filter->GetMultiSurfaceUpdate(),
+    "Paper restores the defaults");
+
+  // Knobs set to something else than the old preset's value stay, before or after the preset.
+  vtkNew<vtkPolynomialSmoothingFilter> before, after;
+  before->SetPolynomialOrder(4);
+  before->SetClusterAngle(30.0);
+  before->SetNumberOfIterations(7);
+  before->SetPresetToRobust();
+  after->SetPresetToRobust();
+  after->SetPolynomialOrder(4);
+  after->SetClusterAngle(30.0);
+  after->SetNumberOfIterations(7);
+  for (vtkPolynomialSmoothingFilter* f : { before.GetPointer(), after.GetPointer() })
+  {
+    check.Expect(f->GetPolynomialOrder() == 4 && f->GetClusterAngle() == 30.0 &&
+        f->GetNumberOfIterations() == 7 && f->GetEndWidth() == 3 && f->GetNormalFiltering() &&
+        f->GetMultiSurfaceUpdate(),
+      "knobs set before or after the preset keep their values, the others take the preset's");
+  }
+  filter->SetPreset(7);
+  check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::ROBUST, "SetPreset clamps");
+  filter->SetPreset(-3);
+  check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::PAPER, "SetPreset clamps");
+}
+} // namespace
+
+int TestPolynomialSmoothingRobust(int, char*[])
+{
+  Checker check("TestPolynomialSmoothingRobust");
+  vtkSMPTools::SetBackend("STDThread");
+  TestPresets(check);
+  TestCube(check);
+  TestSphereAndTube(check);
+  TestThreadsAndInput(check);
+  return check.Result();
+}
