@@ -5,7 +5,6 @@
 //   polysmooth_quality_benchmark [--data DIR] [--mesh fandisk|block|panel]... [--noise L]...
 //                                [--method noisy|paper|robust|sinc|laplace]...
 #include "vtkPolySmoothNormals.h"
-#include "vtkPolySmoothRobust.h"
 #include "vtkPolySmoothTopology.h"
 
 #include "vtkMeshCurvatures.h"
@@ -27,8 +26,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -386,76 +385,6 @@ struct Candidate
 };
 
 
-// TEMPORARY, until vtkPolynomialSmoothingFilter has SetPresetToRobust(): the robust iteration
-// driven directly, knobs from $PS_ROBUST ("name=value,..."), defaults those of the preset.
-double Knob(const char* name, double fallback)
-{
-  const char* env = std::getenv("PS_ROBUST");
-  if (!env)
-  {
-    return fallback;
-  }
-  std::string s = std::string(",") + env + ",";
-  const std::string key = std::string(",") + name + "=";
-  const size_t at = s.find(key);
-  return at == std::string::npos ? fallback : std::atof(s.c_str() + at + key.size());
-}
-
-vtkSmartPointer<vtkPolyData> RobustPrototype(vtkPolyData* in)
-{
-  std::vector<double> current = polysmooth::CopyPoints(in);
-  polysmooth::MeshTopology topology;
-  topology.Build(in, current.data());
-  const vtkIdType n = topology.GetNumberOfPoints();
-  std::vector<unsigned char> movable(n);
-  for (vtkIdType p = 0; p < n; ++p)
-  {
-    movable[p] = topology.IsReferenced(p) && !topology.IsBoundary(p) && !topology.IsNonManifold(p);
-  }
-  polysmooth::RobustIteration iteration;
-  iteration.Initialize(topology);
-  polysmooth::NormalFilterSettings filter;
-  filter.SpatialSigma = Knob("ss", 1.0);
-  filter.RangeSigma = Knob("sr", 0.5);
-  polysmooth::RobustSettings settings;
-  settings.Fit.Order = static_cast<int>(Knob("order", 2));
-  settings.Fit.Width = static_cast<int>(Knob("width", 3));
-  settings.Fit.ErosionAngle = Knob("angle", 5);
-  settings.FaceBasedErosion = Knob("face", 1) != 0;
-  settings.ConnectedErosion = Knob("connected", 1) != 0;
-  settings.MultiSurfaceUpdate = Knob("multi", 1) != 0;
-  settings.ClusterAngle = Knob("cluster", 20);
-  settings.MaximumSurfaceMove = Knob("maxmove", 2);
-  settings.MeanEdgeLength = topology.GetMeanEdgeLength();
-  settings.MinimumPointsFactor = static_cast<int>(Knob("minf", 2));
-  settings.MaximumErosionAngle = Knob("maxangle", 20);
-  const int iterations = static_cast<int>(Knob("it", 20));
-  std::vector<double> next(current.size());
-  std::vector<polysmooth::RobustOutcome> outcomes;
-  if (Knob("auto", 0) != 0)
-  {
-    filter.Passes = static_cast<int>(Knob("p1", 20));
-    iteration.Run(topology, current.data(), next.data(), movable.data(), filter, settings, outcomes);
-    const double level = polysmooth::EstimateNoiseLevel(outcomes, settings.MeanEdgeLength);
-    settings.Fit.ErosionAngle = polysmooth::ErosionAngleForNoiseLevel(level);
-    std::printf("  estimated level %.3f angle %.2f\n", level, settings.Fit.ErosionAngle);
-  }
-  for (int k = 0; k < iterations; ++k)
-  {
-    filter.Passes = static_cast<int>(k == 0 ? Knob("p1", 20) : Knob("p", 5));
-    const int w0 = static_cast<int>(Knob("w0", 6)), w1 = static_cast<int>(Knob("width", 3));
-    settings.Fit.Width = iterations > 1 ? static_cast<int>(std::lround(w0 + (w1 - w0) * double(k) / (iterations - 1))) : w0;
-    iteration.Run(topology, current.data(), next.data(), movable.data(), filter, settings, outcomes);
-    current.swap(next);
-  }
-  auto out = Copy(in);
-  for (vtkIdType p = 0; p < n; ++p)
-  {
-    out->GetPoints()->SetPoint(p, current.data() + 3 * p);
-  }
-  return out;
-}
-
 std::vector<Candidate> PaperCandidates()
 {
   return { { "defaults", [](vtkPolyData* in) {
@@ -468,7 +397,13 @@ std::vector<Candidate> PaperCandidates()
 
 std::vector<Candidate> RobustCandidates()
 {
-  return { { "defaults", RobustPrototype } };
+  return { { "defaults", [](vtkPolyData* in) {
+              vtkNew<vtkPolynomialSmoothingFilter> filter;
+              filter->SetPresetToRobust();
+              filter->SetInputData(in);
+              filter->Update();
+              return Copy(filter->GetOutput());
+            } } };
 }
 
 std::vector<Candidate> SincCandidates()
