@@ -495,5 +495,69 @@ vtkIdType RobustIteration::Run(const MeshTopology& topology, const double* curre
   return degenerate;
 }
 
-} // namespace polysmooth
+void RobustIteration::PrepareAlignment(
+  const MeshTopology& topology, const double* current, const NormalFilterSettings& filter)
+{
+  ComputeFaceNormals(topology, current, this->FaceNormals);
+  FilterFaceNormals(topology, this->Neighborhoods, current, filter, this->FaceNormals);
+  ComputeVertexNormals(topology, current, this->FaceNormals.data(), this->VertexNormals);
+  ComputeMedianNormals(
+    topology, this->FaceNormals.data(), this->VertexNormals.data(), this->MedianNormals);
+}
 
+void RobustIteration::Align(const MeshTopology& topology, const double* current, double* next,
+  const unsigned char* movable, bool alongMedianNormal) const
+{
+  const vtkIdType numPoints = topology.GetNumberOfPoints();
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const double* xi = current + 3 * i;
+      double* x = next + 3 * i;
+      std::copy(xi, xi + 3, x);
+      const double* m = this->MedianNormals.data() + 3 * i;
+      if (!movable[i] || (alongMedianNormal && !IsDefined(m)))
+      {
+        continue;
+      }
+      double d[3] = { 0.0, 0.0, 0.0 };
+      int count = 0;
+      const vtkIdType* faces = topology.PointFacesBegin(i);
+      for (vtkIdType k = 0, nk = topology.PointFaceCount(i); k < nk; ++k)
+      {
+        const double* n = this->FaceNormals.data() + 3 * faces[k];
+        if (!IsDefined(n))
+        {
+          continue;
+        }
+        const vtkIdType* ids = topology.FaceBegin(faces[k]);
+        const vtkIdType size = topology.FaceSize(faces[k]);
+        double offset[3] = { -xi[0], -xi[1], -xi[2] }; // c_f - x_i
+        for (vtkIdType v = 0; v < size; ++v)
+        {
+          for (int a = 0; a < 3; ++a)
+          {
+            offset[a] += current[3 * ids[v] + a] / size;
+          }
+        }
+        const double h = Dot(n, offset);
+        for (int a = 0; a < 3; ++a)
+        {
+          d[a] += h * n[a];
+        }
+        ++count;
+      }
+      if (count == 0)
+      {
+        continue;
+      }
+      const double along = Dot(d, m) / count;
+      for (int a = 0; a < 3; ++a)
+      {
+        x[a] += alongMedianNormal ? along * m[a] : d[a] / count;
+      }
+    }
+  });
+}
+
+} // namespace polysmooth

@@ -167,6 +167,24 @@ public:
     const unsigned char* movable, const NormalFilterSettings& filter,
     const RobustSettings& settings, std::vector<RobustOutcome>& outcomes);
 
+  /**
+   * Targets of the final alignment: the face normals of @p current after @p filter's passes of
+   * bilateral filtering, and the median normals they give.
+   */
+  void PrepareAlignment(
+    const MeshTopology& topology, const double* current, const NormalFilterSettings& filter);
+
+  /**
+   * One pass of the vertex update of bilateral normal filtering (Sun et al. 2007, Zheng et al.
+   * 2011) towards the targets of PrepareAlignment(): every movable vertex i moves from
+   * @p current by the mean over its faces f of n_f (n_f . (c_f - x_i)), c_f the centroid in
+   * @p current; with @p alongMedianNormal only the component along the median normal is kept.
+   * Each face turns towards its target normal whatever its size or shape, which is what sliver
+   * triangles need. Jacobi: the result does not depend on the number of threads.
+   */
+  void Align(const MeshTopology& topology, const double* current, double* next,
+    const unsigned char* movable, bool alongMedianNormal) const;
+
   const std::vector<double>& GetFaceNormals() const { return this->FaceNormals; }
   const std::vector<double>& GetVertexNormals() const { return this->VertexNormals; }
 

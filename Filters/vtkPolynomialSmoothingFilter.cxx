@@ -510,6 +510,7 @@ void vtkPolynomialSmoothingFilter::SetPreset(int preset)
   follow(this->FaceBasedErosion, 0, 1);
   follow(this->ConnectedErosion, 0, 1);
   follow(this->MultiSurfaceUpdate, 0, 1);
+  follow(this->AlignmentPasses, 0, 10);
   this->Preset = to;
   this->Modified();
 }
@@ -841,6 +842,20 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       previousResidual = meanResidual;
     }
   }
+  if (robust && this->AlignmentPasses > 0 && this->NumberOfIterationsRun > 0)
+  {
+    // Targets with a narrower range Gaussian than the iterations': sharper at the creases.
+    normalFilter.Passes = this->NormalFilteringPasses;
+    normalFilter.RangeSigma = this->AlignmentRangeSigma;
+    robustIteration.PrepareAlignment(topology, current.data(), normalFilter);
+    for (int pass = 0; pass < this->AlignmentPasses; ++pass)
+    {
+      robustIteration.Align(
+        topology, current.data(), next.data(), movable.data(), this->AlignAlongMedianNormal);
+      distributed.UpdateGhosts(next.data(), 3);
+      current.swap(next);
+    }
+  }
   if (covered > 0)
   {
     vtkWarningMacro(<< covered
@@ -913,6 +928,10 @@ void vtkPolynomialSmoothingFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumSurfaceMove: " << this->MaximumSurfaceMove << "\n";
   os << indent << "MaximumErosionAngle: " << this->MaximumErosionAngle << "\n";
   os << indent << "MinimumPointsPerCoefficient: " << this->MinimumPointsPerCoefficient << "\n";
+  os << indent << "AlignmentPasses: " << this->AlignmentPasses << "\n";
+  os << indent << "AlignmentRangeSigma: " << this->AlignmentRangeSigma << "\n";
+  os << indent << "AlignAlongMedianNormal: " << (this->AlignAlongMedianNormal ? "On" : "Off")
+     << "\n";
   os << indent << "AutomaticParameters: " << (this->AutomaticParameters ? "On" : "Off") << "\n";
   os << indent << "ResidualTolerance: " << this->ResidualTolerance << "\n";
   os << indent << "EstimatedNoiseLevel: " << this->EstimatedNoiseLevel << "\n";

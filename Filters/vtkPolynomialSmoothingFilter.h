@@ -241,16 +241,17 @@ public:
   ///@{
   /**
    * The method's preset, PAPER (default) or ROBUST; other values are clamped. The presets
-   * differ in seven knobs: PAPER has order 3, 10 iterations, EndWidth 2 and NormalFiltering,
-   * FaceBasedErosion, ConnectedErosion and MultiSurfaceUpdate off (the paper's method and
-   * settings, the constructor's values); ROBUST has order 2, 20 iterations, EndWidth 3 and
-   * those four on. Every other knob has the same default in both (ErosionAngle 5, StartWidth
-   * 6, 20 then 5 filtering passes, spatial sigma 1, range sigma 0.5, ClusterAngle 20,
-   * MaximumSurfaceMove 2, widening up to 20 degrees below 2 points a coefficient,
-   * AutomaticParameters off, ResidualTolerance 0). Changing the preset moves each of the seven
-   * knobs that still holds the old preset's value to the new preset's value and leaves the
-   * knobs set to something else alone, so the result does not depend on whether a knob was
-   * set before or after the preset (ParaView pushes properties in an order of its own).
+   * differ in eight knobs: PAPER has order 3, 10 iterations, EndWidth 2, no AlignmentPasses and
+   * NormalFiltering, FaceBasedErosion, ConnectedErosion and MultiSurfaceUpdate off (the paper's
+   * method and settings, the constructor's values); ROBUST has order 2, 20 iterations, EndWidth
+   * 3, 10 AlignmentPasses and those four on. Every other knob has the same default in both
+   * (ErosionAngle 5, StartWidth 6, 20 then 5 filtering passes, spatial sigma 1, range sigma 0.5,
+   * ClusterAngle 50, MaximumSurfaceMove 2, widening up to 20 degrees below 2 points a
+   * coefficient, AlignmentRangeSigma 0.3 along the median normal, AutomaticParameters off,
+   * ResidualTolerance 0). Changing the preset moves each of the eight knobs that still holds
+   * the old preset's value to the new preset's value and leaves the knobs set to something
+   * else alone, so the result does not depend on whether a knob was set before or after the
+   * preset (ParaView pushes properties in an order of its own).
    */
   void SetPreset(int preset);
   vtkGetMacro(Preset, int);
@@ -303,7 +304,8 @@ public:
   ///@{
   /**
    * Multi-surface update at creases and corners (default off). ClusterAngle (degrees, 1 to 90,
-   * default 20) separates the clusters of incident face normals; MaximumSurfaceMove (mean edge
+   * default 50) separates the clusters of incident face normals (on the quality benchmark 50
+   * beat 20, 30 and 40: shallower creases do better with the single-surface update); MaximumSurfaceMove (mean edge
    * lengths, 0 to 100, default 2) bounds the move to the planes' intersection, beyond which the
    * single-surface update is used.
    */
@@ -329,6 +331,28 @@ public:
   vtkGetMacro(MaximumErosionAngle, double);
   vtkSetClampMacro(MinimumPointsPerCoefficient, int, 1, 100);
   vtkGetMacro(MinimumPointsPerCoefficient, int);
+  ///@}
+
+  ///@{
+  /**
+   * Final alignment (robust path): after the last iteration the face normals of the positions
+   * are filtered again (NormalFilteringPasses passes, range sigma AlignmentRangeSigma, 0.01 to
+   * 2, default 0.3: narrower than the iterations' so the creases stay sharp), then
+   * AlignmentPasses passes (0 to 1000, default 0; 10 in the Robust preset) of the vertex update
+   * of bilateral normal filtering (Sun et al. 2007) move every vertex by the mean over its
+   * faces f of n_f (n_f . (c_f - x_i)), turning each face towards its filtered normal whatever
+   * its size. The fits leave offsets of a tenth of the noise, and those turn sliver triangles
+   * by degrees. With AlignAlongMedianNormal (default on) only the move along the median normal
+   * is kept. The passes are not rows of the convergence table. On the quality benchmark, 10
+   * passes lowered the Block's error at 0.4 noise from 11.9 to 11.2 degrees, fandisk's stayed.
+   */
+  vtkSetClampMacro(AlignmentPasses, int, 0, 1000);
+  vtkGetMacro(AlignmentPasses, int);
+  vtkSetClampMacro(AlignmentRangeSigma, double, 0.01, 2.0);
+  vtkGetMacro(AlignmentRangeSigma, double);
+  vtkSetMacro(AlignAlongMedianNormal, vtkTypeBool);
+  vtkGetMacro(AlignAlongMedianNormal, vtkTypeBool);
+  vtkBooleanMacro(AlignAlongMedianNormal, vtkTypeBool);
   ///@}
 
   ///@{
@@ -402,10 +426,13 @@ protected:
   vtkTypeBool FaceBasedErosion = false;
   vtkTypeBool ConnectedErosion = false;
   vtkTypeBool MultiSurfaceUpdate = false;
-  double ClusterAngle = 20.0;
+  double ClusterAngle = 50.0;
   double MaximumSurfaceMove = 2.0;
   double MaximumErosionAngle = 20.0;
   int MinimumPointsPerCoefficient = 2;
+  int AlignmentPasses = 0;
+  double AlignmentRangeSigma = 0.3;
+  vtkTypeBool AlignAlongMedianNormal = true;
   vtkTypeBool AutomaticParameters = false;
   double ResidualTolerance = 0.0;
   double EstimatedNoiseLevel = 0.0;

@@ -55,14 +55,15 @@
         <Documentation>
           The method's preset. Paper (default): the paper's method and settings. Robust:
           beyond the paper, for strong noise (normals tens of degrees off): bilateral
-          normal filtering, face-based connected erosion with widening, and the multi-
-          surface update at creases and corners. The presets differ in seven properties:
-          Paper has Polynomial Order 3, 10 iterations, End Width 2 and Normal Filtering,
+          normal filtering, face-based connected erosion with widening, the multi-surface
+          update at creases and corners, and a final alignment of the faces to their
+          filtered normals. The presets differ in eight properties: Paper has Polynomial
+          Order 3, 10 iterations, End Width 2, no Alignment Passes and Normal Filtering,
           Face Based Erosion, Connected Erosion and Multi Surface Update off; Robust has
-          order 2, 20 iterations, End Width 3 and those four on. Changing the preset moves
-          each of them that still holds the old preset's value to the new one's and leaves
-          the others alone; the panel keeps showing the values it had, so set those seven
-          explicitly to see them.
+          order 2, 20 iterations, End Width 3, 10 Alignment Passes and those four on.
+          Changing the preset moves each of them that still holds the old preset's value
+          to the new one's and leaves the others alone; the panel keeps showing the values
+          it had, so set those eight explicitly to see them.
         </Documentation>
       </IntVectorProperty>
 
@@ -349,11 +350,11 @@
                             command="SetClusterAngle"
                             label="Cluster Angle"
                             number_of_elements="1"
-                            default_values="20.0"
+                            default_values="50.0"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1.0" max="90.0"/>
         <Documentation>
-          Angle in degrees, 1 to 90 (default 20), beyond which a face normal around a
+          Angle in degrees, 1 to 90 (default 50), beyond which a face normal around a
           vertex starts a new cluster (a second surface) for the Multi Surface Update.
         </Documentation>
       </DoubleVectorProperty>
@@ -397,6 +398,49 @@
         <Documentation>
           Points per polynomial coefficient below which erosion is widened, 1 to 100
           (default 2).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="AlignmentPasses"
+                         command="SetAlignmentPasses"
+                         label="Alignment Passes"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          Final alignment (robust path): after the last iteration, passes (0 to 1000,
+          default 0; 10 in the Robust preset) of the vertex update of bilateral normal
+          filtering, which moves every vertex by the mean over its faces of n (n .
+          (centroid - vertex)) so that each face turns towards its filtered normal
+          whatever its size; sliver triangles need it. Not rows of the convergence table.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="AlignmentRangeSigma"
+                            command="SetAlignmentRangeSigma"
+                            label="Alignment Range Sigma"
+                            number_of_elements="1"
+                            default_values="0.3"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="2.0"/>
+        <Documentation>
+          Range sigma of the normal filtering that gives the alignment's target normals
+          (Normal Filtering Passes passes), 0.01 to 2 (default 0.3): narrower than the
+          iterations' so the creases stay sharp.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="AlignAlongMedianNormal"
+                         command="SetAlignAlongMedianNormal"
+                         label="Align Along Median Normal"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep only the part of each alignment move along the vertex's median normal
+          (default on), so vertices do not slide along the surface.
         </Documentation>
       </IntVectorProperty>
 
@@ -484,6 +528,9 @@
         <Property name="MultiSurfaceUpdate"/>
         <Property name="ClusterAngle"/>
         <Property name="MaximumSurfaceMove"/>
+        <Property name="AlignmentPasses"/>
+        <Property name="AlignmentRangeSigma"/>
+        <Property name="AlignAlongMedianNormal"/>
         <Property name="AutomaticParameters"/>
         <Property name="ResidualTolerance"/>
       </PropertyGroup>

@@ -352,7 +352,7 @@ void TestCube(Checker& check)
   const double paperGap = MeanCornerGap(cube, paper, edge);
   check.Info(Format("cube: mean corner distance to the intersection of its three smoothed planes "
                     "%.4f edges (paper preset %.4f)", robustGap, paperGap));
-  // Measured 0.032 (paper preset 0.53): the multi-surface update puts each corner where its
+  // Measured 0.024 (paper preset 0.53): the multi-surface update puts each corner where its
   // three smoothed planes meet.
   check.Expect(robustGap < 0.05, Format("corners within 0.05 edge of their planes' intersection "
                                         "(%.4f)", robustGap));
@@ -362,7 +362,7 @@ void TestCube(Checker& check)
   check.Info(Format("cube: mean corner distance to the truth %.4f edges (noisy %.4f)", corner[1],
     corner[0]));
   // Measured 0.20 (noisy 0.19): the three fitted planes meet near the truth, but no closer than
-  // the noise put the corners; see the report of issue 7.
+  // the noise put the corners: the smoothed planes keep that much low-frequency noise.
   check.Expect(corner[1] < 0.25, Format("corners within 0.25 edge of the truth (%.4f)", corner[1]));
   const double volumeChange = SignedVolume(robust) / SignedVolume(cube) - 1.0;
   check.Info(Format("cube: volume change %.4f %%", 100.0 * volumeChange));
@@ -455,7 +455,8 @@ void TestPresets(Checker& check)
   filter->SetPresetToRobust();
   check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::ROBUST, "preset is Robust");
   check.Expect(filter->GetNormalFiltering() && filter->GetFaceBasedErosion() &&
-      filter->GetConnectedErosion() && filter->GetMultiSurfaceUpdate(),
+      filter->GetConnectedErosion() && filter->GetMultiSurfaceUpdate() &&
+      filter->GetAlignmentPasses() == 10,
     "Robust turns the robust knobs on");
   filter->SetPresetToPaper();
   check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::PAPER &&
@@ -465,7 +466,7 @@ void TestPresets(Checker& check)
       filter->GetStartWidth() == paper->GetStartWidth() &&
       filter->GetEndWidth() == paper->GetEndWidth() && !filter->GetNormalFiltering() &&
       !filter->GetFaceBasedErosion() && !filter->GetConnectedErosion() &&
-      !filter->GetMultiSurfaceUpdate(),
+      !filter->GetMultiSurfaceUpdate() && filter->GetAlignmentPasses() == 0,
     "Paper restores the defaults");
 
   // Knobs set to something else than the old preset's value stay, before or after the preset.
@@ -482,7 +483,7 @@ void TestPresets(Checker& check)
   {
     check.Expect(f->GetPolynomialOrder() == 4 && f->GetClusterAngle() == 30.0 &&
         f->GetNumberOfIterations() == 7 && f->GetEndWidth() == 3 && f->GetNormalFiltering() &&
-        f->GetMultiSurfaceUpdate(),
+        f->GetMultiSurfaceUpdate() && f->GetAlignmentPasses() == 10,
       "knobs set before or after the preset keep their values, the others take the preset's");
   }
   filter->SetPreset(7);
