@@ -114,6 +114,7 @@ def main():
         ([panel, "--report", "report"], 1, "needs an X display", {"DISPLAY": ""}),
         ([], 1, "needs an X display", {"DISPLAY": ""}),
         # Options.
+        ([panel, "--preset", "fast"], 2, "--preset"),
         ([panel, "--order", "7"], 2, "--order"),
         ([panel, "--order", "three"], 2, "--order"),
         ([panel, "--order"], 2, "needs a value"),

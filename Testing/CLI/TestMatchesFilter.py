@@ -26,9 +26,10 @@ def make_panel(path):
 
 
 def smooth_directly(mesh, order, start, end, angle, iterations, boundary, tolerance,
-                    gauss_seidel, precision):
+                    gauss_seidel, precision, preset=0):
     smoother = polysmooth.vtkPolynomialSmoothingFilter()
     smoother.SetInputData(mesh)
+    smoother.SetPreset(preset)
     smoother.SetPolynomialOrder(order)
     smoother.SetStartWidth(start)
     smoother.SetEndWidth(end)
@@ -63,7 +64,8 @@ def main():
     panel = make_panel(panel_path)
 
     # (command-line options, the same for the filter: order, start, end, angle, iterations,
-    #  boundary, tolerance, Gauss-Seidel, precision)
+    #  boundary, tolerance, Gauss-Seidel, precision[, preset]); the robust preset's order 2,
+    #  width 6:3 and 20 iterations apply unless given, wherever on the line)
     configurations = [
         ([], (3, 6, 2, 5.0, 10, False, 0.0, False, 2)),
         (["--order", "2", "--width", "4:1", "--angle", "12", "--iterations", "5",
@@ -74,6 +76,9 @@ def main():
          (4, 3, 3, 180.0, 3, False, 0.0, True, 1)),
         (["--iterations", "40", "--width", "3", "--tolerance", "0.1", "--threads", "1"],
          (3, 3, 3, 5.0, 40, False, 0.1, False, 2)),
+        (["--preset", "robust", "--iterations", "3"], (2, 6, 3, 5.0, 3, False, 0.0, False, 2, 1)),
+        (["--order", "3", "--width", "4", "--preset", "robust", "--iterations", "2"],
+         (3, 4, 4, 5.0, 2, False, 0.0, False, 2, 1)),
     ]
     for number, (options, parameters) in enumerate(configurations):
         label = " ".join(options) or "(defaults)"

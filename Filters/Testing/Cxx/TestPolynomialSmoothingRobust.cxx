@@ -2,10 +2,13 @@
 // the sharp edges come back (where the paper preset leaves the noise) and every corner sits at
 // the intersection of its three smoothed planes; a noisy sphere and cylinder keep their radius
 // and volume within stated bounds; the presets move only the knobs still at their values;
+// AutomaticParameters' noise estimate follows the noise and ResidualTolerance stops early;
 // Sequential and 2 STDThread threads give the same bits; the input is never modified.
 #include "PolySmoothTestUtilities.h"
 #include "vtkPolynomialSmoothingFilter.h"
 
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -425,6 +428,51 @@ void TestSphereAndTube(Checker& check)
     "tube: mean radius error below half the noise's");
 }
 
+// AutomaticParameters estimates the noise from the fit residuals; ResidualTolerance stops early.
+void TestAutomaticAndStopping(Checker& check)
+{
+  auto sphere = MakeSphere(1.0, 4);
+  const double edge = MeanEdgeLength(sphere);
+  auto radial = [](const double* x) {
+    const double r = vtkMath::Norm(x);
+    return std::array<double, 3>{ x[0] / r, x[1] / r, x[2] / r };
+  };
+  double estimates[2];
+  const double levels[2] = { 0.1, 0.4 };
+  for (int k = 0; k < 2; ++k)
+  {
+    auto noisy = AddNoise(sphere, levels[k] * edge, 17, radial);
+    vtkNew<vtkPolynomialSmoothingFilter> filter;
+    filter->SetPresetToRobust();
+    filter->AutomaticParametersOn();
+    filter->SetNumberOfIterations(2);
+    filter->SetInputData(noisy);
+    filter->Update();
+    estimates[k] = filter->GetEstimatedNoiseLevel();
+    vtkDataArray* field = filter->GetOutput()->GetFieldData()->GetArray("EstimatedNoiseLevel");
+    check.Expect(field && field->GetTuple1(0) == estimates[k],
+      "the estimate is in the field data EstimatedNoiseLevel");
+  }
+  check.Info(Format("estimated noise levels %.3f at 0.1 and %.3f at 0.4 edge lengths",
+    estimates[0], estimates[1]));
+  // The estimate reads low (erosion leaves the worst points out), but it must grow with the
+  // noise and stay of its order.
+  check.Expect(estimates[0] > 0.02 && estimates[0] < 0.15 && estimates[1] > 2.0 * estimates[0] &&
+      estimates[1] < 0.5,
+    "the noise estimate follows the noise level");
+
+  auto noisy = AddNoise(sphere, 0.3 * edge, 19, radial);
+  vtkNew<vtkPolynomialSmoothingFilter> filter;
+  filter->SetPresetToRobust();
+  filter->SetResidualTolerance(0.1);
+  filter->SetInputData(noisy);
+  filter->Update();
+  check.Info(Format("ResidualTolerance 0.1: %.0f of 20 iterations run",
+    filter->GetNumberOfIterationsRun()));
+  check.Expect(filter->GetNumberOfIterationsRun() > 1 && filter->GetNumberOfIterationsRun() < 20,
+    "ResidualTolerance stops the iterations early");
+}
+
 void TestThreadsAndInput(Checker& check)
 {
   auto cube = MakeCube(10);
@@ -500,6 +548,7 @@ int TestPolynomialSmoothingRobust(int, char*[])
   TestPresets(check);
   TestCube(check);
   TestSphereAndTube(check);
+  TestAutomaticAndStopping(check);
   TestThreadsAndInput(check);
   return check.Result();
 }
