@@ -39,6 +39,8 @@
  *    error from 15.4 to 13.0 degrees at 0.4 noise.
  *  - When a fit is still refused the neighbourhood grows by one ring, then the order is
  *    lowered, as in polysmooth::VertexFitter.
+ *  - RobustIteration::Align(): the final alignment, the vertex update of bilateral normal
+ *    filtering towards filtered face normals.
  */
 #ifndef vtkPolySmoothRobust_h
 #define vtkPolySmoothRobust_h

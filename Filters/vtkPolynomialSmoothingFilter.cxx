@@ -463,6 +463,24 @@ void StoreOutcomes(const std::vector<polysmooth::RobustOutcome>& outcomes,
   }
 }
 
+// The robust path's settings from the filter's knobs (the fit's order, width and angle are set
+// per iteration).
+void ConfigureRobust(vtkPolynomialSmoothingFilter* self, double meanEdge,
+  polysmooth::RobustSettings& settings, polysmooth::NormalFilterSettings& filter)
+{
+  settings.FaceBasedErosion = self->GetFaceBasedErosion();
+  settings.ConnectedErosion = self->GetConnectedErosion();
+  settings.MultiSurfaceUpdate = self->GetMultiSurfaceUpdate();
+  settings.ClusterAngle = self->GetClusterAngle();
+  settings.MaximumSurfaceMove = self->GetMaximumSurfaceMove();
+  settings.MaximumErosionAngle = self->GetMaximumErosionAngle();
+  settings.MinimumPointsFactor = self->GetMinimumPointsPerCoefficient();
+  settings.MeanEdgeLength = meanEdge;
+  filter.SpatialSigma = self->GetNormalFilteringSpatialSigma();
+  filter.RangeSigma = self->GetNormalFilteringRangeSigma();
+  filter.MeanEdgeLength = meanEdge;
+}
+
 double MeanResidual(const std::vector<double>& residual, const std::vector<int>& size)
 {
   double sum = 0.0;
@@ -690,17 +708,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
                       "Gauss-Seidel is ignored.");
     }
     robustIteration.Initialize(topology);
-    robustSettings.FaceBasedErosion = this->FaceBasedErosion;
-    robustSettings.ConnectedErosion = this->ConnectedErosion;
-    robustSettings.MultiSurfaceUpdate = this->MultiSurfaceUpdate;
-    robustSettings.ClusterAngle = this->ClusterAngle;
-    robustSettings.MaximumSurfaceMove = this->MaximumSurfaceMove;
-    robustSettings.MaximumErosionAngle = this->MaximumErosionAngle;
-    robustSettings.MinimumPointsFactor = this->MinimumPointsPerCoefficient;
-    robustSettings.MeanEdgeLength = meanEdge;
-    normalFilter.SpatialSigma = this->NormalFilteringSpatialSigma;
-    normalFilter.MeanEdgeLength = meanEdge;
-    normalFilter.RangeSigma = this->NormalFilteringRangeSigma;
+    ConfigureRobust(this, meanEdge, robustSettings, normalFilter);
     if (this->AutomaticParameters && this->NumberOfIterations > 0)
     {
       // A first iteration whose positions are discarded: its residuals measure the noise.

@@ -76,6 +76,10 @@
  *    clusters of normals more than ClusterAngle apart) one eroded polynomial is fitted per
  *    cluster and i moves to the least-squares intersection of their tangent planes; when that
  *    is more than MaximumSurfaceMove mean edge lengths away, the single-surface update is used;
+ *  - erosion widening: where erosion leaves too few points the angle is doubled, up to
+ *    MaximumErosionAngle;
+ *  - AlignmentPasses: after the last iteration, the vertex update of bilateral normal
+ *    filtering turns every face towards its filtered normal (sliver triangles need it);
  *  - AutomaticParameters: the erosion angle is chosen from the noise level that the fit
  *    residuals of a first, discarded iteration estimate (field data "EstimatedNoiseLevel");
  *  - ResidualTolerance: stop when the mean fit residual changes by less than this fraction
