@@ -12,7 +12,7 @@
  *  - FilterFaceNormals(): bilateral filtering of the face normals. Each pass replaces n_f by
  *    the normalised sum over the faces g sharing a vertex with f (f included) of
  *    A_g exp(-|c_f - c_g|^2 / 2 s_s^2) exp(-|n_f - n_g|^2 / 2 s_r^2) n_g, with A the face area,
- *    c the centroid, s_s = SpatialSigma mean edge lengths and s_r = RangeSigma (a chord length
+ *    c the centroid, s_s = SpatialSigma x MeanEdgeLength and s_r = RangeSigma (a chord length
  *    between unit normals). Jacobi passes: the result does not depend on the number of threads.
  *    Vertex normals, median normals and erosion then use the filtered normals; the fit still
  *    uses the vertex positions.
@@ -39,6 +39,8 @@
  *    error from 15.4 to 13.0 degrees at 0.4 noise.
  *  - When a fit is still refused the neighbourhood grows by one ring, then the order is
  *    lowered, as in polysmooth::VertexFitter.
+ *  - RobustIteration::Align(): the final alignment, the vertex update of bilateral normal
+ *    filtering towards filtered face normals.
  */
 #ifndef vtkPolySmoothRobust_h
 #define vtkPolySmoothRobust_h
@@ -69,6 +71,7 @@ struct NormalFilterSettings
   int Passes = 20;
   double SpatialSigma = 1.0; // mean edge lengths
   double RangeSigma = 0.5;   // chord |n_f - n_g| between unit normals
+  double MeanEdgeLength = 1.0; // the unit of SpatialSigma (global when distributed)
 };
 
 /**
@@ -165,6 +168,24 @@ public:
   vtkIdType Run(const MeshTopology& topology, const double* current, double* next,
     const unsigned char* movable, const NormalFilterSettings& filter,
     const RobustSettings& settings, std::vector<RobustOutcome>& outcomes);
+
+  /**
+   * Targets of the final alignment: the face normals of @p current after @p filter's passes of
+   * bilateral filtering, and the median normals they give.
+   */
+  void PrepareAlignment(
+    const MeshTopology& topology, const double* current, const NormalFilterSettings& filter);
+
+  /**
+   * One pass of the vertex update of bilateral normal filtering (Sun et al. 2007, Zheng et al.
+   * 2011) towards the targets of PrepareAlignment(): every movable vertex i moves from
+   * @p current by the mean over its faces f of n_f (n_f . (c_f - x_i)), c_f the centroid in
+   * @p current; with @p alongMedianNormal only the component along the median normal is kept.
+   * Each face turns towards its target normal whatever its size or shape, which is what sliver
+   * triangles need. Jacobi: the result does not depend on the number of threads.
+   */
+  void Align(const MeshTopology& topology, const double* current, double* next,
+    const unsigned char* movable, bool alongMedianNormal) const;
 
   const std::vector<double>& GetFaceNormals() const { return this->FaceNormals; }
   const std::vector<double>& GetVertexNormals() const { return this->VertexNormals; }
