@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <type_traits>
 #include <vector>
@@ -722,6 +723,22 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       robustIteration.Run(topology, current.data(), next.data(), movable.data(), normalFilter,
         robustSettings, outcomes);
       this->EstimatedNoiseLevel = polysmooth::EstimateNoiseLevel(outcomes, meanEdge);
+      if (distributed.IsParallel())
+      {
+        // The same median over the owned points of every rank: the serial estimate.
+        std::vector<double> residuals(outcomes.size(), std::numeric_limits<double>::quiet_NaN());
+        for (size_t p = 0; p < outcomes.size(); ++p)
+        {
+          if (outcomes[p].Fitted)
+          {
+            residuals[p] = outcomes[p].Residual;
+          }
+        }
+        vtkIdType count = 0;
+        double mean, rms, largest, median;
+        distributed.Statistics(residuals, 50, count, mean, rms, largest, median);
+        this->EstimatedNoiseLevel = count > 0 && meanEdge > 0.0 ? median / meanEdge : 0.0;
+      }
       erosionAngle = polysmooth::ErosionAngleForNoiseLevel(this->EstimatedNoiseLevel);
     }
   }

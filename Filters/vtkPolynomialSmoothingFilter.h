@@ -90,7 +90,8 @@
  * (MaximumErosionAngle). With all five off the results are exactly the paper mode's, to the
  * bit. The quality benchmark (QualityBenchmark/) measures both presets. Distributed, the normal
  * filtering widens the ghost layers the filter asks for by its number of passes, and
- * AutomaticParameters estimates the noise from each piece's own fits.
+ * AutomaticParameters takes the median fit residual over the owned points of all ranks, the
+ * serial estimate.
  *
  * The vertex loop runs with vtkSMPTools; Jacobi results do not depend on the number of threads.
  * Gauss-Seidel updates, where each vertex sees the newest positions of the vertices before it,

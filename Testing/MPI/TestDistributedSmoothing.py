@@ -32,13 +32,16 @@ def smoother(start, end, iterations, boundary, scheme=0):
     return make
 
 
-def robust(iterations, passes):
-    """The robust preset, fewer iterations; the ghost layers must cover the filtering passes."""
+def robust(iterations, passes, automatic=False):
+    """The robust preset, fewer iterations; the ghost layers must cover the filtering passes.
+    With `automatic`, the noise estimate (a median over all ranks) must be the serial one."""
     def make():
         f = polysmooth.vtkPolynomialSmoothingFilter()
         f.SetPresetToRobust()
         f.SetNumberOfIterations(iterations)
         f.SetNormalFilteringFirstPasses(passes)
+        f.SetAutomaticParameters(automatic)
+        f.SetOutputPointsPrecision(polysmooth.vtkPolynomialSmoothingFilter.DOUBLE_PRECISION)
         return f
     return make
 
@@ -47,7 +50,7 @@ def figures(f, data):
     fd = data.GetFieldData()
     return np.array([fd.GetArray("NumberOfUnmovedVertices").GetValue(0),
                      fd.GetArray("MeanEdgeLength").GetValue(0), f.GetNumberOfIterationsRun(),
-                     f.GetNumberOfUnmovedVertices()], float)
+                     f.GetNumberOfUnmovedVertices(), f.GetEstimatedNoiseLevel()], float)
 
 
 def run_case(case, mesh, how, make, serial_make=None):
@@ -87,6 +90,9 @@ def run_case(case, mesh, how, make, serial_make=None):
               "%s: rank %d unmoved/iterations %s, serial %s" % (case, r, piece["figures"], sfig))
         check(abs(piece["figures"][1] - sfig[1]) <= TOLERANCE * edge,
               "%s: rank %d MeanEdgeLength %r, serial %r" % (case, r, piece["figures"][1], sfig[1]))
+        check(abs(piece["figures"][4] - sfig[4]) <= TOLERANCE,
+              "%s: rank %d EstimatedNoiseLevel %r, serial %r" % (case, r, piece["figures"][4],
+                                                                sfig[4]))
     check(table_diff <= TOLERANCE, "%s: tables differ from serial by %.3g edges" % (case, table_diff))
     moved = np.max(np.linalg.norm(serial["xyz"] - vtk_points(mesh), axis=1)) / edge
     check(moved > 0.01, "%s: the serial run hardly moved anything (%.3g edges)" % (case, moved))
@@ -152,6 +158,7 @@ run_case("sphere-width3", sphere, "redistribute", smoother(3, 3, 4, False))
 # D3 splits differently (kd-tree); the answer must not depend on the split.
 run_case("sphere-width3-boundary", sphere, "d3", smoother(3, 3, 4, True))
 run_case("sphere-robust", sphere, "d3", robust(3, 8))
+run_case("panel-robust-automatic", sample, "redistribute", robust(2, 4, automatic=True))
 # The last rank holds no cell at all; Gauss-Seidel falls back to Jacobi on several ranks.
 run_case("sphere-empty-rank", sphere, "empty-last", smoother(3, 2, 3, False))
 run_case("panel-empty-rank", sample, "empty-last", smoother(2, 2, 2, True))
