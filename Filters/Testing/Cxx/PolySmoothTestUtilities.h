@@ -93,6 +93,25 @@ private:
   std::uint64_t State;
 };
 
+/// The quad a-b-c-d as two triangles, cut along a-c (or along b-d when @p otherDiagonal).
+inline void InsertQuad(vtkCellArray* polys, vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType d,
+  bool otherDiagonal = false)
+{
+  const vtkIdType t1[3] = { a, b, otherDiagonal ? d : c };
+  const vtkIdType t2[3] = { otherDiagonal ? b : a, c, d };
+  polys->InsertNextCell(3, t1);
+  polys->InsertNextCell(3, t2);
+}
+
+/// Polydata of @p points and the polygons @p polys.
+inline vtkSmartPointer<vtkPolyData> MakePolyData(vtkPoints* points, vtkCellArray* polys)
+{
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return vtkSmartPointer<vtkPolyData>(mesh.GetPointer());
+}
+
 /// Regular (nx x ny)-vertex grid on [x0, x0 + (nx-1) h] x [y0, ...], z = height(x, y),
 /// each square cut along alternating diagonals (no preferred direction).
 inline vtkSmartPointer<vtkPolyData> MakeHeightField(int nx, int ny, double h,
@@ -114,24 +133,10 @@ inline vtkSmartPointer<vtkPolyData> MakeHeightField(int nx, int ny, double h,
     for (int i = 0; i + 1 < nx; ++i)
     {
       const vtkIdType a = j * nx + i, b = a + 1, c = a + nx + 1, d = a + nx;
-      if ((i + j) % 2 == 0)
-      {
-        const vtkIdType t1[3] = { a, b, c }, t2[3] = { a, c, d };
-        polys->InsertNextCell(3, t1);
-        polys->InsertNextCell(3, t2);
-      }
-      else
-      {
-        const vtkIdType t1[3] = { a, b, d }, t2[3] = { b, c, d };
-        polys->InsertNextCell(3, t1);
-        polys->InsertNextCell(3, t2);
-      }
+      InsertQuad(polys, a, b, c, d, (i + j) % 2 != 0);
     }
   }
-  vtkNew<vtkPolyData> mesh;
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  return vtkSmartPointer<vtkPolyData>(mesh.GetPointer());
+  return MakePolyData(points, polys);
 }
 
 /// Geodesic sphere: an icosahedron subdivided @p levels times, projected on radius @p radius,

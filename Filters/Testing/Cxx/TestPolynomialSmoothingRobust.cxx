@@ -64,28 +64,12 @@ vtkSmartPointer<vtkPolyData> MakeCube(int n)
           {
             std::swap(corner[1], corner[3]);
           }
-          if ((i + j) % 2 == 0)
-          {
-            const vtkIdType t1[3] = { corner[0], corner[1], corner[2] };
-            const vtkIdType t2[3] = { corner[0], corner[2], corner[3] };
-            polys->InsertNextCell(3, t1);
-            polys->InsertNextCell(3, t2);
-          }
-          else
-          {
-            const vtkIdType t1[3] = { corner[0], corner[1], corner[3] };
-            const vtkIdType t2[3] = { corner[1], corner[2], corner[3] };
-            polys->InsertNextCell(3, t1);
-            polys->InsertNextCell(3, t2);
-          }
+          InsertQuad(polys, corner[0], corner[1], corner[2], corner[3], (i + j) % 2 != 0);
         }
       }
     }
   }
-  vtkNew<vtkPolyData> mesh;
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  return vtkSmartPointer<vtkPolyData>(mesh.GetPointer());
+  return MakePolyData(points, polys);
 }
 
 // Open tube of radius r around z, z in [0, height], nu points around, nv rows.
@@ -107,15 +91,10 @@ vtkSmartPointer<vtkPolyData> MakeTube(double r, double height, int nu, int nv)
     for (int i = 0; i < nu; ++i)
     {
       const vtkIdType a = j * nu + i, b = j * nu + (i + 1) % nu, c = b + nu, d = a + nu;
-      const vtkIdType t1[3] = { a, b, c }, t2[3] = { a, c, d };
-      polys->InsertNextCell(3, t1);
-      polys->InsertNextCell(3, t2);
+      InsertQuad(polys, a, b, c, d);
     }
   }
-  vtkNew<vtkPolyData> mesh;
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  return vtkSmartPointer<vtkPolyData>(mesh.GetPointer());
+  return MakePolyData(points, polys);
 }
 
 vtkSmartPointer<vtkPolyData> Smooth(vtkPolyData* input, bool robust)
