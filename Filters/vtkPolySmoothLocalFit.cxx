@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -42,10 +43,10 @@ struct Moments
   double HH;                                         // sum h^2
 };
 
-// SIMD without changing a bit: every sum adds its terms one point after the other, in the
-// points' order, each term rounded as in the plain loop (s^p * t^q, (h * s^p) * t^q); what runs
-// in parallel are the different sums of one point. The terms s^p t^q of one power p of s form
-// a row over q, stored in packs of Lanes doubles (the last pack of a row padded with t^q = 0).
+// SIMD across points: lane l of every sum adds the points k = l, l + 4, l + 8, ... in order, and
+// the four lanes are added last as (l0 + l1) + (l2 + l3); the same operations in every clone and
+// at every thread count. Points past the end enter as s = t = h = 0, which adds nothing to any
+// sum but the count s^0 t^0, and that one is the exact number of points.
 constexpr int Lanes = 4;
 #if defined(__GNUC__)
 typedef double Pack __attribute__((vector_size(Lanes * sizeof(double))));
@@ -64,6 +65,24 @@ struct Pack
     }
     return r;
   }
+  Pack operator+(const Pack& o) const
+  {
+    Pack r;
+    for (int l = 0; l < Lanes; ++l)
+    {
+      r.V[l] = this->V[l] + o.V[l];
+    }
+    return r;
+  }
+  Pack operator-(const Pack& o) const
+  {
+    Pack r;
+    for (int l = 0; l < Lanes; ++l)
+    {
+      r.V[l] = this->V[l] - o.V[l];
+    }
+    return r;
+  }
   Pack& operator+=(const Pack& o)
   {
     for (int l = 0; l < Lanes; ++l)
@@ -77,23 +96,68 @@ struct Pack
 
 // Packs filled through references: returned by value, a 32-byte vector would change the ABI of
 // the baseline clone.
-inline void Load(Pack& p, const double* x)
+inline void Set(Pack& p, double x0, double x1, double x2, double x3)
 {
 #if defined(__GNUC__)
-  static_assert(Lanes == 4, "Load lists 4 lanes");
-  p = Pack{ x[0], x[1], x[2], x[3] };
+  p = Pack{ x0, x1, x2, x3 };
 #else
-  for (int l = 0; l < Lanes; ++l)
-  {
-    p[l] = x[l];
-  }
+  p[0] = x0;
+  p[1] = x1;
+  p[2] = x2;
+  p[3] = x3;
 #endif
 }
 
 inline void Splat(Pack& p, double x)
 {
-  const double lanes[Lanes] = { x, x, x, x };
-  Load(p, lanes);
+  Set(p, x, x, x, x);
+}
+
+inline double LaneSum(const Pack& p)
+{
+  return (p[0] + p[1]) + (p[2] + p[3]);
+}
+
+// Lane by lane: the larger of a and b (a when either is NaN), as std::max(a, b).
+inline void MaxInto(Pack& a, const Pack& b)
+{
+#if defined(__GNUC__)
+  a = a < b ? b : a;
+#else
+  for (int l = 0; l < Lanes; ++l)
+  {
+    a[l] = std::max(a[l], b[l]);
+  }
+#endif
+}
+
+// The erosion test of four neighbours with normals (nx, ny, nz) making cosines c with the
+// median normal, of which the first @p valid are real: 1.0 in the lanes of the kept ones, 0.0
+// in the others. Eroded: the angle to the median normal strictly greater than the threshold
+// (when eroding), or an undefined normal (likewise), or a back-facing neighbour (always: it
+// cannot lie on a height field over the tangent plane).
+inline void KeepFactors(const Pack n[3], const Pack& c, double cosine, bool erode, int valid,
+  Pack& keep)
+{
+#if defined(__GNUC__)
+  typedef long long Mask __attribute__((vector_size(Lanes * sizeof(long long))));
+  const Pack zero = { 0.0, 0.0, 0.0, 0.0 };
+  const Pack one = { 1.0, 1.0, 1.0, 1.0 };
+  const Pack threshold = { cosine, cosine, cosine, cosine };
+  const Mask lane = { 0, 1, 2, 3 };
+  const Mask eroding = { -erode, -erode, -erode, -erode };
+  const Mask defined = (n[0] != zero) | (n[1] != zero) | (n[2] != zero);
+  const Mask eroded = (lane >= valid) | (eroding & (~defined | (c < threshold))) | (c < zero);
+  keep = (Pack)(~eroded & (Mask)one);
+#else
+  for (int l = 0; l < Lanes; ++l)
+  {
+    const bool defined = n[0][l] != 0.0 || n[1][l] != 0.0 || n[2][l] != 0.0;
+    const bool eroded =
+      l >= valid || (erode && (!defined || c[l] < cosine)) || c[l] < 0.0;
+    keep[l] = eroded ? 0.0 : 1.0;
+  }
+#endif
 }
 
 // Loops to unroll fully: rolled, GCC vectorises pieces of them through memory (and stalls on
@@ -104,155 +168,142 @@ inline void Splat(Pack& p, double x)
 #define POLYSMOOTH_UNROLL
 #endif
 
+// The sums of order <= 2M, four points at a time, indexed as the coefficients (CoefficientIndex).
 template <int M>
-struct MomentRows
+struct MomentLanes
 {
   static constexpr int Powers = 2 * M + 1; // s^0 .. s^2M
-  static constexpr int TPacks = (Powers + Lanes - 1) / Lanes;
-  // Row p holds q = 0 .. Length - 1 - p.
-  static constexpr int Packs(int length, int p) { return (length - p + Lanes - 1) / Lanes; }
-  static constexpr int Offset(int length, int p)
-  {
-    int offset = 0;
-    for (int r = 0; r < p; ++r)
-    {
-      offset += Packs(length, r);
-    }
-    return offset;
-  }
-  static constexpr int STPacks = Offset(Powers, Powers); // moments, rows of length 2M + 1
-  static constexpr int HPacks = Offset(M + 1, M + 1);    // h moments, rows of length M + 1
+  Pack ST[NumberOfCoefficients(2 * M)];    // entry 0, the count, unused
+  Pack HST[NumberOfCoefficients(M)];
+  Pack HH;
 
-  Pack ST[STPacks];
-  Pack HST[HPacks];
-  double HH = 0.0;
-
-  MomentRows()
+  MomentLanes()
   {
     for (Pack& p : this->ST)
     {
-      p = Pack{};
+      Splat(p, 0.0);
     }
     for (Pack& p : this->HST)
     {
-      p = Pack{};
+      Splat(p, 0.0);
     }
+    Splat(this->HH, 0.0);
   }
 
-  void Add(double s, double t, double h)
+  void Add(const Pack& s, const Pack& t, const Pack& h)
   {
-    // The powers of s as packs of equal lanes (each the product of the last by s, as the
-    // plain loop computes them), the powers of t as rows padded with zeros.
-    Pack sp[Powers];
-    Splat(sp[0], 1.0);
-    Splat(sp[1], s);
+    // Each power the product of the last by s (or t), as a plain loop computes them.
+    Pack sp[Powers], tp[Powers];
+    sp[1] = s;
+    tp[1] = t;
+    POLYSMOOTH_UNROLL
     for (int e = 2; e < Powers; ++e)
     {
-      sp[e] = sp[e - 1] * sp[1];
+      sp[e] = sp[e - 1] * s;
+      tp[e] = tp[e - 1] * t;
     }
-    double tq[TPacks * Lanes];
-    tq[0] = 1.0;
-    tq[1] = t;
-    for (int e = 2; e < Powers; ++e)
-    {
-      tq[e] = tq[e - 1] * t;
-    }
-    for (int e = Powers; e < TPacks * Lanes; ++e)
-    {
-      tq[e] = 0.0;
-    }
-    // Packs put together in registers: lanes stored one by one and loaded as a pack would
-    // stall store forwarding.
-    Pack tp[TPacks];
-    for (int c = 0; c < TPacks; ++c)
-    {
-      Load(tp[c], tq + c * Lanes);
-    }
+    POLYSMOOTH_UNROLL
     for (int p = 0; p < Powers; ++p)
     {
-      for (int c = 0; c < Packs(Powers, p); ++c)
+      POLYSMOOTH_UNROLL
+      for (int q = (p == 0 ? 1 : 0); p + q < Powers; ++q)
       {
-        this->ST[Offset(Powers, p) + c] += tp[c] * sp[p];
+        this->ST[CoefficientIndex(p, q)] += p == 0 ? tp[q] : (q == 0 ? sp[p] : sp[p] * tp[q]);
       }
     }
-    Pack hp;
-    Splat(hp, h);
+    POLYSMOOTH_UNROLL
     for (int p = 0; p <= M; ++p)
     {
-      const Pack hs = hp * sp[p];
-      for (int c = 0; c < Packs(M + 1, p); ++c)
+      const Pack hs = p == 0 ? h : h * sp[p];
+      POLYSMOOTH_UNROLL
+      for (int q = 0; p + q <= M; ++q)
       {
-        this->HST[Offset(M + 1, p) + c] += tp[c] * hs;
+        this->HST[CoefficientIndex(p, q)] += q == 0 ? hs : hs * tp[q];
       }
     }
     this->HH += h * h;
   }
 
-  void Store(Moments& out) const
+  void Store(int count, Moments& out) const
   {
-    POLYSMOOTH_UNROLL
-    for (int p = 0; p < Powers; ++p)
+    out.ST[0] = count;
+    for (int k = 1; k < NumberOfCoefficients(2 * M); ++k)
     {
-      POLYSMOOTH_UNROLL
-      for (int q = 0; p + q < Powers; ++q)
-      {
-        out.ST[CoefficientIndex(p, q)] = this->ST[Offset(Powers, p) + q / Lanes][q % Lanes];
-      }
+      out.ST[k] = LaneSum(this->ST[k]);
     }
-    POLYSMOOTH_UNROLL
-    for (int p = 0; p <= M; ++p)
+    for (int k = 0; k < NumberOfCoefficients(M); ++k)
     {
-      POLYSMOOTH_UNROLL
-      for (int q = 0; p + q <= M; ++q)
-      {
-        out.HST[CoefficientIndex(p, q)] = this->HST[Offset(M + 1, p) + q / Lanes][q % Lanes];
-      }
+      out.HST[k] = LaneSum(this->HST[k]);
     }
-    out.HH = this->HH;
+    out.HH = LaneSum(this->HH);
   }
 };
 
-// Moments up to order 2M of n points (u[k Stride], v[k Stride], h[k Stride]).
+// Moments up to order 2M of the n points (u[k Stride], v[k Stride], h[k Stride]), counted as
+// @p count points (points at the origin may be left out of the arrays: they add to the count
+// only).
 template <int M, int Stride>
-POLYSMOOTH_MULTIVERSION void AccumulateMoments(
-  const double* u, const double* v, const double* h, int n, double radius, Moments& out)
+POLYSMOOTH_MULTIVERSION void AccumulateMoments(const double* u, const double* v, const double* h,
+  int n, int count, double radius, Moments& out)
 {
-  MomentRows<M> rows;
-  const double inverseRadius = 1.0 / radius;
-  for (int k = 0; k < n; ++k)
+  MomentLanes<M> lanes;
+  Pack inverse;
+  Splat(inverse, 1.0 / radius);
+  auto at = [](const double* x, int k) { return x + k * Stride; };
+  int k = 0;
+  for (; k + Lanes <= n; k += Lanes)
   {
-    rows.Add(u[k * Stride] * inverseRadius, v[k * Stride] * inverseRadius, h[k * Stride]);
+    Pack s, t, w;
+    Set(s, *at(u, k), *at(u, k + 1), *at(u, k + 2), *at(u, k + 3));
+    Set(t, *at(v, k), *at(v, k + 1), *at(v, k + 2), *at(v, k + 3));
+    Set(w, *at(h, k), *at(h, k + 1), *at(h, k + 2), *at(h, k + 3));
+    lanes.Add(s * inverse, t * inverse, w);
   }
-  rows.Store(out);
+  if (k < n)
+  {
+    double tail[3][Lanes] = {};
+    for (int l = 0; k + l < n; ++l)
+    {
+      tail[0][l] = *at(u, k + l);
+      tail[1][l] = *at(v, k + l);
+      tail[2][l] = *at(h, k + l);
+    }
+    Pack s, t, w;
+    Set(s, tail[0][0], tail[0][1], tail[0][2], tail[0][3]);
+    Set(t, tail[1][0], tail[1][1], tail[1][2], tail[1][3]);
+    Set(w, tail[2][0], tail[2][1], tail[2][2], tail[2][3]);
+    lanes.Add(s * inverse, t * inverse, w);
+  }
+  lanes.Store(count, out);
   out.Order = M;
-  out.NumberOfPoints = n;
+  out.NumberOfPoints = count;
   out.Radius = radius;
 }
 
-// Radius > 0 and finite, order 1..6, n >= NumberOfCoefficients(order).
+// Radius > 0 and finite, order 1..6, count >= NumberOfCoefficients(order).
 template <int Stride>
 void ComputeMoments(int order, const double* u, const double* v, const double* h, int n,
-  double radius, Moments& out)
+  int count, double radius, Moments& out)
 {
   switch (order)
   {
     case 1:
-      AccumulateMoments<1, Stride>(u, v, h, n, radius, out);
+      AccumulateMoments<1, Stride>(u, v, h, n, count, radius, out);
       break;
     case 2:
-      AccumulateMoments<2, Stride>(u, v, h, n, radius, out);
+      AccumulateMoments<2, Stride>(u, v, h, n, count, radius, out);
       break;
     case 3:
-      AccumulateMoments<3, Stride>(u, v, h, n, radius, out);
+      AccumulateMoments<3, Stride>(u, v, h, n, count, radius, out);
       break;
     case 4:
-      AccumulateMoments<4, Stride>(u, v, h, n, radius, out);
+      AccumulateMoments<4, Stride>(u, v, h, n, count, radius, out);
       break;
     case 5:
-      AccumulateMoments<5, Stride>(u, v, h, n, radius, out);
+      AccumulateMoments<5, Stride>(u, v, h, n, count, radius, out);
       break;
     default:
-      AccumulateMoments<6, Stride>(u, v, h, n, radius, out);
+      AccumulateMoments<6, Stride>(u, v, h, n, count, radius, out);
       break;
   }
 }
@@ -760,7 +811,7 @@ bool FitPolynomial(int order, const double* uvw, int n, PolynomialFit& fit)
     return false;
   }
   Moments moments;
-  ComputeMoments<3>(order, uvw, uvw + 1, uvw + 2, n, radius, moments);
+  ComputeMoments<3>(order, uvw, uvw + 1, uvw + 2, n, n, radius, moments);
   return SolveMoments(order, moments, fit);
 }
 
@@ -858,7 +909,8 @@ POLYSMOOTH_MULTIVERSION void VertexFitter::AppendKept(const double* points,
 {
   const vtkIdType* ids = this->Collector.GetPoints();
   const size_t end = this->Collector.GetNumberOfPoints();
-  const size_t needed = static_cast<size_t>(this->Count) + (end - from);
+  const size_t needed =
+    static_cast<size_t>(this->Count) + (end - from + Lanes - 1) / Lanes * Lanes;
   if (this->U.size() < needed)
   {
     const size_t size = std::max(needed, 2 * this->U.size());
@@ -870,28 +922,57 @@ POLYSMOOTH_MULTIVERSION void VertexFitter::AppendKept(const double* points,
   double* v = this->V.data();
   double* h = this->H.data();
   int count = this->Count;
-  double radius2 = this->Radius2;
+  int kept = this->Kept;
   // The frame in locals: the stores below could alias it, and it would be reloaded.
   const LocalFrame f = frame;
-  // Written whether kept or not, counted only when kept: no branch to mispredict.
-  for (size_t k = from; k < end; ++k)
+  Pack origin[3], axes[3][3];
+  for (int c = 0; c < 3; ++c)
   {
-    const vtkIdType j = ids[k];
-    const double* nj = vertexNormals + 3 * j;
-    // Eroded when the angle to m_i is strictly greater than the threshold; back-facing
-    // neighbours never fit a height field over the tangent plane.
-    const double c = Dot(nj, f.W);
-    const bool eroded = (erode & (!IsDefined(nj) | (c < cosine))) | (c < 0.0);
-    double uj, vj, hj;
-    ToFrame(f, points + 3 * j, uj, vj, hj);
-    u[count] = uj;
-    v[count] = vj;
-    h[count] = hj;
-    count += eroded ? 0 : 1;
-    radius2 = eroded ? radius2 : std::max(radius2, uj * uj + vj * vj);
+    Splat(origin[c], f.Origin[c]);
+    Splat(axes[0][c], f.U[c]);
+    Splat(axes[1][c], f.V[c]);
+    Splat(axes[2][c], f.W[c]);
   }
+  Pack radius2;
+  Splat(radius2, this->Radius2);
+  // Four neighbours at a time, every one written: an eroded one (or a lane past the end) as
+  // (0, 0, 0), which adds nothing to the moments, and not counted. No branch to mispredict.
+  for (size_t k = from; k < end; k += Lanes, count += Lanes)
+  {
+    const double* x[Lanes];
+    const double* nj[Lanes];
+    for (int l = 0; l < Lanes; ++l)
+    {
+      const vtkIdType j = ids[k + l < end ? k + l : end - 1];
+      x[l] = points + 3 * j;
+      nj[l] = vertexNormals + 3 * j;
+    }
+    Pack d[3], n[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      Set(d[c], x[0][c], x[1][c], x[2][c], x[3][c]);
+      d[c] = d[c] - origin[c];
+      Set(n[c], nj[0][c], nj[1][c], nj[2][c], nj[3][c]);
+    }
+    // As Dot(n_j, W) and ToFrame, lane by lane.
+    const Pack cosines = n[0] * axes[2][0] + n[1] * axes[2][1] + n[2] * axes[2][2];
+    Pack keep;
+    KeepFactors(n, cosines, cosine, erode, static_cast<int>(std::min<size_t>(Lanes, end - k)),
+      keep);
+    kept += static_cast<int>(LaneSum(keep));
+    Pack local[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      local[a] = (axes[a][0] * d[0] + axes[a][1] * d[1] + axes[a][2] * d[2]) * keep;
+    }
+    std::memcpy(u + count, &local[0], sizeof(Pack));
+    std::memcpy(v + count, &local[1], sizeof(Pack));
+    std::memcpy(h + count, &local[2], sizeof(Pack));
+    MaxInto(radius2, local[0] * local[0] + local[1] * local[1]);
+  }
+  this->Radius2 = std::max(std::max(radius2[0], radius2[1]), std::max(radius2[2], radius2[3]));
   this->Count = count;
-  this->Radius2 = radius2;
+  this->Kept = kept;
 }
 
 POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
@@ -918,15 +999,9 @@ POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
   const double cosine = this->ErosionCosine;
   this->Collector.Collect(topology, i, settings.Width);
   this->Covered = this->Collector.GetNumberOfRings() < settings.Width;
-  // Vertex i first, at the origin.
-  if (this->U.empty())
-  {
-    this->U.resize(64);
-    this->V.resize(64);
-    this->H.resize(64);
-  }
-  this->U[0] = this->V[0] = this->H[0] = 0.0;
-  this->Count = 1;
+  // Vertex i, at the origin, is counted but not stored.
+  this->Count = 0;
+  this->Kept = 1;
   this->Radius2 = 0.0;
   this->AppendKept(points, vertexNormals, frame, 0, cosine, erode);
 
@@ -934,7 +1009,7 @@ POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
   // order tried on them.
   Moments sums;
   auto fitOrder = [&](int degree) {
-    if (this->Count < NumberOfCoefficients(degree))
+    if (this->Kept < NumberOfCoefficients(degree))
     {
       return false;
     }
@@ -945,8 +1020,8 @@ POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
       {
         return false;
       }
-      ComputeMoments<1>(
-        degree, this->U.data(), this->V.data(), this->H.data(), this->Count, radius, sums);
+      ComputeMoments<1>(degree, this->U.data(), this->V.data(), this->H.data(), this->Count,
+        this->Kept, radius, sums);
     }
     return SolveMoments(degree, sums, fit);
   };
@@ -957,12 +1032,12 @@ POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
     return true;
   }
   const size_t before = this->Collector.GetNumberOfPoints();
-  const int kept = this->Count;
+  const int kept = this->Kept;
   if (this->Collector.Grow(topology))
   {
     this->AppendKept(points, vertexNormals, frame, before, cosine, erode);
     // Nothing new kept: the same points would fail the same way.
-    if (this->Count != kept)
+    if (this->Kept != kept)
     {
       sums.Order = 0;
       if (fitOrder(order))

@@ -8,13 +8,13 @@
  *    v = w x u. Local coordinates are u_j = Q (x_j - x_i): translate, then rotate (eqs. 11-12).
  *  - FitPolynomial(): least squares fit of the complete bivariate polynomial of total order M,
  *    h(u, v) = sum_{p+q<=M} a_pq u^p v^q, through the normal equations, accumulated from the
- *    moments of order <= 2M (SIMD across the moments, each sum in point order) and solved by an
- *    LDLT with diagonal pivoting on fixed-size matrices (one instantiation per order 1..6; the
- *    operations of Eigen's LDLT in Eigen's order, hence its results to the bit). The
- *    tangential coordinates are divided by the neighbourhood radius (the largest tangential
- *    distance) so that every order stays well conditioned; the heights are not scaled, so a00
- *    is the height in world units. A fit is refused when there are fewer points than
- *    coefficients, when LDLT fails, or when its smallest pivot is below 1e-12 of its largest.
+ *    moments of order <= 2M (SIMD across the points, four at a time) and solved by an LDLT with
+ *    diagonal pivoting on fixed-size matrices (one instantiation per order 1..6; the operations
+ *    of Eigen's LDLT in Eigen's order, hence its results to the bit). The tangential
+ *    coordinates are divided by the neighbourhood radius (the largest tangential distance) so
+ *    that every order stays well conditioned; the heights are not scaled, so a00 is the height
+ *    in world units. A fit is refused when there are fewer points than coefficients, when LDLT
+ *    fails, or when its smallest pivot is below 1e-12 of its largest.
  *  - VertexFitter: the whole per-vertex recipe: l-ring neighbourhood, erosion of neighbours
  *    whose normal deviates from the median normal by more than the threshold angle (vertex i
  *    itself is never eroded and enters once), fit; when the fit is refused, grow by one ring and
@@ -146,10 +146,12 @@ private:
     std::size_t from, double cosine, bool erode);
 
   NeighborhoodCollector Collector;
-  // Kept points in local coordinates, one array a coordinate, vertex i first; the first Count
-  // entries are used. Radius2: their largest u^2 + v^2.
+  // The neighbours in local coordinates, one array a coordinate, in groups of four; the first
+  // Count entries are used, eroded neighbours stored as (0, 0, 0). Kept: the points kept,
+  // vertex i (not stored) included. Radius2: their largest u^2 + v^2.
   std::vector<double> U, V, H;
   int Count = 0;
+  int Kept = 0;
   double Radius2 = 0.0;
   double ErosionAngle = -1.0; // the angle ErosionCosine was computed for
   double ErosionCosine = 1.0;

@@ -96,11 +96,11 @@ POLYSMOOTH_MULTIVERSION void VertexNormalsOf(const MeshTopology& topology, const
         const double* x = points + 3 * p;
         const double* a = points + 3 * ids[j > 0 ? j - 1 : n - 1];
         const double* b = points + 3 * ids[j + 1 < n ? j + 1 : 0];
-        double e1[3] = { a[0] - x[0], a[1] - x[1], a[2] - x[2] };
-        double e2[3] = { b[0] - x[0], b[1] - x[1], b[2] - x[2] };
-        Normalize(e1);
-        Normalize(e2);
-        if (!IsDefined(e1) || !IsDefined(e2))
+        const double e1[3] = { a[0] - x[0], a[1] - x[1], a[2] - x[2] };
+        const double e2[3] = { b[0] - x[0], b[1] - x[1], b[2] - x[2] };
+        // The angle of two edges of any non-zero length: atan2 needs no unit vectors.
+        if (!(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2] > 0.0) ||
+          !(e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2] > 0.0))
         {
           continue;
         }
