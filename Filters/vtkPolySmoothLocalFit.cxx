@@ -83,6 +83,15 @@ struct Pack
     }
     return r;
   }
+  Pack operator/(const Pack& o) const
+  {
+    Pack r;
+    for (int l = 0; l < Lanes; ++l)
+    {
+      r.V[l] = this->V[l] / o.V[l];
+    }
+    return r;
+  }
   Pack& operator+=(const Pack& o)
   {
     for (int l = 0; l < Lanes; ++l)
@@ -159,6 +168,13 @@ inline void KeepFactors(const Pack n[3], const Pack& c, double cosine, bool erod
   }
 #endif
 }
+
+// Inlined into the multiversioned callers, so that each clone has its own copy.
+#if defined(__GNUC__)
+#define POLYSMOOTH_INLINE inline __attribute__((always_inline))
+#else
+#define POLYSMOOTH_INLINE inline
+#endif
 
 // Loops to unroll fully: rolled, GCC vectorises pieces of them through memory (and stalls on
 // store forwarding) or keeps run-time index arithmetic.
@@ -332,7 +348,7 @@ public:
    * and with every index a constant.
    */
   template <typename Entry>
-  bool Compute(Entry&& entry)
+  POLYSMOOTH_INLINE bool Compute(Entry&& entry)
   {
     int perm[K];
     double diagonal[K];
@@ -399,8 +415,28 @@ public:
         }
         else
         {
+          // Four rows at a time (the columns are contiguous), each lane with the operations of
+          // its row in their order.
+          int r = k + 1;
           POLYSMOOTH_UNROLL
-          for (int r = k + 1; r < K; ++r)
+          for (; r + Lanes <= K; r += Lanes)
+          {
+            Pack c, column, factor, minusOne;
+            Splat(c, 0.0);
+            Splat(minusOne, -1.0);
+            POLYSMOOTH_UNROLL
+            for (int i = 0; i < k; ++i)
+            {
+              std::memcpy(&column, &m(r, i), sizeof(Pack));
+              Splat(factor, temp[i]);
+              c = column * factor + c;
+            }
+            std::memcpy(&column, &m(r, k), sizeof(Pack));
+            column = c * minusOne + column;
+            std::memcpy(&m(r, k), &column, sizeof(Pack));
+          }
+          POLYSMOOTH_UNROLL
+          for (; r < K; ++r)
           {
             double c = 0.0;
             POLYSMOOTH_UNROLL
@@ -418,14 +454,29 @@ public:
       {
         return false; // a zero diagonal: D is zero and the fit refused anyway
       }
-      POLYSMOOTH_UNROLL
-      for (int r = k + 1; r < K; ++r)
+      if (valid)
       {
-        if (valid)
+        // Divisions are slow one by one: four rows at a time.
+        int r = k + 1;
+        Pack divisor, column;
+        Splat(divisor, pivot);
+        POLYSMOOTH_UNROLL
+        for (; r + Lanes <= K; r += Lanes)
+        {
+          std::memcpy(&column, &m(r, k), sizeof(Pack));
+          column = column / divisor;
+          std::memcpy(&m(r, k), &column, sizeof(Pack));
+        }
+        POLYSMOOTH_UNROLL
+        for (; r < K; ++r)
         {
           m(r, k) /= pivot;
         }
-        else
+      }
+      else
+      {
+        POLYSMOOTH_UNROLL
+        for (int r = k + 1; r < K; ++r)
         {
           ok = ok && m(r, k) == 0.0;
         }
@@ -444,7 +495,7 @@ public:
 
   VectorK D() const { return this->LD.diagonal(); }
 
-  VectorK Solve(const VectorK& b) const
+  POLYSMOOTH_INLINE VectorK Solve(const VectorK& b) const
   {
     const MatrixK& m = this->LD;
     VectorK x = b;
