@@ -325,14 +325,28 @@ bool MeshTopology::Build(vtkPolyData* input, const double* points)
   vtkSMPTools::For(0, numFaces, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType f = begin; f < end; ++f)
     {
-      const vtkIdType p = this->FaceBegin(f)[0];
-      const vtkIdType* g = this->PointFacesBegin(p);
-      for (vtkIdType k = 0, nk = this->PointFaceCount(p); k < nk && g[k] < f; ++k)
+      // The candidates: the earlier faces using both the first and the second vertex of f,
+      // from the two sorted lists of faces.
+      const vtkIdType* ids = this->FaceBegin(f);
+      const vtkIdType* g = this->PointFacesBegin(ids[0]);
+      const vtkIdType* gEnd = g + this->PointFaceCount(ids[0]);
+      const vtkIdType* h = this->PointFacesBegin(ids[1]);
+      const vtkIdType* hEnd = h + this->PointFaceCount(ids[1]);
+      while (g < gEnd && h < hEnd && *g < f && *h < f)
       {
-        if (SameVertexSet(*this, f, g[k]))
+        if (*g != *h)
+        {
+          (*g < *h ? g : h) += 1;
+        }
+        else if (SameVertexSet(*this, f, *g))
         {
           duplicate[f] = 1;
           break;
+        }
+        else
+        {
+          ++g;
+          ++h;
         }
       }
     }
@@ -382,14 +396,25 @@ void MeshTopology::BuildPointFaces()
   const vtkIdType numChunks =
     std::max<vtkIdType>(1, std::min<vtkIdType>(16, 2 * vtkSMPTools::GetEstimatedNumberOfThreads()));
   const vtkIdType chunkSize = (numFaces + numChunks - 1) / numChunks;
-  // Large enough for BuildNeighbors too, which reuses its pages.
-  const size_t countSize = static_cast<size_t>(numChunks) * numPoints;
-  this->Scratch.resize(std::max(countSize, 2 * static_cast<size_t>(this->Offsets[numFaces])));
-  std::fill(this->Scratch.begin(), this->Scratch.begin() + countSize, 0);
-  vtkIdType* slots = this->Scratch.data();
+  UninitializedArray<vtkIdType> slots;
+  slots.Allocate(static_cast<size_t>(numChunks) * numPoints);
   auto forEachUse = [this](vtkIdType f, auto&& use) {
     const vtkIdType* ids = this->FaceBegin(f);
-    for (vtkIdType k = 0, n = this->FaceSize(f); k < n; ++k)
+    const vtkIdType n = this->FaceSize(f);
+    if (n == 3)
+    {
+      use(ids[0]);
+      if (ids[1] != ids[0])
+      {
+        use(ids[1]);
+      }
+      if (ids[2] != ids[0] && ids[2] != ids[1])
+      {
+        use(ids[2]);
+      }
+      return;
+    }
+    for (vtkIdType k = 0; k < n; ++k)
     {
       if (std::find(ids, ids + k, ids[k]) == ids + k)
       {
@@ -400,7 +425,8 @@ void MeshTopology::BuildPointFaces()
   vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType c = begin; c < end; ++c)
     {
-      vtkIdType* count = slots + c * numPoints;
+      vtkIdType* count = slots.data() + c * numPoints;
+      std::fill(count, count + numPoints, 0);
       for (vtkIdType f = c * chunkSize, last = std::min(numFaces, f + chunkSize); f < last; ++f)
       {
         forEachUse(f, [count](vtkIdType p) { ++count[p]; });
@@ -420,11 +446,11 @@ void MeshTopology::BuildPointFaces()
     }
     this->PointFaceOffsets[p + 1] = offset;
   }
-  this->PointFaces.resize(static_cast<size_t>(this->PointFaceOffsets[numPoints]));
+  this->PointFaces.Allocate(static_cast<size_t>(this->PointFaceOffsets[numPoints]));
   vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType c = begin; c < end; ++c)
     {
-      vtkIdType* next = slots + c * numPoints;
+      vtkIdType* next = slots.data() + c * numPoints;
       vtkIdType* out = this->PointFaces.data();
       for (vtkIdType f = c * chunkSize, last = std::min(numFaces, f + chunkSize); f < last; ++f)
       {
@@ -437,14 +463,15 @@ void MeshTopology::BuildPointFaces()
 void MeshTopology::BuildNeighbors(const double* points)
 {
   const vtkIdType numPoints = this->NumberOfPoints;
-  std::vector<vtkIdType> counts(static_cast<size_t>(numPoints) + 1, 0);
-  std::vector<double> edgeLengthSums(static_cast<size_t>(numPoints), 0.0);
+  UninitializedArray<double> edgeLengthSums;
+  edgeLengthSums.Allocate(static_cast<size_t>(numPoints));
   struct EdgeCounts
   {
     vtkIdType Boundary = 0;
     vtkIdType NonManifold = 0;
     vtkIdType Edges = 0;
     vtkIdType Unreferenced = 0;
+    vtkIdType Overflowing = 0; // points with more neighbours than their slot holds
   };
   vtkSMPThreadLocal<EdgeCounts> edgeCounts;
 
@@ -487,19 +514,21 @@ void MeshTopology::BuildNeighbors(const double* points)
     }
   };
 
-  // Pass 1: count distinct neighbours, classify points and edges, and keep the neighbours in a
-  // slot of two per incident face (always enough unless a polygon lists the point more than
-  // once: such points gather again in pass 2).
-  this->Scratch.resize(std::max(this->Scratch.size(), 2 * this->PointFaces.size()));
-  vtkIdType* slots = this->Scratch.data();
+  // One pass: count the distinct neighbours, classify points and edges, and write the
+  // neighbours to their slot of one more than the point's faces.
+  const size_t slotted = static_cast<size_t>(this->PointFaceOffsets[numPoints] + numPoints);
+  this->PointNeighborOffsets.Allocate(static_cast<size_t>(numPoints));
+  this->PointNeighborCounts.Allocate(static_cast<size_t>(numPoints));
+  this->PointNeighbors.Allocate(slotted);
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     std::vector<vtkIdType> ends;
     EdgeCounts& local = edgeCounts.Local();
     for (vtkIdType p = begin; p < end; ++p)
     {
       gather(p, ends);
-      vtkIdType* slot = slots + 2 * this->PointFaceOffsets[p];
-      const size_t capacity = 2 * static_cast<size_t>(this->PointFaceCount(p));
+      const vtkIdType slot = this->PointFaceOffsets[p] + p;
+      vtkIdType* out = this->PointNeighbors.data() + slot;
+      const vtkIdType capacity = this->PointFaceCount(p) + 1;
       unsigned char flags = this->PointFaceCount(p) > 0 ? Referenced : 0;
       local.Unreferenced += flags ? 0 : 1;
       vtkIdType distinct = 0;
@@ -512,9 +541,9 @@ void MeshTopology::BuildNeighbors(const double* points)
           ++m;
         }
         const size_t uses = m - k;
-        if (static_cast<size_t>(distinct) < capacity)
+        if (distinct < capacity)
         {
-          slot[distinct] = ends[k];
+          out[distinct] = ends[k];
         }
         ++distinct;
         if (uses == 1)
@@ -537,53 +566,56 @@ void MeshTopology::BuildNeighbors(const double* points)
         }
         k = m;
       }
+      local.Overflowing += distinct > capacity ? 1 : 0;
       this->PointFlags[p] |= flags;
       edgeLengthSums[p] = length;
-      counts[p + 1] = distinct;
+      this->PointNeighborOffsets[p] = slot;
+      this->PointNeighborCounts[p] = static_cast<int>(distinct);
     }
   });
-
-  std::partial_sum(counts.begin(), counts.end(), counts.begin());
-  this->PointNeighborOffsets.swap(counts);
-  this->PointNeighbors.resize(static_cast<size_t>(this->PointNeighborOffsets[numPoints]));
-
-  // Pass 2: the distinct neighbours to their place.
-  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-    std::vector<vtkIdType> ends;
-    for (vtkIdType p = begin; p < end; ++p)
-    {
-      vtkIdType* out = this->PointNeighbors.data() + this->PointNeighborOffsets[p];
-      const vtkIdType distinct = this->NeighborCount(p);
-      if (distinct <= 2 * this->PointFaceCount(p))
-      {
-        const vtkIdType* slot = slots + 2 * this->PointFaceOffsets[p];
-        std::copy(slot, slot + distinct, out);
-      }
-      else
-      {
-        gather(p, ends);
-        std::unique_copy(ends.begin(), ends.end(), out);
-      }
-    }
-  });
-  this->Scratch = std::vector<vtkIdType>();
 
   this->NumberOfBoundaryEdges = 0;
   this->NumberOfNonManifoldEdges = 0;
   this->NumberOfEdges = 0;
   this->NumberOfUnreferencedPoints = 0;
+  vtkIdType overflowing = 0;
   for (const EdgeCounts& local : edgeCounts)
   {
     this->NumberOfBoundaryEdges += local.Boundary;
     this->NumberOfNonManifoldEdges += local.NonManifold;
     this->NumberOfEdges += local.Edges;
     this->NumberOfUnreferencedPoints += local.Unreferenced;
+    overflowing += local.Overflowing;
+  }
+  if (overflowing > 0)
+  {
+    // Non-manifold fans, rare: their neighbours after the slots, gathered again.
+    size_t size = slotted;
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      if (this->PointNeighborCounts[p] > this->PointFaceCount(p) + 1)
+      {
+        this->PointNeighborOffsets[p] = static_cast<vtkIdType>(size);
+        size += static_cast<size_t>(this->PointNeighborCounts[p]);
+      }
+    }
+    this->PointNeighbors.Grow(size);
+    std::vector<vtkIdType> ends;
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      if (this->PointNeighborCounts[p] > this->PointFaceCount(p) + 1)
+      {
+        gather(p, ends);
+        std::unique_copy(
+          ends.begin(), ends.end(), this->PointNeighbors.data() + this->PointNeighborOffsets[p]);
+      }
+    }
   }
   // Summed in point order: the same mean whatever the threads.
   double lengthSum = 0.0;
-  for (double length : edgeLengthSums)
+  for (vtkIdType p = 0; p < numPoints; ++p)
   {
-    lengthSum += length;
+    lengthSum += edgeLengthSums[p];
   }
   this->MeanEdgeLength = this->NumberOfEdges > 0 ? lengthSum / this->NumberOfEdges : 0.0;
 }

@@ -22,7 +22,9 @@
 #include "vtkSmartPointer.h" // for the shared polygon arrays
 #include "vtkType.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 class vtkPolyData;
@@ -40,6 +42,45 @@ class vtkPolyData;
 
 namespace polysmooth
 {
+
+/**
+ * A heap array whose elements are left uninitialised when it is allocated: the parallel passes
+ * that fill it are the first to touch its pages (a std::vector would zero them all first, on one
+ * thread). Allocate() keeps the contents when the size does not change.
+ */
+template <typename T>
+class UninitializedArray
+{
+public:
+  void Allocate(std::size_t size)
+  {
+    if (size != this->Size)
+    {
+      this->Data.reset(size ? new T[size] : nullptr);
+      this->Size = size;
+    }
+  }
+  /// Grows to @p size, keeping the first size() elements.
+  void Grow(std::size_t size)
+  {
+    if (size > this->Size)
+    {
+      std::unique_ptr<T[]> data(new T[size]);
+      std::copy(this->Data.get(), this->Data.get() + this->Size, data.get());
+      this->Data = std::move(data);
+      this->Size = size;
+    }
+  }
+  T* data() { return this->Data.get(); }
+  const T* data() const { return this->Data.get(); }
+  std::size_t size() const { return this->Size; }
+  T& operator[](std::size_t k) { return this->Data[k]; }
+  const T& operator[](std::size_t k) const { return this->Data[k]; }
+
+private:
+  std::unique_ptr<T[]> Data;
+  std::size_t Size = 0;
+};
 
 enum PointFlag : unsigned char
 {
@@ -91,10 +132,7 @@ public:
   {
     return this->PointNeighbors.data() + this->PointNeighborOffsets[p];
   }
-  vtkIdType NeighborCount(vtkIdType p) const
-  {
-    return this->PointNeighborOffsets[p + 1] - this->PointNeighborOffsets[p];
-  }
+  vtkIdType NeighborCount(vtkIdType p) const { return this->PointNeighborCounts[p]; }
 
   unsigned char Flags(vtkIdType p) const { return this->PointFlags[p]; }
   bool IsBoundary(vtkIdType p) const { return (this->PointFlags[p] & OnBoundary) != 0; }
@@ -135,11 +173,14 @@ private:
   std::vector<vtkIdType> FaceSourceCell;
   vtkIdType FirstFaceCell = 0;
   std::vector<vtkIdType> PointFaceOffsets;
-  std::vector<vtkIdType> PointFaces;
-  std::vector<vtkIdType> PointNeighborOffsets;
-  std::vector<vtkIdType> PointNeighbors;
+  UninitializedArray<vtkIdType> PointFaces;
+  // The neighbours of p start at PointNeighborOffsets[p], in a slot of one more than the faces
+  // of p (enough for a manifold fan, open or closed); points with more neighbours have theirs
+  // after every slot. Unused slot entries stay unwritten.
+  UninitializedArray<vtkIdType> PointNeighborOffsets;
+  UninitializedArray<int> PointNeighborCounts;
+  UninitializedArray<vtkIdType> PointNeighbors;
   std::vector<unsigned char> PointFlags;
-  std::vector<vtkIdType> Scratch; // temporaries of Build, one buffer: fresh pages are costly
   double MeanEdgeLength = 0.0;
 };
 

@@ -161,8 +161,8 @@ vtkIdType CountCoincidentPoints(const MeshTopology& topology, const std::vector<
     }
     return h;
   };
-  auto bucketOf = [&](vtkIdType p) {
-    return bucketBits ? static_cast<vtkIdType>(hash(p) >> (64 - bucketBits)) : 0;
+  auto bucketOf = [&](std::uint64_t h) {
+    return bucketBits ? static_cast<vtkIdType>(h >> (64 - bucketBits)) : 0;
   };
 
   const vtkIdType numChunks = 16;
@@ -174,7 +174,7 @@ vtkIdType CountCoincidentPoints(const MeshTopology& topology, const std::vector<
       vtkIdType* count = next.data() + c * numBuckets;
       for (vtkIdType p = c * chunkSize, last = std::min(numPoints, p + chunkSize); p < last; ++p)
       {
-        count[bucketOf(p)] += topology.IsReferenced(p) ? 1 : 0;
+        count[bucketOf(hash(p))] += topology.IsReferenced(p) ? 1 : 0;
       }
     }
   });
@@ -189,7 +189,10 @@ vtkIdType CountCoincidentPoints(const MeshTopology& topology, const std::vector<
     }
     bucketStart[b + 1] = offset;
   }
+  // The points and their hashes bucket by bucket: the buckets compare hashes, and read the
+  // coordinates (scattered over memory) only when two hashes are equal.
   std::vector<vtkIdType> order(static_cast<size_t>(bucketStart[numBuckets]));
+  std::vector<std::uint64_t> hashes(order.size());
   vtkSMPTools::For(0, numChunks, 1, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType c = begin; c < end; ++c)
     {
@@ -198,7 +201,10 @@ vtkIdType CountCoincidentPoints(const MeshTopology& topology, const std::vector<
       {
         if (topology.IsReferenced(p))
         {
-          order[position[bucketOf(p)]++] = p;
+          const std::uint64_t h = hash(p);
+          const vtkIdType k = position[bucketOf(h)]++;
+          order[k] = p;
+          hashes[k] = h;
         }
       }
     }
@@ -220,17 +226,18 @@ vtkIdType CountCoincidentPoints(const MeshTopology& topology, const std::vector<
       table.assign(capacity, -1);
       for (vtkIdType k = bucketStart[b]; k < bucketStart[b + 1]; ++k)
       {
-        const vtkIdType p = order[k];
-        for (size_t slot = hash(p) & (capacity - 1);; slot = (slot + 1) & (capacity - 1))
+        const std::uint64_t h = hashes[k];
+        for (size_t slot = h & (capacity - 1);; slot = (slot + 1) & (capacity - 1))
         {
-          const vtkIdType there = table[slot];
+          const vtkIdType there = table[slot]; // an index into order
           if (there < 0)
           {
-            table[slot] = p;
+            table[slot] = k;
             break;
           }
-          if (std::equal(xyz.begin() + 3 * there, xyz.begin() + 3 * there + 3,
-                xyz.begin() + 3 * p))
+          const vtkIdType p = order[k], q = order[there];
+          if (hashes[there] == h &&
+            std::equal(xyz.begin() + 3 * q, xyz.begin() + 3 * q + 3, xyz.begin() + 3 * p))
           {
             ++count;
             break;
