@@ -659,28 +659,22 @@ bool NeighborhoodCollector::Grow(const MeshTopology& topology)
   const size_t frontBegin = this->RingEnds.size() < 2 ? 0 : this->RingEnds[this->RingEnds.size() - 2];
   const size_t frontEnd = this->RingEnds.empty() ? 0 : this->RingEnds.back();
   const size_t before = this->Count;
-  // Room for every neighbour of the front, so that the loop below need not check.
-  size_t bound = before;
-  if (this->RingEnds.empty())
-  {
-    bound += topology.NeighborCount(this->Center);
-  }
-  for (size_t k = frontBegin; k < frontEnd; ++k)
-  {
-    bound += topology.NeighborCount(this->Collected[k]);
-  }
-  if (this->Collected.size() < bound)
-  {
-    this->Collected.resize(std::max(bound, 2 * this->Collected.size()));
-  }
   vtkIdType* out = this->Collected.data();
+  size_t capacity = this->Collected.size();
   unsigned int* stamps = this->Stamp.data();
   const unsigned int stamp = this->CurrentStamp;
   size_t count = before;
   // Written always, counted when new: no branch to mispredict.
   auto visit = [&](vtkIdType q) {
     const vtkIdType* nbr = topology.NeighborsBegin(q);
-    for (vtkIdType k = 0, nk = topology.NeighborCount(q); k < nk; ++k)
+    const vtkIdType nk = topology.NeighborCount(q);
+    if (count + static_cast<size_t>(nk) > capacity)
+    {
+      this->Collected.resize(std::max(count + static_cast<size_t>(nk), 2 * capacity));
+      out = this->Collected.data();
+      capacity = this->Collected.size();
+    }
+    for (vtkIdType k = 0; k < nk; ++k)
     {
       const vtkIdType j = nbr[k];
       const bool fresh = stamps[j] != stamp;
