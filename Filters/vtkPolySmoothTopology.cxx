@@ -514,6 +514,55 @@ void MeshTopology::BuildNeighbors(const double* points)
     }
   };
 
+  // The common case without the general gather: p inside a consistently oriented manifold fan
+  // of triangles, where each neighbour follows p in one triangle and precedes it in another, so
+  // that the sorted lists of followers and predecessors are equal and without repeats; they are
+  // then the neighbours, each edge used twice. Returns the count, -1 when p is not such a point.
+  auto fan = [this](vtkIdType p, vtkIdType* out) -> vtkIdType {
+    constexpr vtkIdType Largest = 16;
+    const vtkIdType nk = this->PointFaceCount(p);
+    if (nk < 3 || nk > Largest)
+    {
+      return -1;
+    }
+    vtkIdType next[Largest], prev[Largest];
+    const vtkIdType* faces = this->PointFacesBegin(p);
+    for (vtkIdType k = 0; k < nk; ++k)
+    {
+      if (this->FaceSize(faces[k]) != 3)
+      {
+        return -1;
+      }
+      const vtkIdType* ids = this->FaceBegin(faces[k]);
+      const int j = ids[0] == p ? 0 : (ids[1] == p ? 1 : 2);
+      next[k] = ids[j == 2 ? 0 : j + 1];
+      prev[k] = ids[j == 0 ? 2 : j - 1];
+    }
+    auto sort = [nk](vtkIdType* e) {
+      for (vtkIdType k = 1; k < nk; ++k)
+      {
+        const vtkIdType x = e[k];
+        vtkIdType m = k;
+        for (; m > 0 && e[m - 1] > x; --m)
+        {
+          e[m] = e[m - 1];
+        }
+        e[m] = x;
+      }
+    };
+    sort(next);
+    sort(prev);
+    for (vtkIdType k = 0; k < nk; ++k)
+    {
+      if (next[k] != prev[k] || next[k] == p || (k > 0 && next[k] == next[k - 1]))
+      {
+        return -1;
+      }
+    }
+    std::copy(next, next + nk, out);
+    return nk;
+  };
+
   // One pass: count the distinct neighbours, classify points and edges, and write the
   // neighbours to their slot of one more than the point's faces.
   const size_t slotted = static_cast<size_t>(this->PointFaceOffsets[numPoints] + numPoints);
@@ -523,48 +572,63 @@ void MeshTopology::BuildNeighbors(const double* points)
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     std::vector<vtkIdType> ends;
     EdgeCounts& local = edgeCounts.Local();
+    double length = 0.0;
+    auto edge = [&](vtkIdType p, vtkIdType e) {
+      if (p < e)
+      {
+        const double* a = points + 3 * p;
+        const double* b = points + 3 * e;
+        length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+          (a[2] - b[2]) * (a[2] - b[2]));
+        ++local.Edges;
+      }
+    };
     for (vtkIdType p = begin; p < end; ++p)
     {
-      gather(p, ends);
       const vtkIdType slot = this->PointFaceOffsets[p] + p;
       vtkIdType* out = this->PointNeighbors.data() + slot;
       const vtkIdType capacity = this->PointFaceCount(p) + 1;
       unsigned char flags = this->PointFaceCount(p) > 0 ? Referenced : 0;
       local.Unreferenced += flags ? 0 : 1;
-      vtkIdType distinct = 0;
-      double length = 0.0;
-      for (size_t k = 0; k < ends.size();)
+      length = 0.0;
+      vtkIdType distinct = fan(p, out);
+      if (distinct >= 0)
       {
-        size_t m = k;
-        while (m < ends.size() && ends[m] == ends[k])
+        for (vtkIdType k = 0; k < distinct; ++k)
         {
-          ++m;
+          edge(p, out[k]);
         }
-        const size_t uses = m - k;
-        if (distinct < capacity)
+      }
+      else
+      {
+        gather(p, ends);
+        distinct = 0;
+        for (size_t k = 0; k < ends.size();)
         {
-          out[distinct] = ends[k];
+          size_t m = k;
+          while (m < ends.size() && ends[m] == ends[k])
+          {
+            ++m;
+          }
+          const size_t uses = m - k;
+          if (distinct < capacity)
+          {
+            out[distinct] = ends[k];
+          }
+          ++distinct;
+          if (uses == 1)
+          {
+            flags |= OnBoundary;
+            local.Boundary += p < ends[k] ? 1 : 0;
+          }
+          else if (uses > 2)
+          {
+            flags |= OnNonManifold;
+            local.NonManifold += p < ends[k] ? 1 : 0;
+          }
+          edge(p, ends[k]);
+          k = m;
         }
-        ++distinct;
-        if (uses == 1)
-        {
-          flags |= OnBoundary;
-          local.Boundary += p < ends[k] ? 1 : 0;
-        }
-        else if (uses > 2)
-        {
-          flags |= OnNonManifold;
-          local.NonManifold += p < ends[k] ? 1 : 0;
-        }
-        if (p < ends[k])
-        {
-          const double* a = points + 3 * p;
-          const double* b = points + 3 * ends[k];
-          length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-            (a[2] - b[2]) * (a[2] - b[2]));
-          ++local.Edges;
-        }
-        k = m;
       }
       local.Overflowing += distinct > capacity ? 1 : 0;
       this->PointFlags[p] |= flags;
