@@ -922,29 +922,49 @@ void ComputeDifferentials(
   direction(out.Minimum, out.MinimumDirection);
 }
 
-bool SetFrameAtVertex(const MeshTopology& topology, const double* points, vtkIdType i,
-  const double normal[3], LocalFrame& frame)
+POLYSMOOTH_MULTIVERSION bool SetFrameAtVertex(const MeshTopology& topology,
+  const double* points, vtkIdType i, const double normal[3], LocalFrame& frame)
 {
   const double* xi = points + 3 * i;
   const vtkIdType* ring = topology.NeighborsBegin(i);
+  const vtkIdType nk = topology.NeighborCount(i);
   double bestEdge[3] = { 0.0, 0.0, 0.0 };
   double bestSine = -1.0;
-  for (vtkIdType k = 0, nk = topology.NeighborCount(i); k < nk; ++k)
+  Pack origin[3], w[3];
+  for (int c = 0; c < 3; ++c)
   {
-    const double* xj = points + 3 * ring[k];
-    const double e[3] = { xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2] };
-    const double len2 = Dot(e, e);
-    if (!(len2 > 0.0))
+    Splat(origin[c], xi[c]);
+    Splat(w[c], normal[c]);
+  }
+  // sin^2 of the angle of each edge to the normal, four edges at a time (the divisions are
+  // slow one by one), then the largest in ring order, as one edge after the other would.
+  for (vtkIdType k = 0; k < nk; k += Lanes)
+  {
+    const double* x[Lanes];
+    for (int l = 0; l < Lanes; ++l)
     {
-      continue;
+      x[l] = points + 3 * ring[k + l < nk ? k + l : nk - 1];
     }
-    double c[3];
-    Cross(normal, e, c);
-    const double sine2 = Dot(c, c) / len2;
-    if (sine2 > bestSine)
+    Pack e[3];
+    for (int c = 0; c < 3; ++c)
     {
-      bestSine = sine2;
-      std::copy(e, e + 3, bestEdge);
+      Set(e[c], x[0][c], x[1][c], x[2][c], x[3][c]);
+      e[c] = e[c] - origin[c];
+    }
+    const Pack len2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+    // Cross(normal, e), as Cross().
+    const Pack cross[3] = { w[1] * e[2] - w[2] * e[1], w[2] * e[0] - w[0] * e[2],
+      w[0] * e[1] - w[1] * e[0] };
+    const Pack sine2 = (cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]) / len2;
+    for (int l = 0; l < Lanes && k + l < nk; ++l)
+    {
+      if (len2[l] > 0.0 && sine2[l] > bestSine)
+      {
+        bestSine = sine2[l];
+        bestEdge[0] = e[0][l];
+        bestEdge[1] = e[1][l];
+        bestEdge[2] = e[2][l];
+      }
     }
   }
   return bestSine > 1e-12 && frame.Set(xi, normal, bestEdge);

@@ -11,10 +11,45 @@
 
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <numeric>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace polysmooth
 {
+
+void* AllocateBytes(std::size_t bytes)
+{
+  if (bytes == 0)
+  {
+    return nullptr;
+  }
+  void* memory = nullptr;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::size_t Huge = std::size_t(2) << 20;
+  if (bytes >= 2 * Huge)
+  {
+    const std::size_t rounded = (bytes + Huge - 1) / Huge * Huge;
+    memory = std::aligned_alloc(Huge, rounded);
+    if (memory)
+    {
+      madvise(memory, rounded, MADV_HUGEPAGE); // a hint: without it, ordinary pages
+    }
+  }
+#endif
+  if (!memory)
+  {
+    memory = std::malloc(bytes);
+  }
+  if (!memory)
+  {
+    throw std::bad_alloc();
+  }
+  return memory;
+}
 
 std::vector<double> CopyPoints(vtkPolyData* input)
 {
@@ -738,6 +773,9 @@ bool NeighborhoodCollector::Grow(const MeshTopology& topology)
       out = this->Collected.data();
       capacity = this->Collected.size();
     }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC unroll 4
+#endif
     for (vtkIdType k = 0; k < nk; ++k)
     {
       const vtkIdType j = nbr[k];

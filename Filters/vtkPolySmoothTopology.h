@@ -24,7 +24,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdlib>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 class vtkPolyData;
@@ -43,20 +45,27 @@ class vtkPolyData;
 namespace polysmooth
 {
 
+/// Memory for UninitializedArray (std::free releases it); nullptr for 0 bytes.
+void* AllocateBytes(std::size_t bytes);
+
 /**
- * A heap array whose elements are left uninitialised when it is allocated: the parallel passes
- * that fill it are the first to touch its pages (a std::vector would zero them all first, on one
- * thread). Allocate() keeps the contents when the size does not change.
+ * A heap array of a trivial type whose elements are left uninitialised when it is allocated:
+ * the parallel passes that fill it are the first to touch its pages (a std::vector would zero
+ * them all first, on one thread). Large arrays ask Linux for transparent huge pages: a fresh
+ * 4 KiB page costs a fault of its own, about as much as filling it. Allocate() keeps the
+ * contents when the size does not change.
  */
 template <typename T>
 class UninitializedArray
 {
+  static_assert(std::is_trivial<T>::value, "elements are not constructed");
+
 public:
   void Allocate(std::size_t size)
   {
     if (size != this->Size)
     {
-      this->Data.reset(size ? new T[size] : nullptr);
+      this->Data.reset(static_cast<T*>(AllocateBytes(size * sizeof(T))));
       this->Size = size;
     }
   }
@@ -65,7 +74,7 @@ public:
   {
     if (size > this->Size)
     {
-      std::unique_ptr<T[]> data(new T[size]);
+      std::unique_ptr<T[], Free> data(static_cast<T*>(AllocateBytes(size * sizeof(T))));
       std::copy(this->Data.get(), this->Data.get() + this->Size, data.get());
       this->Data = std::move(data);
       this->Size = size;
@@ -78,7 +87,11 @@ public:
   const T& operator[](std::size_t k) const { return this->Data[k]; }
 
 private:
-  std::unique_ptr<T[]> Data;
+  struct Free
+  {
+    void operator()(T* p) const { std::free(p); }
+  };
+  std::unique_ptr<T[], Free> Data;
   std::size_t Size = 0;
 };
 
