@@ -1012,9 +1012,10 @@ POLYSMOOTH_MULTIVERSION void VertexFitter::AppendKept(const double* points,
   {
     const double* x[Lanes];
     const double* nj[Lanes];
+    static_assert(NeighborhoodCollector::Padding + 1 >= Lanes, "a group reads past the end");
     for (int l = 0; l < Lanes; ++l)
     {
-      const vtkIdType j = ids[k + l < end ? k + l : end - 1];
+      const vtkIdType j = ids[k + l];
       x[l] = points + 3 * j;
       nj[l] = vertexNormals + 3 * j;
     }

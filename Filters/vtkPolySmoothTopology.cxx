@@ -794,6 +794,12 @@ bool NeighborhoodCollector::Grow(const MeshTopology& topology)
     visit(out[k]);
   }
   this->Count = count;
+  // The padding past the end: the centre, a valid id.
+  if (count + Padding > this->Collected.size())
+  {
+    this->Collected.resize(count + Padding);
+  }
+  std::fill_n(this->Collected.data() + count, Padding, this->Center);
   if (count == before)
   {
     return false;

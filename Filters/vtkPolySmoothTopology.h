@@ -213,6 +213,10 @@ public:
   /// Adds the next ring; returns false when the component has no more points.
   bool Grow(const MeshTopology& topology);
 
+  /// Entries readable past the last collected point (copies of the centre), so that a loop
+  /// may read the points in groups of Padding + 1.
+  static constexpr std::size_t Padding = 3;
+
   /// The collected points, GetNumberOfPoints() of them (valid until the next Collect or Grow).
   const vtkIdType* GetPoints() const { return this->Collected.data(); }
   std::size_t GetNumberOfPoints() const { return this->Count; }
