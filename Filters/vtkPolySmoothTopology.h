@@ -22,7 +22,11 @@
 #include "vtkSmartPointer.h" // for the shared polygon arrays
 #include "vtkType.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdlib>
+#include <memory>
+#include <type_traits>
 #include <vector>
 
 class vtkPolyData;
@@ -40,6 +44,56 @@ class vtkPolyData;
 
 namespace polysmooth
 {
+
+/// Memory for UninitializedArray (std::free releases it); nullptr for 0 bytes.
+void* AllocateBytes(std::size_t bytes);
+
+/**
+ * A heap array of a trivial type whose elements are left uninitialised when it is allocated:
+ * the parallel passes that fill it are the first to touch its pages (a std::vector would zero
+ * them all first, on one thread). Large arrays ask Linux for transparent huge pages: a fresh
+ * 4 KiB page costs a fault of its own, about as much as filling it. Allocate() keeps the
+ * contents when the size does not change.
+ */
+template <typename T>
+class UninitializedArray
+{
+  static_assert(std::is_trivial<T>::value, "elements are not constructed");
+
+public:
+  void Allocate(std::size_t size)
+  {
+    if (size != this->Size)
+    {
+      this->Data.reset(static_cast<T*>(AllocateBytes(size * sizeof(T))));
+      this->Size = size;
+    }
+  }
+  /// Grows to @p size, keeping the first size() elements.
+  void Grow(std::size_t size)
+  {
+    if (size > this->Size)
+    {
+      std::unique_ptr<T[], Free> data(static_cast<T*>(AllocateBytes(size * sizeof(T))));
+      std::copy(this->Data.get(), this->Data.get() + this->Size, data.get());
+      this->Data = std::move(data);
+      this->Size = size;
+    }
+  }
+  T* data() { return this->Data.get(); }
+  const T* data() const { return this->Data.get(); }
+  std::size_t size() const { return this->Size; }
+  T& operator[](std::size_t k) { return this->Data[k]; }
+  const T& operator[](std::size_t k) const { return this->Data[k]; }
+
+private:
+  struct Free
+  {
+    void operator()(T* p) const { std::free(p); }
+  };
+  std::unique_ptr<T[], Free> Data;
+  std::size_t Size = 0;
+};
 
 enum PointFlag : unsigned char
 {
@@ -91,10 +145,7 @@ public:
   {
     return this->PointNeighbors.data() + this->PointNeighborOffsets[p];
   }
-  vtkIdType NeighborCount(vtkIdType p) const
-  {
-    return this->PointNeighborOffsets[p + 1] - this->PointNeighborOffsets[p];
-  }
+  vtkIdType NeighborCount(vtkIdType p) const { return this->PointNeighborCounts[p]; }
 
   unsigned char Flags(vtkIdType p) const { return this->PointFlags[p]; }
   bool IsBoundary(vtkIdType p) const { return (this->PointFlags[p] & OnBoundary) != 0; }
@@ -135,11 +186,14 @@ private:
   std::vector<vtkIdType> FaceSourceCell;
   vtkIdType FirstFaceCell = 0;
   std::vector<vtkIdType> PointFaceOffsets;
-  std::vector<vtkIdType> PointFaces;
-  std::vector<vtkIdType> PointNeighborOffsets;
-  std::vector<vtkIdType> PointNeighbors;
+  UninitializedArray<vtkIdType> PointFaces;
+  // The neighbours of p start at PointNeighborOffsets[p], in a slot of one more than the faces
+  // of p (enough for a manifold fan, open or closed); points with more neighbours have theirs
+  // after every slot. Unused slot entries stay unwritten.
+  UninitializedArray<vtkIdType> PointNeighborOffsets;
+  UninitializedArray<int> PointNeighborCounts;
+  UninitializedArray<vtkIdType> PointNeighbors;
   std::vector<unsigned char> PointFlags;
-  std::vector<vtkIdType> Scratch; // temporaries of Build, one buffer: fresh pages are costly
   double MeanEdgeLength = 0.0;
 };
 
@@ -158,6 +212,10 @@ public:
 
   /// Adds the next ring; returns false when the component has no more points.
   bool Grow(const MeshTopology& topology);
+
+  /// Entries readable past the last collected point (copies of the centre), so that a loop
+  /// may read the points in groups of Padding + 1.
+  static constexpr std::size_t Padding = 3;
 
   /// The collected points, GetNumberOfPoints() of them (valid until the next Collect or Grow).
   const vtkIdType* GetPoints() const { return this->Collected.data(); }
