@@ -506,10 +506,7 @@ int vtkMeshCurvatures::RequestData(vtkInformation* vtkNotUsed(request),
     std::vector<double> medianNormals;
     polysmooth::ComputeMedianNormals(
       topology, faceNormals.data(), vertexNormals.data(), medianNormals);
-    polysmooth::FitSettings settings;
-    settings.Order = this->FitOrder;
-    settings.Width = this->FitWidth;
-    settings.ErosionAngle = this->ErosionAngle;
+    const polysmooth::FitSettings settings{ this->FitOrder, this->FitWidth, this->ErosionAngle };
     FittedOperator fitted(topology, points.data(), vertexNormals.data(), medianNormals.data(),
       settings, curvatures, undefined.data());
     if (!runInBatches(fitted))

@@ -761,10 +761,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       break;
     }
-    polysmooth::FitSettings settings;
-    settings.Order = this->PolynomialOrder;
-    settings.Width = this->GetWidthOfIteration(iteration);
-    settings.ErosionAngle = erosionAngle;
+    const polysmooth::FitSettings settings{ this->PolynomialOrder,
+      this->GetWidthOfIteration(iteration), erosionAngle };
 
     vtkIdType degenerate = 0;
     if (robust)

@@ -327,134 +327,154 @@ int vtkReflectionLinesFilter::RequestData(vtkInformation* vtkNotUsed(request),
   polysmooth::DistributedMesh distributed;
   input = distributed.Initialize(input, this);
 
-  // Every exit below leaves the arrays in place, without values where none could be computed.
-  output->CopyStructure(input);
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
-  output->GetFieldData()->PassData(input->GetFieldData());
-  const vtkIdType numPoints = input->GetNumberOfPoints();
-  const OutputArrays arrays = AddUndefinedArrays(
-    output->GetPointData(), numPoints, this->GenerateReflectedDirection != 0);
-  this->NumberOfUndefinedPoints = numPoints;
+  // Per point, for the global counts: the reflection status (empty: no point has a value) and
+  // whether the fitted normal fell back to the vertex normal.
+  std::vector<unsigned char> status, unfitted;
+  const auto compute = [&]() {
+    // Every exit below leaves the arrays in place, without values where none could be computed.
+    output->CopyStructure(input);
+    output->GetPointData()->PassData(input->GetPointData());
+    output->GetCellData()->PassData(input->GetCellData());
+    output->GetFieldData()->PassData(input->GetFieldData());
+    const vtkIdType numPoints = input->GetNumberOfPoints();
+    const OutputArrays arrays = AddUndefinedArrays(
+      output->GetPointData(), numPoints, this->GenerateReflectedDirection != 0);
+    this->NumberOfUndefinedPoints = numPoints;
 
-  ReflectionModel model;
-  std::string error;
-  if (!BuildModel(this, model, error))
-  {
-    vtkErrorMacro(<< error << " Every point is left without a value.");
-    return 1;
-  }
-  if (numPoints == 0)
-  {
-    vtkWarningMacro("The input has no points: no reflection lines to compute.");
-    return 1;
-  }
-
-  // Normals, 3 doubles a point, (0, 0, 0) where there is none.
-  const std::vector<double> points = polysmooth::CopyPoints(input);
-  std::vector<double> normals;
-  vtkDataArray* inputNormals = input->GetPointData()->GetNormals();
-  if (inputNormals && inputNormals->GetNumberOfComponents() != 3)
-  {
-    vtkWarningMacro("The active point normals \""
-      << (inputNormals->GetName() ? inputNormals->GetName() : "") << "\" have "
-      << inputNormals->GetNumberOfComponents() << " components instead of 3; they are ignored.");
-    inputNormals = nullptr;
-  }
-  if (this->NormalSource == MESH_NORMALS && inputNormals)
-  {
-    NormalsFromArray(inputNormals, normals);
-  }
-  else
-  {
-    polysmooth::MeshTopology topology;
-    if (!topology.Build(input, points.data()))
+    ReflectionModel model;
+    std::string error;
+    if (!BuildModel(this, model, error))
     {
-      if (topology.NumberOfNonFiniteFaces > 0)
-      {
-        vtkWarningMacro("Every polygon uses a point with NaN or Inf coordinates, so there are no "
-                        "normals to reflect about. Every point is left without a value.");
-      }
-      else
-      {
-        const char* why = this->NormalSource == FITTED_NORMALS
-          ? "FITTED_NORMALS needs polygons"
-          : "there are no active point normals either";
-        vtkWarningMacro("The input has no polygons or triangle strips (only "
-          << input->GetNumberOfVerts() << " verts and " << input->GetNumberOfLines()
-          << " lines), so there are no normals to reflect about (" << why
-          << "). Every point is left without a value.");
-      }
-      return 1;
+      vtkErrorMacro(<< error << " Every point is left without a value.");
+      return;
     }
-    std::vector<double> faceNormals, vertexNormals;
-    polysmooth::ComputeFaceNormals(topology, points.data(), faceNormals);
-    polysmooth::ComputeVertexNormals(topology, points.data(), faceNormals.data(), vertexNormals);
-    if (this->NormalSource == MESH_NORMALS)
+    if (numPoints == 0)
     {
-      normals.swap(vertexNormals);
+      vtkWarningMacro("The input has no points: no reflection lines to compute.");
+      return;
+    }
+
+    // Normals, 3 doubles a point, (0, 0, 0) where there is none.
+    const std::vector<double> points = polysmooth::CopyPoints(input);
+    std::vector<double> normals;
+    vtkDataArray* inputNormals = input->GetPointData()->GetNormals();
+    if (inputNormals && inputNormals->GetNumberOfComponents() != 3)
+    {
+      vtkWarningMacro("The active point normals \""
+        << (inputNormals->GetName() ? inputNormals->GetName() : "") << "\" have "
+        << inputNormals->GetNumberOfComponents() << " components instead of 3; they are ignored.");
+      inputNormals = nullptr;
+    }
+    if (this->NormalSource == MESH_NORMALS && inputNormals)
+    {
+      NormalsFromArray(inputNormals, normals);
     }
     else
     {
-      std::vector<double> medianNormals;
-      polysmooth::ComputeMedianNormals(
-        topology, faceNormals.data(), vertexNormals.data(), medianNormals);
-      polysmooth::FitSettings settings;
-      settings.Order = this->FitOrder;
-      settings.Width = this->FitWidth;
-      settings.ErosionAngle = this->FitErosionAngle;
-      normals.resize(3 * static_cast<size_t>(numPoints));
-      std::vector<unsigned char> unfitted(static_cast<size_t>(numPoints), 0);
-      FittedNormals fitter(topology, points.data(), vertexNormals.data(), medianNormals.data(),
-        settings, normals.data(), unfitted.data());
-      vtkSMPTools::For(0, numPoints, fitter);
-      this->NumberOfUnfittedPoints = std::count(unfitted.begin(), unfitted.end(), 1);
-    }
-  }
-  this->UpdateProgress(0.5);
-#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
-  if (this->CheckAbort())
-#else
-  if (this->GetAbortExecute())
-#endif
-  {
-    return 1;
-  }
-
-  std::vector<unsigned char> status(static_cast<size_t>(numPoints), Defined);
-  Reflect(model, points, normals, arrays, status);
-  this->UpdateProgress(1.0);
-
-  std::array<vtkIdType, NumberOfStatuses> counts{};
-  for (const unsigned char s : status)
-  {
-    ++counts[s];
-  }
-  this->NumberOfUndefinedPoints = numPoints - counts[Defined];
-  if (this->NumberOfUnfittedPoints > 0)
-  {
-    vtkWarningMacro(<< this->NumberOfUnfittedPoints
-                    << " vertices could not be fitted at any order (too few neighbours or a "
-                       "degenerate neighbourhood) and use their angle-weighted vertex normal. A "
-                       "larger FitWidth or FitErosionAngle, or a lower FitOrder, helps.");
-  }
-  if (this->NumberOfUndefinedPoints > 0)
-  {
-    const char* reasons[NumberOfStatuses] = { nullptr, " with NaN or Inf coordinates",
-      " without a normal (used by no polygon, only by zero-area faces, or with a zero or "
-      "non-finite input normal)",
-      " at the camera position", " reflecting straight along the light lines" };
-    std::string why;
-    for (int s = NonFinitePoint; s < NumberOfStatuses; ++s)
-    {
-      if (counts[s] > 0)
+      polysmooth::MeshTopology topology;
+      if (!topology.Build(input, points.data()))
       {
-        why += (why.empty() ? "" : ", ") + std::to_string(counts[s]) + reasons[s];
+        if (topology.NumberOfNonFiniteFaces > 0)
+        {
+          vtkWarningMacro("Every polygon uses a point with NaN or Inf coordinates, so there are no "
+                          "normals to reflect about. Every point is left without a value.");
+        }
+        else
+        {
+          const char* why = this->NormalSource == FITTED_NORMALS
+            ? "FITTED_NORMALS needs polygons"
+            : "there are no active point normals either";
+          vtkWarningMacro("The input has no polygons or triangle strips (only "
+            << input->GetNumberOfVerts() << " verts and " << input->GetNumberOfLines()
+            << " lines), so there are no normals to reflect about (" << why
+            << "). Every point is left without a value.");
+        }
+        return;
+      }
+      std::vector<double> faceNormals, vertexNormals;
+      polysmooth::ComputeFaceNormals(topology, points.data(), faceNormals);
+      polysmooth::ComputeVertexNormals(topology, points.data(), faceNormals.data(), vertexNormals);
+      if (this->NormalSource == MESH_NORMALS)
+      {
+        normals.swap(vertexNormals);
+      }
+      else
+      {
+        std::vector<double> medianNormals;
+        polysmooth::ComputeMedianNormals(
+          topology, faceNormals.data(), vertexNormals.data(), medianNormals);
+        const polysmooth::FitSettings settings{ this->FitOrder, this->FitWidth,
+          this->FitErosionAngle };
+        normals.resize(3 * static_cast<size_t>(numPoints));
+        unfitted.assign(static_cast<size_t>(numPoints), 0);
+        FittedNormals fitter(topology, points.data(), vertexNormals.data(), medianNormals.data(),
+          settings, normals.data(), unfitted.data());
+        vtkSMPTools::For(0, numPoints, fitter);
+        this->NumberOfUnfittedPoints = std::count(unfitted.begin(), unfitted.end(), 1);
       }
     }
-    vtkWarningMacro(<< this->NumberOfUndefinedPoints
-                    << " points have no value (ReflectionPhase NaN, ReflectionStripe 0.5): "
-                    << why << ".");
+    this->UpdateProgress(0.5);
+  #if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
+    if (this->CheckAbort())
+  #else
+    if (this->GetAbortExecute())
+  #endif
+    {
+      return;
+    }
+
+    status.assign(static_cast<size_t>(numPoints), Defined);
+    Reflect(model, points, normals, arrays, status);
+    this->UpdateProgress(1.0);
+
+    std::array<vtkIdType, NumberOfStatuses> counts{};
+    for (const unsigned char s : status)
+    {
+      ++counts[s];
+    }
+    this->NumberOfUndefinedPoints = numPoints - counts[Defined];
+    if (this->NumberOfUnfittedPoints > 0)
+    {
+      vtkWarningMacro(<< this->NumberOfUnfittedPoints
+                      << " vertices could not be fitted at any order (too few neighbours or a "
+                         "degenerate neighbourhood) and use their angle-weighted vertex normal. A "
+                         "larger FitWidth or FitErosionAngle, or a lower FitOrder, helps.");
+    }
+    if (this->NumberOfUndefinedPoints > 0)
+    {
+      const char* reasons[NumberOfStatuses] = { nullptr, " with NaN or Inf coordinates",
+        " without a normal (used by no polygon, only by zero-area faces, or with a zero or "
+        "non-finite input normal)",
+        " at the camera position", " reflecting straight along the light lines" };
+      std::string why;
+      for (int s = NonFinitePoint; s < NumberOfStatuses; ++s)
+      {
+        if (counts[s] > 0)
+        {
+          why += (why.empty() ? "" : ", ") + std::to_string(counts[s]) + reasons[s];
+        }
+      }
+      vtkWarningMacro(<< this->NumberOfUndefinedPoints
+                      << " points have no value (ReflectionPhase NaN, ReflectionStripe 0.5): "
+                      << why << ".");
+    }
+  };
+  compute();
+
+  // Distributed: every rank gets here, also those that returned early from compute().
+  if (distributed.IsParallel())
+  {
+    vtkIdType undefinedOwned = 0, unfittedOwned = 0;
+    for (vtkIdType p = 0, n = input->GetNumberOfPoints(); p < n; ++p)
+    {
+      if (distributed.IsOwned(p))
+      {
+        undefinedOwned += status.empty() || status[p] != Defined;
+        unfittedOwned += !unfitted.empty() && unfitted[p] == 1;
+      }
+    }
+    this->NumberOfUndefinedPoints = distributed.SumCount(undefinedOwned);
+    this->NumberOfUnfittedPoints = distributed.SumCount(unfittedOwned);
   }
   return 1;
 }

@@ -78,8 +78,8 @@
  * Distributed (pvbatch, pvserver under MPI): the values at the points a rank owns are the serial
  * ones; the filter asks upstream for FitWidth + 2 ghost levels (FITTED_NORMALS) or 1, and the
  * piece is renumbered by global ids (see vtkPolynomialSmoothingFilter). The counts
- * NumberOfUndefinedPoints and NumberOfUnfittedPoints are those of the local piece, ghosts
- * included.
+ * NumberOfUndefinedPoints and NumberOfUnfittedPoints are global: the owned points of all ranks,
+ * the same on every rank and equal to the serial counts.
  *
  * @sa vtkPolynomialSmoothingFilter vtkMeshCurvatures vtkPolyDataNormals vtkCamera
  */

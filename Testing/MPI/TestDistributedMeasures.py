@@ -29,12 +29,16 @@ def curvatures(method, width):
     return make
 
 
-def reflection():
-    f = polysmooth.vtkReflectionLinesFilter()
-    f.SetNormalSourceToFittedNormals()
-    f.SetFitWidth(3)
-    f.SetStripeCount(40)
-    return f
+def reflection(erosion=None):
+    def make():
+        f = polysmooth.vtkReflectionLinesFilter()
+        f.SetNormalSourceToFittedNormals()
+        f.SetFitWidth(3)
+        f.SetStripeCount(40)
+        if erosion is not None:
+            f.SetFitErosionAngle(erosion)  # a narrow angle leaves points unfitted
+        return f
+    return make
 
 
 def smoothing():
@@ -84,16 +88,28 @@ def curvature_case(case, mesh, how, method, width):
           % (case, SIZE, {k: "%.2g" % v for k, v in worst.items()}, figures), flush=True)
 
 
-def reflection_case(case, mesh, how):
-    par = run_parallel(reflection, distribute(mesh, how))
-    pieces = gather(case, owned_arrays(par.GetOutput(), ["ReflectionPhase"]))
+def reflection_case(case, mesh, how, erosion=None, unfitted=False):
+    """Phases equal serial ones; the undefined and unfitted counts are global figures, the serial
+    counts on every rank (with `unfitted`, the serial run must leave some points unfitted)."""
+    make = reflection(erosion)
+    par = run_parallel(make, distribute(mesh, how))
+    mine = owned_arrays(par.GetOutput(), ["ReflectionPhase"])
+    mine["figures"] = np.array([par.GetNumberOfUndefinedPoints(),
+                                par.GetNumberOfUnfittedPoints()], float)
+    pieces = gather(case, mine)
     if RANK != 0:
         return
-    ser = run_serial(reflection, mesh)
+    ser = run_serial(make, mesh)
     worst = compare_points(case, pieces, owned_arrays(ser.GetOutput(), ["ReflectionPhase"]),
                            ["ReflectionPhase"], 1.0, TOLERANCE)
-    print("%s on %d ranks: max difference %s (stripes)"
-          % (case, SIZE, {k: "%.2g" % v for k, v in worst.items()}), flush=True)
+    serial = [ser.GetNumberOfUndefinedPoints(), ser.GetNumberOfUnfittedPoints()]
+    for r, piece in enumerate(pieces):
+        check(piece["figures"].tolist() == serial,
+              "%s: rank %d undefined/unfitted %s, serial %s" % (case, r, piece["figures"], serial))
+    if unfitted:
+        check(serial[1] > 0, "%s: no point was left unfitted" % case)
+    print("%s on %d ranks: max difference %s (stripes); undefined/unfitted %s"
+          % (case, SIZE, {k: "%.2g" % v for k, v in worst.items()}, serial), flush=True)
 
 
 def displacement_case(case, mesh, how, mode):
@@ -156,6 +172,7 @@ curvature_case("curvature-fitted-panel", sample, "redistribute", 1, 2)
 curvature_case("curvature-fitted-sphere-empty-rank", sphere, "empty-last", 1, 3)
 curvature_case("curvature-one-ring-panel", sample, "d3", 0, 2)
 reflection_case("reflection-fitted-panel", sample, "redistribute")
+reflection_case("reflection-unfitted-sphere-empty-rank", sphere, "empty-last", 1.0, True)
 displacement_case("displacement-same-topology-sphere", sphere, "redistribute", 0)
 displacement_case("displacement-same-topology-panel-empty-rank", sample, "empty-last", 0)
 displacement_case("displacement-closest-point-sphere-empty-rank", sphere, "empty-last", 1)
