@@ -37,10 +37,14 @@ parser.add_argument("--server", help="pvserver command line, arguments separated
 args, _ = parser.parse_known_args()
 
 
+# By address: a minimal root (a CI container) may have no /etc/hosts to resolve "localhost".
+LOOPBACK = "127.0.0.1"
+
+
 def start_server(command):
     """The server listening on a free port; returns the process and the port."""
     with socket.socket() as probe:
-        probe.bind(("localhost", 0))
+        probe.bind((LOOPBACK, 0))
         port = probe.getsockname()[1]
     connect_id = random.randint(1, 1 << 30)
     # pvpython initialised MPI as a singleton: its Open MPI variables would make the server's
@@ -89,7 +93,7 @@ if args.server:
     server, port, connect_id = start_server(args.server)
     atexit.register(stop_server, server)  # on failures too
     vtkRemotingCoreConfiguration.GetInstance().SetConnectID(connect_id)
-    Connect("localhost", port)
+    Connect(LOOPBACK, port)
 # On the server (the proxies' definitions come back to the client from there), or in pvbatch.
 LoadPlugin(args.plugin, remote=server is not None, ns=globals())
 
