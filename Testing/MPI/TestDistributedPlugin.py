@@ -8,15 +8,16 @@ Run: mpirun -np N pvbatch TestDistributedPlugin.py --plugin <PolySmooth.so> --da
 (RedistributeDataSet needs LD_PRELOAD=<build>/lib/libPolySmoothExpatFix.so on Debian 12.)
 
 The same in a client-server session: `pvpython TestDistributedPlugin.py --server "mpiexec|...|
-pvserver" ...` starts that command (arguments separated by '|') with a free port and a connection
-id, connects to it, loads the plugin on both sides, checks, disconnects and stops the server.
+pvserver" ...` starts that command (arguments separated by '|') on a port the system picks and a
+connection id, connects to it, loads the plugin on the server, checks, disconnects and stops the
+server.
 """
 import argparse
 import atexit
 import os
 import random
+import re
 import signal
-import socket
 import subprocess
 import threading
 import time
@@ -42,28 +43,29 @@ LOOPBACK = "127.0.0.1"
 
 
 def start_server(command):
-    """The server listening on a free port; returns the process and the port."""
-    with socket.socket() as probe:
-        probe.bind((LOOPBACK, 0))
-        port = probe.getsockname()[1]
+    """The server listening on a port of the system's choosing (--server-port=0; pvserver prints
+    the port it got); returns the process, the port and the connection id."""
     connect_id = random.randint(1, 1 << 30)
     # pvpython initialised MPI as a singleton: its Open MPI variables would make the server's
     # mpiexec take itself for a child of this process and stop.
     environment = {k: v for k, v in os.environ.items()
                    if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "PRTE_"))}
     server = subprocess.Popen(
-        command.split("|") + ["--server-port=%d" % port, "--connect-id=%d" % connect_id],
+        command.split("|") + ["--server-port=0", "--connect-id=%d" % connect_id],
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True,
         env=environment)
     ready = threading.Event()
     lines = []
+    port = []
 
     def follow():
         for line in server.stdout:
             lines.append(line)
             if not STOPPING.is_set():  # not the report of the SIGTERM that ends it
                 print("pvserver: " + line, end="", flush=True)
-            if "Accepting connection" in line:
+            found = re.search(r"Accepting connection\(s\): .*:(\d+)", line)
+            if found:
+                port.append(int(found.group(1)))
                 ready.set()
     threading.Thread(target=follow, daemon=True).start()
     deadline = time.time() + 120
@@ -71,7 +73,7 @@ def start_server(command):
         if server.poll() is not None or time.time() > deadline:
             stop_server(server)
             raise RuntimeError("pvserver did not start: %s" % "".join(lines[-20:]))
-    return server, port, connect_id
+    return server, port[0], connect_id
 
 
 STOPPING = threading.Event()
