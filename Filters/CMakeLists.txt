@@ -15,5 +15,6 @@ set(private_classes
 
 vtk_module_add_module(PolySmooth::Filters
   CLASSES ${classes}
-  PRIVATE_CLASSES ${private_classes})
+  PRIVATE_CLASSES ${private_classes}
+  PRIVATE_HEADERS vtkPolySmoothNoiseStream.h)
 vtk_module_link(PolySmooth::Filters PRIVATE Eigen3::Eigen)

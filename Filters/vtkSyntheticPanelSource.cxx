@@ -1,5 +1,7 @@
 #include "vtkSyntheticPanelSource.h"
 
+#include "vtkPolySmoothNoiseStream.h"
+
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -87,34 +89,6 @@ private:
   double Scale, CenterX, CenterY, Cos, Sin, K;
 };
 
-/// The m-th standard normal number (m = 0, 1, ...) of the splitmix64 stream of @p seed:
-/// Box-Muller on outputs 2m + 1 and 2m + 2, readable in any order.
-class NoiseStream
-{
-public:
-  explicit NoiseStream(std::uint64_t seed)
-    : Seed(seed)
-  {
-  }
-  double Normal(std::uint64_t m) const
-  {
-    const double u1 = this->Uniform(2 * m + 1), u2 = this->Uniform(2 * m + 2);
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * vtkMath::Pi() * u2);
-  }
-
-private:
-  double Uniform(std::uint64_t index) const
-  {
-    std::uint64_t z = this->Seed + index * 0x9E3779B97F4A7C15ull;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return (static_cast<double>(z >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  }
-
-  std::uint64_t Seed;
-};
-
 /// Grid coordinates of the panel: x_i = i W / (nx - 1), y_j = j H / (ny - 1).
 struct Grid
 {
@@ -196,7 +170,7 @@ template <typename Real>
 struct OutputPointsFunctor
 {
   const PanelShape& Shape;
-  const NoiseStream& Noise;
+  const polysmooth::NoiseStream& Noise;
   double Sigma;
   const double* Clean;
   Real* Output;
@@ -276,7 +250,7 @@ double ComputeMeanEdgeLength(const Grid& grid, const std::vector<double>& clean)
 
 /// Output points and "DistanceToCharacterLine" as ArrayT (vtkFloatArray or vtkDoubleArray).
 template <typename ArrayT>
-vtkSmartPointer<vtkDataArray> MakeOutputPoints(const PanelShape& shape, const NoiseStream& noise,
+vtkSmartPointer<vtkDataArray> MakeOutputPoints(const PanelShape& shape, const polysmooth::NoiseStream& noise,
   double sigma, const std::vector<double>& clean, vtkPoints* points)
 {
   using Real = typename ArrayT::ValueType;
@@ -370,7 +344,7 @@ int vtkSyntheticPanelSource::RequestData(
     meanEdgeLength = ComputeMeanEdgeLength(grid, clean);
     this->UpdateProgress(0.5);
 
-    const NoiseStream noise(static_cast<std::uint64_t>(this->Seed));
+    const polysmooth::NoiseStream noise(static_cast<std::uint64_t>(this->Seed));
     const double sigma = this->NoiseLevel * meanEdgeLength;
     distances = this->OutputPointsPrecision == SINGLE_PRECISION
       ? MakeOutputPoints<vtkFloatArray>(shape, noise, sigma, clean, points)

@@ -4,6 +4,7 @@
 //
 //   polysmooth_quality_benchmark [--data DIR] [--mesh fandisk|block|panel]... [--noise L]...
 //                                [--method noisy|paper|robust|sinc|laplace]...
+#include "vtkPolySmoothNoiseStream.h"
 #include "vtkPolySmoothNormals.h"
 #include "vtkPolySmoothTopology.h"
 
@@ -38,32 +39,6 @@
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-
-// splitmix64 + Box-Muller (cosine branch): the same numbers on every platform.
-class NormalRandom
-{
-public:
-  explicit NormalRandom(std::uint64_t seed)
-    : State(seed)
-  {
-  }
-  double Uniform()
-  {
-    std::uint64_t z = (this->State += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return (static_cast<double>(z >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-  }
-  double Next()
-  {
-    const double u1 = this->Uniform(), u2 = this->Uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * Pi * u2);
-  }
-
-private:
-  std::uint64_t State;
-};
 
 // Triangles (and polygons) of an OBJ ("v" and "f" lines) or OFF file; nullptr on failure.
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
@@ -287,12 +262,13 @@ vtkSmartPointer<vtkPolyData> MakeNoisy(const Reference& ref, double level, std::
 {
   vtkNew<vtkPolyData> noisy;
   noisy->DeepCopy(ref.Mesh);
-  NormalRandom random(seed);
+  // The noise stream of vtkSyntheticPanelSource: the p-th normal number for point p.
+  const polysmooth::NoiseStream noise(seed);
   const double sigma = level * ref.MeanEdge;
   vtkPoints* points = noisy->GetPoints();
   for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
   {
-    const double g = random.Next();
+    const double g = noise.Normal(static_cast<std::uint64_t>(p));
     const double* n = ref.VertexNormals.data() + 3 * p;
     const double* x = ref.Points.data() + 3 * p;
     points->SetPoint(p, x[0] + sigma * g * n[0], x[1] + sigma * g * n[1], x[2] + sigma * g * n[2]);
