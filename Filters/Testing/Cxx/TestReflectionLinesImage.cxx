@@ -5,19 +5,16 @@
 // smoothed normals moves the band edges, so a wrong smoothing fails the comparison. Baseline:
 // Filters/Testing/Data/Baseline/TestReflectionLinesImage.png; a failing run leaves its image in
 // the build tree's Testing/Temporary.
-#include "PolySmoothTestUtilities.h"
+#include "PolySmoothImageTesting.h"
 #include "vtkPolynomialSmoothingFilter.h"
 #include "vtkReflectionLinesFilter.h"
 
 #include "vtkActor.h"
-#include "vtkCamera.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkXMLPolyDataReader.h"
 
@@ -69,13 +66,7 @@ void AddPanel(vtkRenderWindow* window, vtkAlgorithmOutput* surface, double xmin,
   renderer->SetViewport(xmin, 0.0, xmax, 1.0);
   renderer->AddActor(actor);
   renderer->SetBackground(0.32, 0.34, 0.43);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetParallelProjection(true);
-  camera->SetFocalPoint(200.0, 150.0, 0.0);
-  camera->SetPosition(200.0, 150.0, 1000.0); // looking along (0, 0, -1), the filter's default
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetParallelScale(160.0);
-  renderer->ResetCameraClippingRange();
+  LookAtPanelFromAbove(renderer);
   window->AddRenderer(renderer);
 }
 } // namespace
@@ -101,17 +92,6 @@ int TestReflectionLinesImage(int argc, char* argv[])
   window->SetSize(800, 310);
   AddPanel(window, reader->GetOutputPort(), 0.0, 0.5, lut);
   AddPanel(window, smoothing->GetOutputPort(), 0.5, 1.0, lut);
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
-  window->Render();
-
-  // 0.5 lets a few pixels flip with the rounding of the fits (a visible dot scores about 0.14),
-  // while 9 iterations instead of 10 already score 0.7 to 2.
-  const int result = vtkRegressionTestImageThreshold(window, 0.5);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  check.Expect(result != vtkRegressionTester::FAILED, "image must match the baseline");
+  ExpectMatchesBaseline(check, window, argc, argv);
   return check.Result();
 }

@@ -4,19 +4,16 @@
 // leaves, so a wrong order, erosion or iteration count changes the picture well past the
 // threshold. Baseline: Filters/Testing/Data/Baseline/TestSmoothedCurvatureImage.png; a failing
 // run leaves its image in the build tree's Testing/Temporary.
-#include "PolySmoothTestUtilities.h"
+#include "PolySmoothImageTesting.h"
 #include "vtkMeshCurvatures.h"
 #include "vtkPolynomialSmoothingFilter.h"
 
 #include "vtkActor.h"
-#include "vtkCamera.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
-#include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkXMLPolyDataReader.h"
 
@@ -63,29 +60,12 @@ int TestSmoothedCurvatureImage(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
   renderer->SetBackground(1.0, 1.0, 1.0);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetParallelProjection(true);
-  camera->SetFocalPoint(200.0, 150.0, 0.0);
-  camera->SetPosition(200.0, 150.0, 1000.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetParallelScale(160.0);
-  renderer->ResetCameraClippingRange();
+  LookAtPanelFromAbove(renderer);
 
   vtkNew<vtkRenderWindow> window;
   window->SetMultiSamples(0);
   window->SetSize(500, 380);
   window->AddRenderer(renderer);
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
-  window->Render();
-
-  // 0.5 lets a few pixels flip with the rounding of the fits (a visible dot scores about 0.14),
-  // while 9 iterations instead of 10 already score 0.7 to 2.
-  const int result = vtkRegressionTestImageThreshold(window, 0.5);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  check.Expect(result != vtkRegressionTester::FAILED, "image must match the baseline");
+  ExpectMatchesBaseline(check, window, argc, argv);
   return check.Result();
 }
