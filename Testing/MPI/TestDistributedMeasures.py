@@ -13,8 +13,8 @@ import numpy as np
 
 import polysmooth
 from polysmooth_mpi_testing import (CONTROLLER, RANK, SIZE, check, compare_points, distribute,
-                                    finish, gather, mean_edge, noisy_sphere, owned_arrays, panel,
-                                    run_parallel, run_serial)
+                                    finish, gather, mean_edge, new_smoother, noisy_sphere,
+                                    owned_arrays, panel, run_parallel, run_serial)
 
 TOLERANCE = 1e-9
 CURVATURES = ["Mean_Curvature", "Gauss_Curvature", "Maximum_Curvature", "Minimum_Curvature"]
@@ -42,12 +42,10 @@ def reflection(erosion=None):
 
 
 def smoothing():
-    f = polysmooth.vtkPolynomialSmoothingFilter()
+    f = new_smoother()
     f.SetStartWidth(4)
     f.SetEndWidth(2)
     f.SetNumberOfIterations(3)
-    # Double output whatever the split does to the point type (see TestDistributedSmoothing).
-    f.SetOutputPointsPrecision(polysmooth.vtkPolynomialSmoothingFilter.DOUBLE_PRECISION)
     return f
 
 

@@ -8,10 +8,9 @@ figures of every rank must equal the serial ones to the same tolerance and each 
 """
 import numpy as np
 
-import polysmooth
 from polysmooth_mpi_testing import (CONTROLLER, RANK, SIZE, check, compare_points, distribute,
-                                    finish, gather, noisy_sphere, owned_arrays, panel, run_parallel,
-                                    run_serial, table_array)
+                                    finish, gather, new_smoother, noisy_sphere, owned_arrays, panel,
+                                    run_parallel, run_serial, table_array)
 
 TOLERANCE = 1e-9
 ARRAYS = ["FitResidual", "NeighborhoodSize"]
@@ -19,15 +18,12 @@ ARRAYS = ["FitResidual", "NeighborhoodSize"]
 
 def smoother(start, end, iterations, boundary, scheme=0):
     def make():
-        f = polysmooth.vtkPolynomialSmoothingFilter()
+        f = new_smoother()
         f.SetStartWidth(start)
         f.SetEndWidth(end)
         f.SetNumberOfIterations(iterations)
         f.SetBoundarySmoothing(boundary)
         f.SetUpdateScheme(scheme)
-        # RedistributeDataSet hands float points on as double, so "same as input" would give
-        # double there and float in the serial run: compare the computed positions instead.
-        f.SetOutputPointsPrecision(polysmooth.vtkPolynomialSmoothingFilter.DOUBLE_PRECISION)
         return f
     return make
 
@@ -36,12 +32,11 @@ def robust(iterations, passes, automatic=False):
     """The robust preset, fewer iterations; the ghost layers must cover the filtering passes.
     With `automatic`, the noise estimate (a median over all ranks) must be the serial one."""
     def make():
-        f = polysmooth.vtkPolynomialSmoothingFilter()
+        f = new_smoother()
         f.SetPresetToRobust()
         f.SetNumberOfIterations(iterations)
         f.SetNormalFilteringFirstPasses(passes)
         f.SetAutomaticParameters(automatic)
-        f.SetOutputPointsPrecision(polysmooth.vtkPolynomialSmoothingFilter.DOUBLE_PRECISION)
         return f
     return make
 

@@ -99,6 +99,15 @@ def noisy_sphere(level=4, noise=0.15):
     return with_global_ids(mesh)
 
 
+def new_smoother():
+    """A vtkPolynomialSmoothingFilter with double output points. RedistributeDataSet hands float
+    points on as double, so "same as input" would give double positions on N ranks and float
+    ones in the serial run: double on both sides compares the computed positions."""
+    f = polysmooth.vtkPolynomialSmoothingFilter()
+    f.SetOutputPointsPrecision(polysmooth.vtkPolynomialSmoothingFilter.DOUBLE_PRECISION)
+    return f
+
+
 def mean_edge(mesh):
     """Mean length of the distinct edges of a triangle mesh."""
     xyz = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
