@@ -729,8 +729,11 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       normalFilter.Passes = this->NormalFiltering ? this->NormalFilteringFirstPasses : 0;
       robustIteration.Run(topology, current.data(), next.data(), movable.data(), normalFilter,
         robustSettings, outcomes);
-      this->EstimatedNoiseLevel = polysmooth::EstimateNoiseLevel(outcomes, meanEdge);
-      if (distributed.IsParallel())
+      if (!distributed.IsParallel())
+      {
+        this->EstimatedNoiseLevel = polysmooth::EstimateNoiseLevel(outcomes, meanEdge);
+      }
+      else
       {
         // The same median over the owned points of every rank: the serial estimate.
         std::vector<double> residuals(outcomes.size(), std::numeric_limits<double>::quiet_NaN());
