@@ -489,19 +489,23 @@ void ConfigureRobust(vtkPolynomialSmoothingFilter* self, double meanEdge,
   filter.MeanEdgeLength = meanEdge;
 }
 
-double MeanResidual(const std::vector<double>& residual, const std::vector<int>& size)
+// Collective: the mean fit residual over the fitted owned points of all ranks, so that every
+// rank takes the same ResidualTolerance decision (a rank leaving the loop alone would leave the
+// others waiting in the ghost exchange).
+double MeanResidual(const polysmooth::DistributedMesh& distributed,
+  const std::vector<double>& residual, const std::vector<int>& size)
 {
-  double sum = 0.0;
-  vtkIdType count = 0;
+  double sums[2] = { 0.0, 0.0 }; // residuals, points
   for (size_t p = 0; p < residual.size(); ++p)
   {
-    if (size[p] > 0)
+    if (size[p] > 0 && distributed.IsOwned(static_cast<vtkIdType>(p)))
     {
-      sum += residual[p];
-      ++count;
+      sums[0] += residual[p];
+      sums[1] += 1.0;
     }
   }
-  return count ? sum / count : 0.0;
+  distributed.Sum(sums, 2);
+  return sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
 }
 } // namespace
 
@@ -554,9 +558,9 @@ int vtkPolynomialSmoothingFilter::GetNumberOfRingsRead() const
   // The widest width + 1 (growth fallback); each pass of the normal filtering reads one ring of
   // faces further.
   const int rings = std::max(this->StartWidth, this->EndWidth) + 1;
-  const bool filtering = this->UsesRobustMode() && this->NormalFiltering;
   return rings +
-    (filtering ? std::max(this->NormalFilteringFirstPasses, this->NormalFilteringPasses) : 0);
+    (this->NormalFiltering ? std::max(this->NormalFilteringFirstPasses, this->NormalFilteringPasses)
+                           : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -663,7 +667,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   const vtkIdType shortOf = distributed.CountShortGhostLayers(topology, rings);
   if (shortOf > 0 && distributed.GetLocalProcessId() == 0)
   {
-    // Conservative: a point counts when it is within the widest width + 1 rings of a ghost
+    // Conservative: a point counts when it is within the rings the iteration reads of a ghost
     // point missing faces, whether or not its fit ends up using them.
     vtkWarningMacro(<< shortOf << " owned vertices read points whose faces lie beyond the ghost "
                     "layers of their piece; their results can differ from a serial run (more "
@@ -723,9 +727,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     if (this->AutomaticParameters && this->NumberOfIterations > 0)
     {
       // A first iteration whose positions are discarded: its residuals measure the noise.
-      robustSettings.Fit.Order = this->PolynomialOrder;
-      robustSettings.Fit.Width = this->GetWidthOfIteration(0);
-      robustSettings.Fit.ErosionAngle = this->ErosionAngle;
+      robustSettings.Fit = { this->PolynomialOrder, this->GetWidthOfIteration(0),
+        this->ErosionAngle };
       normalFilter.Passes = this->NormalFiltering ? this->NormalFilteringFirstPasses : 0;
       robustIteration.Run(topology, current.data(), next.data(), movable.data(), normalFilter,
         robustSettings, outcomes);
@@ -869,7 +872,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     }
     if (this->ResidualTolerance > 0.0)
     {
-      const double meanResidual = MeanResidual(residual, neighborhoodSize);
+      const double meanResidual = MeanResidual(distributed, residual, neighborhoodSize);
       if (previousResidual >= 0.0 &&
         std::abs(previousResidual - meanResidual) <= this->ResidualTolerance * previousResidual)
       {

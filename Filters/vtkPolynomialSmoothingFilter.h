@@ -82,8 +82,8 @@
  *    filtering turns every face towards its filtered normal (sliver triangles need it);
  *  - AutomaticParameters: the erosion angle is chosen from the noise level that the fit
  *    residuals of a first, discarded iteration estimate (field data "EstimatedNoiseLevel");
- *  - ResidualTolerance: stop when the mean fit residual changes by less than this fraction
- *    between two iterations.
+ *  - ResidualTolerance: stop when the mean fit residual (over all ranks when distributed)
+ *    changes by less than this fraction between two iterations.
  * Any of NormalFiltering, FaceBasedErosion, ConnectedErosion, MultiSurfaceUpdate and
  * AutomaticParameters on switches the iteration to the robust code path, which is Jacobi only
  * (a Gauss-Seidel request is reported and run as Jacobi) and also applies the erosion widening

@@ -28,15 +28,17 @@ def smoother(start, end, iterations, boundary, scheme=0):
     return make
 
 
-def robust(iterations, passes, automatic=False):
+def robust(iterations, passes, automatic=False, tolerance=0.0):
     """The robust preset, fewer iterations; the ghost layers must cover the filtering passes.
-    With `automatic`, the noise estimate (a median over all ranks) must be the serial one."""
+    With `automatic`, the noise estimate (a median over all ranks) must be the serial one; with
+    a `tolerance`, every rank must stop after the serial number of iterations."""
     def make():
         f = new_smoother()
         f.SetPresetToRobust()
         f.SetNumberOfIterations(iterations)
         f.SetNormalFilteringFirstPasses(passes)
         f.SetAutomaticParameters(automatic)
+        f.SetResidualTolerance(tolerance)
         return f
     return make
 
@@ -48,7 +50,8 @@ def figures(f, data):
                      f.GetNumberOfUnmovedVertices(), f.GetEstimatedNoiseLevel()], float)
 
 
-def run_case(case, mesh, how, make, serial_make=None):
+def run_case(case, mesh, how, make, serial_make=None, stops_before=None):
+    """`stops_before`: the serial run must stop before that many iterations (a stopping rule)."""
     source = distribute(mesh, how)
     par = run_parallel(make, source)
     out = par.GetOutput()
@@ -65,6 +68,9 @@ def run_case(case, mesh, how, make, serial_make=None):
     worst = compare_points(case, pieces, serial, ARRAYS, edge, TOLERANCE)
     stable = table_array(ser.GetConvergenceTable())
     sfig = figures(ser, sout)
+    if stops_before is not None:
+        check(sfig[2] < stops_before, "%s: the serial run did not stop early (%d iterations)"
+              % (case, sfig[2]))
     table_diff = 0.0
     for r, piece in enumerate(pieces):
         check(piece["table"].shape == stable.shape,
@@ -154,6 +160,8 @@ run_case("sphere-width3", sphere, "redistribute", smoother(3, 3, 4, False))
 run_case("sphere-width3-boundary", sphere, "d3", smoother(3, 3, 4, True))
 run_case("sphere-robust", sphere, "d3", robust(3, 8))
 run_case("panel-robust-automatic", sample, "redistribute", robust(2, 4, automatic=True))
+run_case("sphere-robust-tolerance", sphere, "redistribute", robust(12, 8, tolerance=0.1),
+         stops_before=12)
 # The last rank holds no cell at all; Gauss-Seidel falls back to Jacobi on several ranks.
 run_case("sphere-empty-rank", sphere, "empty-last", smoother(3, 2, 3, False))
 run_case("panel-empty-rank", sample, "empty-last", smoother(2, 2, 2, True))
