@@ -5,7 +5,7 @@
 // gets its own process).
 //
 //   PolySmoothBenchmark [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]
-//                       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--schedule]
+//                       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N] [--schedule]
 //
 // Sweep (default): one iteration per order and constant width, at each thread count. The time
 // of an iteration is that of a one-iteration run minus that of a zero-iteration run (the fixed
@@ -14,8 +14,10 @@
 // --schedule: the paper's full schedule (order 3, widths 6 down to 2, 10 iterations, erosion
 // 5 degrees unless --erosion says otherwise) at one thread count, one markdown row.
 //
-// Every figure is the wall time of a single run. "busy" is the process CPU time over the wall
-// time and thread count: well below 100% means other processes had the cores.
+// Every figure is the wall time of a run, the shortest of --repeat N runs (default 1) made one
+// after the other: on a shared machine the other processes only ever add time, so the shortest
+// run is the closest to the cost of the code itself. "busy" is the CPU time over the wall time
+// and thread count of the runs kept: well below 100% means other processes had the cores.
 #include "vtkPolySmoothTopology.h" // private to the module: timed on its own
 #include "vtkPolynomialSmoothingFilter.h"
 #include "vtkSyntheticPanelSource.h"
@@ -292,6 +294,16 @@ struct SmoothRun
   vtkIdType Unmoved = 0;
 };
 
+double Seconds(const SmoothRun& run)
+{
+  return run.Seconds;
+}
+
+double Seconds(double seconds)
+{
+  return seconds;
+}
+
 SmoothRun RunPolySmooth(
   vtkPolyData* mesh, int order, int startWidth, int endWidth, int iterations, double erosion)
 {
@@ -352,6 +364,22 @@ double RunTopology(vtkPolyData* mesh)
   }).Wall;
 }
 
+// The run of @p repeat with the shortest wall time.
+template <typename F>
+auto Fastest(int repeat, F&& run) -> decltype(run())
+{
+  auto best = run();
+  for (int r = 1; r < repeat; ++r)
+  {
+    auto next = run();
+    if (Seconds(next) < Seconds(best))
+    {
+      best = next;
+    }
+  }
+  return best;
+}
+
 //------------------------------------------------------------------------------------------------
 // Command line
 
@@ -374,6 +402,7 @@ struct Options
   std::vector<int> Orders{ 2, 3, 4 };
   std::vector<int> Widths{ 1, 2, 3, 4, 5, 6 };
   double Erosion = -1.0; // sweep: 180, schedule: 5
+  int Repeat = 1;
   bool Schedule = false;
 };
 
@@ -403,6 +432,10 @@ bool Parse(int argc, char* argv[], Options& options)
     {
       options.Widths = ParseList(argv[++k]);
     }
+    else if (arg == "--repeat" && hasValue)
+    {
+      options.Repeat = std::max(1, std::atoi(argv[++k]));
+    }
     else if (arg == "--erosion" && hasValue)
     {
       options.Erosion = std::atof(argv[++k]);
@@ -411,7 +444,7 @@ bool Parse(int argc, char* argv[], Options& options)
     {
       std::fprintf(stderr,
         "usage: %s [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]\n"
-        "       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--schedule]\n",
+        "       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N] [--schedule]\n",
         argv[0]);
       return false;
     }
@@ -444,16 +477,19 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
   {
     vtkSMPTools::Initialize(threads);
     PerThreads& r = results[threads];
+    const int repeat = options.Repeat;
     RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion); // warm the thread pool and the allocator
-    r.Setup = RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion).Seconds;
-    r.Topology = RunTopology(mesh);
-    r.Sinc = RunWindowedSinc(mesh);
-    r.Laplacian = RunLaplacian(mesh);
+    r.Setup = Fastest(repeat, [&] { return RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion); })
+                .Seconds;
+    r.Topology = Fastest(repeat, [&] { return RunTopology(mesh); });
+    r.Sinc = Fastest(repeat, [&] { return RunWindowedSinc(mesh); });
+    r.Laplacian = Fastest(repeat, [&] { return RunLaplacian(mesh); });
     for (int order : options.Orders)
     {
       for (int width : options.Widths)
       {
-        SmoothRun run = RunPolySmooth(mesh, order, width, width, 1, options.Erosion);
+        SmoothRun run = Fastest(repeat,
+          [&] { return RunPolySmooth(mesh, order, width, width, 1, options.Erosion); });
         r.Wall += run.Seconds;
         r.CPU += run.CPU;
         run.Seconds -= r.Setup;
@@ -467,11 +503,11 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
   std::printf("### %s: %lld points, %lld triangles (%s)\n\n", choice.Name,
     static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(mesh->GetNumberOfPolys()), choice.Description);
-  std::printf("One iteration at a constant width, erosion %g degrees. time: seconds of the "
-              "iteration (a one-iteration run minus a zero-iteration run); rate: million "
-              "vertex-updates per second per core; x sinc: the iteration over one iteration of "
-              "vtkWindowedSincPolyDataFilter at the same thread count.\n\n",
-    options.Erosion);
+  std::printf("One iteration at a constant width, erosion %g degrees, every run the fastest of "
+              "%d. time: seconds of the iteration (a one-iteration run minus a zero-iteration "
+              "run); rate: million vertex-updates per second per core; x sinc: the iteration "
+              "over one iteration of vtkWindowedSincPolyDataFilter at the same thread count.\n\n",
+    options.Erosion, options.Repeat);
   std::printf("| order | width | points/fit |");
   for (int threads : options.Threads)
   {
@@ -532,9 +568,10 @@ void Schedule(vtkPolyData* mesh, const MeshChoice& choice, const Options& option
   const double meshRSS = PeakRSSMegabytes();
   const int threads = options.Threads.empty() ? 1 : options.Threads.front();
   vtkSMPTools::Initialize(threads);
-  const SmoothRun run = RunPolySmooth(mesh, 3, 6, 2, 10, options.Erosion);
+  const SmoothRun run =
+    Fastest(options.Repeat, [&] { return RunPolySmooth(mesh, 3, 6, 2, 10, options.Erosion); });
   const double peakRSS = PeakRSSMegabytes(); // before the reference adds its own
-  const double sinc = RunWindowedSinc(mesh);
+  const double sinc = Fastest(options.Repeat, [&] { return RunWindowedSinc(mesh); });
   const double n = static_cast<double>(mesh->GetNumberOfPoints());
   // | mesh | threads | time | rate | x sinc | unmoved | busy | RSS of the mesh | peak RSS |
   std::printf("| %s | %d | %.2f | %.3f | %.1f | %lld | %.0f%% | %.0f | %.0f |\n", choice.Name,

@@ -670,6 +670,319 @@ private:
   int Transpositions[K];
 };
 
+// Four of FixedLDLT's factorisations and solves side by side, one vertex a SIMD lane, for the
+// sizes whose triangular solves FixedLDLT writes out itself (K > 8: orders 3 to 6). Each lane
+// takes its own pivots from its own diagonal, then runs on its values the operations of
+// FixedLDLT::Compute and Solve in their order (a branch of the scalar code becomes a select per
+// lane), so a lane's factors and solution are FixedLDLT's to the last bit. The dependent chains
+// of one solve then overlap with those of three others instead of stalling the core.
+// No lane's failure is reported here: SolveLanes checks the pivots as SolveFixed does.
+template <int K>
+class LaneLDLT
+{
+public:
+  static_assert(K > 8, "the small sizes use Eigen's own unrolled triangular solves");
+
+  /// Factorise, for every lane l < n, the matrix whose entry (i, j) is entry(l, i, j).
+  template <typename Entry>
+  POLYSMOOTH_INLINE void Compute(Entry&& entry, int n)
+  {
+    double lanes[K][K][Lanes];
+    for (int l = 0; l < n; ++l)
+    {
+      int perm[K];
+      double diagonal[K];
+      POLYSMOOTH_UNROLL
+      for (int i = 0; i < K; ++i)
+      {
+        perm[i] = i;
+        diagonal[i] = std::abs(entry(l, i, i));
+      }
+      POLYSMOOTH_UNROLL
+      for (int k = 0; k < K; ++k)
+      {
+        int biggest = k;
+        POLYSMOOTH_UNROLL
+        for (int i = k + 1; i < K; ++i)
+        {
+          biggest = diagonal[i] > diagonal[biggest] ? i : biggest;
+        }
+        this->Transpositions[l][k] = biggest;
+        std::swap(diagonal[k], diagonal[biggest]);
+        std::swap(perm[k], perm[biggest]);
+      }
+      POLYSMOOTH_UNROLL
+      for (int j = 0; j < K; ++j)
+      {
+        POLYSMOOTH_UNROLL
+        for (int i = j; i < K; ++i)
+        {
+          lanes[i][j][l] = entry(l, perm[i], perm[j]);
+        }
+      }
+    }
+    // Unused lanes factorise the identity.
+    for (int l = n; l < Lanes; ++l)
+    {
+      for (int j = 0; j < K; ++j)
+      {
+        this->Transpositions[l][j] = j;
+        for (int i = j; i < K; ++i)
+        {
+          lanes[i][j][l] = i == j ? 1.0 : 0.0;
+        }
+      }
+    }
+    POLYSMOOTH_UNROLL
+    for (int j = 0; j < K; ++j)
+    {
+      POLYSMOOTH_UNROLL
+      for (int i = j; i < K; ++i)
+      {
+        Set(this->L(i, j), lanes[i][j][0], lanes[i][j][1], lanes[i][j][2], lanes[i][j][3]);
+      }
+    }
+    Pack minusOne;
+    Splat(minusOne, -1.0);
+    Pack temp[K];
+    POLYSMOOTH_UNROLL
+    for (int k = 0; k < K; ++k)
+    {
+      if (k > 0)
+      {
+        POLYSMOOTH_UNROLL
+        for (int i = 0; i < k; ++i)
+        {
+          temp[i] = this->L(i, i) * this->L(k, i);
+        }
+        Pack dot = this->L(k, 0) * temp[0];
+        POLYSMOOTH_UNROLL
+        for (int i = 1; i < k; ++i)
+        {
+          dot += this->L(k, i) * temp[i];
+        }
+        this->L(k, k) = this->L(k, k) - dot;
+        if (k + 1 == K - 1)
+        {
+          Pack c = this->L(k + 1, 0) * temp[0];
+          POLYSMOOTH_UNROLL
+          for (int i = 1; i < k; ++i)
+          {
+            c += this->L(k + 1, i) * temp[i];
+          }
+          this->L(k + 1, k) += minusOne * c;
+        }
+        else
+        {
+          // FixedLDLT's four-row blocks and its rows left over run the same sums from zero.
+          POLYSMOOTH_UNROLL
+          for (int r = k + 1; r < K; ++r)
+          {
+            Pack c;
+            Splat(c, 0.0);
+            POLYSMOOTH_UNROLL
+            for (int i = 0; i < k; ++i)
+            {
+              c = this->L(r, i) * temp[i] + c;
+            }
+            this->L(r, k) = c * minusOne + this->L(r, k);
+          }
+        }
+      }
+      // A zero pivot makes its lane's quotients infinite or NaN: SolveLanes refuses that lane
+      // on its pivots alone, as SolveFixed refuses it.
+      const Pack pivot = this->L(k, k);
+      POLYSMOOTH_UNROLL
+      for (int r = k + 1; r < K; ++r)
+      {
+        this->L(r, k) = this->L(r, k) / pivot;
+      }
+    }
+  }
+
+  double D(int l, int i) const { return this->L(i, i)[l]; }
+
+  /// x = A^-1 b lane by lane, as FixedLDLT::Solve.
+  POLYSMOOTH_INLINE void Solve(const double b[Lanes][K], double x[Lanes][K]) const
+  {
+    Pack v[K];
+    {
+      double permuted[K][Lanes];
+      for (int l = 0; l < Lanes; ++l)
+      {
+        double y[K];
+        std::copy(b[l], b[l] + K, y);
+        POLYSMOOTH_UNROLL
+        for (int k = 0; k < K; ++k)
+        {
+          std::swap(y[k], y[this->Transpositions[l][k]]);
+        }
+        POLYSMOOTH_UNROLL
+        for (int k = 0; k < K; ++k)
+        {
+          permuted[k][l] = y[k];
+        }
+      }
+      POLYSMOOTH_UNROLL
+      for (int k = 0; k < K; ++k)
+      {
+        Set(v[k], permuted[k][0], permuted[k][1], permuted[k][2], permuted[k][3]);
+      }
+    }
+    Pack zero, minusOne;
+    Splat(zero, 0.0);
+    Splat(minusOne, -1.0);
+    // FixedLDLT::SolveLower.
+    POLYSMOOTH_UNROLL
+    for (int begin = 0; begin < K; begin += Panel)
+    {
+      const int end = std::min(K, begin + Panel);
+      POLYSMOOTH_UNROLL
+      for (int i = begin; i < end; ++i)
+      {
+        POLYSMOOTH_UNROLL
+        for (int j = i + 1; j < end; ++j)
+        {
+          const Pack updated = v[j] - v[i] * this->L(j, i);
+          v[j] = v[i] != zero ? updated : v[j];
+        }
+      }
+      POLYSMOOTH_UNROLL
+      for (int j = end; j < K; ++j)
+      {
+        Pack c;
+        Splat(c, 0.0);
+        POLYSMOOTH_UNROLL
+        for (int col = begin; col < end; ++col)
+        {
+          c = this->L(j, col) * v[col] + c;
+        }
+        v[j] = c * minusOne + v[j];
+      }
+    }
+    // D^+.
+    Pack tiny;
+    Splat(tiny, std::numeric_limits<double>::min());
+    POLYSMOOTH_UNROLL
+    for (int i = 0; i < K; ++i)
+    {
+      const Pack d = this->L(i, i);
+      const Pack magnitude = d < zero ? zero - d : d;
+      const Pack quotient = v[i] / d;
+      v[i] = magnitude > tiny ? quotient : zero;
+    }
+    // FixedLDLT::SolveUpper.
+    POLYSMOOTH_UNROLL
+    for (int end = K; end > 0; end -= Panel)
+    {
+      const int begin = std::max(0, end - Panel);
+      if (end < K)
+      {
+        POLYSMOOTH_UNROLL
+        for (int row = begin; row < end; ++row)
+        {
+          Pack lane0, lane1;
+          Splat(lane0, 0.0);
+          Splat(lane1, 0.0);
+          int j = end;
+          POLYSMOOTH_UNROLL
+          for (; j + 2 <= K; j += 2)
+          {
+            lane0 = this->L(j, row) * v[j] + lane0;
+            lane1 = this->L(j + 1, row) * v[j + 1] + lane1;
+          }
+          Pack c = lane0 + lane1;
+          POLYSMOOTH_UNROLL
+          for (; j < K; ++j)
+          {
+            c += this->L(j, row) * v[j];
+          }
+          v[row] += minusOne * c;
+        }
+      }
+      POLYSMOOTH_UNROLL
+      for (int i = end - 1; i >= begin; --i)
+      {
+        const int count = end - 1 - i;
+        if (count > 0)
+        {
+          Pack e[Panel];
+          POLYSMOOTH_UNROLL
+          for (int j = 0; j < count; ++j)
+          {
+            e[j] = this->L(i + 1 + j, i) * v[i + 1 + j];
+          }
+          Pack sum;
+          PacketSum(e, count, sum);
+          v[i] = v[i] - sum;
+        }
+      }
+    }
+    POLYSMOOTH_UNROLL
+    for (int k = 0; k < K; ++k)
+    {
+      for (int l = 0; l < Lanes; ++l)
+      {
+        x[l][k] = v[k][l];
+      }
+    }
+    for (int l = 0; l < Lanes; ++l)
+    {
+      POLYSMOOTH_UNROLL
+      for (int k = K - 1; k >= 0; --k)
+      {
+        std::swap(x[l][k], x[l][this->Transpositions[l][k]]);
+      }
+    }
+  }
+
+private:
+  static constexpr int Panel = 8;
+
+  Pack& L(int i, int j) { return this->Factors[i * K + j]; }
+  const Pack& L(int i, int j) const { return this->Factors[i * K + j]; }
+
+  // FixedLDLT::PacketSum on packs (into a reference: see Set()).
+  static POLYSMOOTH_INLINE void PacketSum(const Pack* e, int size, Pack& sum)
+  {
+    const int pairs = (size / 2) * 2;
+    const int quads = (size / 4) * 4;
+    if (pairs == 0)
+    {
+      sum = e[0];
+      return;
+    }
+    Pack p00 = e[0], p01 = e[1];
+    if (pairs > 2)
+    {
+      Pack p10 = e[2], p11 = e[3];
+      POLYSMOOTH_UNROLL
+      for (int i = 4; i < quads; i += 4)
+      {
+        p00 += e[i];
+        p01 += e[i + 1];
+        p10 += e[i + 2];
+        p11 += e[i + 3];
+      }
+      p00 += p10;
+      p01 += p11;
+      if (pairs > quads)
+      {
+        p00 += e[quads];
+        p01 += e[quads + 1];
+      }
+    }
+    sum = p00 + p01;
+    for (int i = pairs; i < size; ++i)
+    {
+      sum += e[i];
+    }
+  }
+
+  Pack Factors[K * K]; // row-major, the lower triangle used: L below the diagonal, D on it
+  int Transpositions[Lanes][K];
+};
+
 // (A^T A)(a, b) = moment of exponents (pa + pb, qa + qb): which moment each entry of the
 // column-major matrix is.
 template <int M>
@@ -697,6 +1010,47 @@ struct NormalMatrixLayout
   }
 };
 
+// SolveFixed's test of the pivots: all finite and above 1e-12 of the largest.
+template <int K, typename Pivot>
+POLYSMOOTH_INLINE bool PivotsAccepted(Pivot&& pivot)
+{
+  double largest = 0.0, smallest = std::numeric_limits<double>::infinity();
+  POLYSMOOTH_UNROLL
+  for (int i = 0; i < K; ++i)
+  {
+    const double d = pivot(i);
+    if (!std::isfinite(d))
+    {
+      return false;
+    }
+    largest = std::max(largest, std::abs(d));
+    smallest = std::min(smallest, d);
+  }
+  return smallest > 1e-12 * largest;
+}
+
+// The fit from its coefficients a (K = NumberOfCoefficients(M)) solving the normal equations
+// of @p moments, whose right-hand side is atb; false when a is not finite.
+template <int M>
+POLYSMOOTH_INLINE bool StoreFit(const typename FixedLDLT<NumberOfCoefficients(M)>::VectorK& a,
+  const typename FixedLDLT<NumberOfCoefficients(M)>::VectorK& atb, const Moments& moments,
+  PolynomialFit& fit)
+{
+  constexpr int K = NumberOfCoefficients(M);
+  if (!a.allFinite())
+  {
+    return false;
+  }
+  const int n = moments.NumberOfPoints;
+  fit.Order = M;
+  fit.NumberOfPoints = n;
+  fit.Radius = moments.Radius;
+  fit.RMSResidual = std::sqrt(std::max(0.0, moments.HH - a.dot(atb)) / n);
+  std::fill(fit.Coefficients, fit.Coefficients + MaximumCoefficients, 0.0);
+  std::copy(a.data(), a.data() + K, fit.Coefficients);
+  return true;
+}
+
 // The fit of order M <= moments.Order from the moments.
 template <int M>
 POLYSMOOTH_MULTIVERSION bool SolveFixed(const Moments& moments, PolynomialFit& fit)
@@ -711,28 +1065,50 @@ POLYSMOOTH_MULTIVERSION bool SolveFixed(const Moments& moments, PolynomialFit& f
     return false;
   }
   const VectorK d = ldlt.D();
-  if (!d.allFinite())
+  if (!PivotsAccepted<K>([&](int i) { return d[i]; }))
   {
     return false;
   }
-  const double largest = d.cwiseAbs().maxCoeff();
-  if (!(d.minCoeff() > 1e-12 * largest))
+  return StoreFit<M>(ldlt.Solve(atb), atb, moments, fit);
+}
+
+// SolveFixed for the n <= Lanes moments, side by side when K > 8: solved[l] tells whether fit
+// l was made, and fit l is then SolveFixed's to the last bit.
+template <int M>
+POLYSMOOTH_MULTIVERSION void SolveLanes(
+  const Moments* moments, int n, PolynomialFit* fits, bool* solved)
+{
+  constexpr int K = NumberOfCoefficients(M);
+  if constexpr (K <= 8)
   {
-    return false;
+    for (int l = 0; l < n; ++l)
+    {
+      solved[l] = SolveFixed<M>(moments[l], fits[l]);
+    }
   }
-  const VectorK a = ldlt.Solve(atb);
-  if (!a.allFinite())
+  else
   {
-    return false;
+    using VectorK = typename FixedLDLT<K>::VectorK;
+    static constexpr NormalMatrixLayout<M> layout{};
+    LaneLDLT<K> ldlt;
+    ldlt.Compute(
+      [&](int l, int i, int j) { return moments[l].ST[layout.Moment[i + K * j]]; }, n);
+    double b[Lanes][K], x[Lanes][K];
+    for (int l = 0; l < Lanes; ++l)
+    {
+      for (int k = 0; k < K; ++k)
+      {
+        b[l][k] = l < n ? moments[l].HST[k] : 0.0;
+      }
+    }
+    ldlt.Solve(b, x);
+    for (int l = 0; l < n; ++l)
+    {
+      solved[l] = PivotsAccepted<K>([&](int i) { return ldlt.D(l, i); }) &&
+        StoreFit<M>(Eigen::Map<const VectorK>(x[l]), Eigen::Map<const VectorK>(b[l]),
+          moments[l], fits[l]);
+    }
   }
-  const int n = moments.NumberOfPoints;
-  fit.Order = M;
-  fit.NumberOfPoints = n;
-  fit.Radius = moments.Radius;
-  fit.RMSResidual = std::sqrt(std::max(0.0, moments.HH - a.dot(atb)) / n);
-  std::fill(fit.Coefficients, fit.Coefficients + MaximumCoefficients, 0.0);
-  std::copy(a.data(), a.data() + K, fit.Coefficients);
-  return true;
 }
 
 bool SolveMoments(int order, const Moments& moments, PolynomialFit& fit)
@@ -751,6 +1127,25 @@ bool SolveMoments(int order, const Moments& moments, PolynomialFit& fit)
       return SolveFixed<5>(moments, fit);
     default:
       return SolveFixed<6>(moments, fit);
+  }
+}
+
+void SolveMomentLanes(int order, const Moments* moments, int n, PolynomialFit* fits, bool* solved)
+{
+  switch (order)
+  {
+    case 1:
+      return SolveLanes<1>(moments, n, fits, solved);
+    case 2:
+      return SolveLanes<2>(moments, n, fits, solved);
+    case 3:
+      return SolveLanes<3>(moments, n, fits, solved);
+    case 4:
+      return SolveLanes<4>(moments, n, fits, solved);
+    case 5:
+      return SolveLanes<5>(moments, n, fits, solved);
+    default:
+      return SolveLanes<6>(moments, n, fits, solved);
   }
 }
 
@@ -1047,19 +1442,19 @@ POLYSMOOTH_MULTIVERSION void VertexFitter::AppendKept(const double* points,
   this->Kept = kept;
 }
 
-POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
+POLYSMOOTH_MULTIVERSION int VertexFitter::Begin(const MeshTopology& topology,
   const double* points, const double* vertexNormals, const double* medianNormals, vtkIdType i,
-  const FitSettings& settings, LocalFrame& frame, PolynomialFit& fit)
+  const FitSettings& settings, LocalFrame& frame, double& cosine, void* moments)
 {
   this->Covered = false;
   const double* m = medianNormals + 3 * i;
   if (!IsDefined(m))
   {
-    return false;
+    return Refused;
   }
   if (!SetFrameAtVertex(topology, points, i, m, frame))
   {
-    return false;
+    return Refused;
   }
 
   const bool erode = settings.ErosionAngle < 180.0;
@@ -1068,7 +1463,7 @@ POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
     this->ErosionAngle = settings.ErosionAngle;
     this->ErosionCosine = std::cos(settings.ErosionAngle * 3.14159265358979323846 / 180.0);
   }
-  const double cosine = this->ErosionCosine;
+  cosine = this->ErosionCosine;
   this->Collector.Collect(topology, i, settings.Width);
   this->Covered = this->Collector.GetNumberOfRings() < settings.Width;
   // Vertex i, at the origin, is counted but not stored.
@@ -1076,10 +1471,36 @@ POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
   this->Kept = 1;
   this->Radius2 = 0.0;
   this->AppendKept(points, vertexNormals, frame, 0, cosine, erode);
+  const int order = std::max(1, std::min(settings.Order, MaximumOrder));
+  if (this->Kept < NumberOfCoefficients(order))
+  {
+    return TooFew;
+  }
+  const double radius = std::sqrt(this->Radius2);
+  if (!(radius > 0.0) || !std::isfinite(radius))
+  {
+    return TooFew;
+  }
+  ComputeMoments<1>(order, this->U.data(), this->V.data(), this->H.data(), this->Count,
+    this->Kept, radius, *static_cast<Moments*>(moments));
+  return Ready;
+}
 
+POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
+  const double* points, const double* vertexNormals, const double* medianNormals, vtkIdType i,
+  const FitSettings& settings, LocalFrame& frame, PolynomialFit& fit)
+{
   // The fit of one order from the moments of the kept points, computed once for the highest
   // order tried on them.
   Moments sums;
+  double cosine = 1.0;
+  const int start =
+    this->Begin(topology, points, vertexNormals, medianNormals, i, settings, frame, cosine, &sums);
+  if (start == Refused)
+  {
+    return false;
+  }
+  const bool erode = settings.ErosionAngle < 180.0;
   auto fitOrder = [&](int degree) {
     if (this->Kept < NumberOfCoefficients(degree))
     {
@@ -1099,7 +1520,7 @@ POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
   };
 
   const int order = std::max(1, std::min(settings.Order, MaximumOrder));
-  if (fitOrder(order))
+  if (start == Ready && SolveMoments(order, sums, fit))
   {
     return true;
   }
@@ -1126,6 +1547,68 @@ POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
     }
   }
   return false;
+}
+
+void VertexFitter::FitFour(const MeshTopology& topology, const double* points,
+  const double* vertexNormals, const double* medianNormals, const vtkIdType* ids, int n,
+  const FitSettings& settings, PolynomialFit* fits, bool* fitted, bool* covered)
+{
+  const int order = std::max(1, std::min(settings.Order, MaximumOrder));
+  if (NumberOfCoefficients(order) <= 8)
+  {
+    // Nothing to gain: the small solves are short.
+    for (int l = 0; l < n; ++l)
+    {
+      LocalFrame frame;
+      fitted[l] = this->Fit(
+        topology, points, vertexNormals, medianNormals, ids[l], settings, frame, fits[l]);
+      covered[l] = this->Covered;
+    }
+    return;
+  }
+  Moments sums[Lanes];
+  int lane[Lanes]; // the vertices whose first solve runs side by side, as indices into ids
+  int ready = 0;
+  bool retry[Lanes] = {};
+  for (int l = 0; l < n; ++l)
+  {
+    LocalFrame frame;
+    double cosine = 1.0;
+    const int start = this->Begin(topology, points, vertexNormals, medianNormals, ids[l],
+      settings, frame, cosine, &sums[ready]);
+    covered[l] = this->Covered;
+    fitted[l] = false;
+    if (start == Ready)
+    {
+      lane[ready++] = l;
+    }
+    retry[l] = start == TooFew;
+  }
+  PolynomialFit solvedFits[Lanes];
+  bool solved[Lanes] = {};
+  SolveMomentLanes(order, sums, ready, solvedFits, solved);
+  for (int r = 0; r < ready; ++r)
+  {
+    const int l = lane[r];
+    fitted[l] = solved[r];
+    retry[l] = !solved[r];
+    if (solved[r])
+    {
+      fits[l] = solvedFits[r];
+    }
+  }
+  // The rest as Fit() alone: it makes the same first attempt (and fails it the same way), then
+  // grows the neighbourhood or lowers the order.
+  for (int l = 0; l < n; ++l)
+  {
+    if (retry[l])
+    {
+      LocalFrame frame;
+      fitted[l] = this->Fit(
+        topology, points, vertexNormals, medianNormals, ids[l], settings, frame, fits[l]);
+      covered[l] = this->Covered;
+    }
+  }
 }
 
 } // namespace polysmooth

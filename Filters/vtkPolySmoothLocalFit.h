@@ -141,7 +141,28 @@ public:
     const double* medianNormals, vtkIdType i, const FitSettings& settings, LocalFrame& frame,
     PolynomialFit& fit);
 
+  /**
+   * Fit() at the vertices @p ids[0 .. n-1] (n <= 4): fitted[l] and covered[l] are what Fit()
+   * and CoveredComponent() give for vertex ids[l], and fits[l] is Fit()'s fit to the last bit
+   * when fitted[l]. At orders 3 and above the first solves of the four run side by side (their
+   * chains of dependent operations overlap); a vertex whose first solve fails is fitted again
+   * by Fit().
+   */
+  void FitFour(const MeshTopology& topology, const double* points, const double* vertexNormals,
+    const double* medianNormals, const vtkIdType* ids, int n, const FitSettings& settings,
+    PolynomialFit* fits, bool* fitted, bool* covered);
+
 private:
+  enum Start
+  {
+    Refused, // no median normal or no frame: no fit at any order
+    TooFew,  // the first order cannot be tried on the first neighbourhood
+    Ready    // the moments for the first order are in place
+  };
+  // Fit() up to its first solve; @p moments is a Moments (private to the implementation).
+  int Begin(const MeshTopology& topology, const double* points, const double* vertexNormals,
+    const double* medianNormals, vtkIdType i, const FitSettings& settings, LocalFrame& frame,
+    double& cosine, void* moments);
   void AppendKept(const double* points, const double* vertexNormals, const LocalFrame& frame,
     std::size_t from, double cosine, bool erode);
 

@@ -82,41 +82,60 @@ struct JacobiUpdate
 
   void Initialize() { this->Fitters.Local().Initialize(this->Topology.GetNumberOfPoints()); }
 
+  // The movable vertices four at a time (VertexFitter::FitFour), each as UpdateVertex moves it.
   void operator()(vtkIdType begin, vtkIdType end)
   {
     polysmooth::VertexFitter& fitter = this->Fitters.Local();
+    vtkIdType group[4];
+    int n = 0;
+    auto fitGroup = [&]() {
+      polysmooth::PolynomialFit fits[4];
+      bool fitted[4], covered[4];
+      fitter.FitFour(this->Topology, this->Current, this->VertexNormals, this->MedianNormals,
+        group, n, this->Settings, fits, fitted, covered);
+      for (int l = 0; l < n; ++l)
+      {
+        const vtkIdType i = group[l];
+        Place(this->Current, this->MedianNormals, i, fits[l], fitted[l], covered[l],
+          this->Next + 3 * i, this->Residual[i], this->NeighborhoodSize[i], this->Failed[i]);
+      }
+      n = 0;
+    };
     for (vtkIdType i = begin; i < end; ++i)
     {
-      double x[3];
-      UpdateVertex(fitter, this->Topology, this->Current, this->VertexNormals,
-        this->MedianNormals, this->Movable, this->Settings, i, x, this->Residual[i],
-        this->NeighborhoodSize[i], this->Failed[i]);
-      std::copy(x, x + 3, this->Next + 3 * i);
+      if (!this->Movable[i])
+      {
+        const double* xi = this->Current + 3 * i;
+        std::copy(xi, xi + 3, this->Next + 3 * i);
+        this->Residual[i] = 0.0;
+        this->NeighborhoodSize[i] = 0;
+        this->Failed[i] = 0;
+        continue;
+      }
+      group[n++] = i;
+      if (n == 4)
+      {
+        fitGroup();
+      }
+    }
+    if (n > 0)
+    {
+      fitGroup();
     }
   }
 
   void Reduce() {}
 
-  // The position vertex i moves to; the only place the paper's step 7 is written.
-  static void UpdateVertex(polysmooth::VertexFitter& fitter, const MeshTopology& topology,
-    const double* points, const double* vertexNormals, const double* medianNormals,
-    const unsigned char* movable, const polysmooth::FitSettings& settings, vtkIdType i,
-    double x[3], double& residual, int& size, unsigned char& failed)
+  // Where vertex i goes with the outcome of its fit: the paper's step 7.
+  static void Place(const double* points, const double* medianNormals, vtkIdType i,
+    const polysmooth::PolynomialFit& fit, bool fitted, bool covered, double x[3],
+    double& residual, int& size, unsigned char& failed)
   {
     const double* xi = points + 3 * i;
     std::copy(xi, xi + 3, x);
     residual = 0.0;
     size = 0;
-    failed = 0;
-    if (!movable[i])
-    {
-      return;
-    }
-    polysmooth::LocalFrame frame;
-    polysmooth::PolynomialFit fit;
-    const bool fitted =
-      fitter.Fit(topology, points, vertexNormals, medianNormals, i, settings, frame, fit);
-    failed = (fitted ? 0 : NotFitted) | (fitter.CoveredComponent() ? CoveredComponent : 0);
+    failed = (fitted ? 0 : NotFitted) | (covered ? CoveredComponent : 0);
     if (!fitted)
     {
       return;
@@ -128,6 +147,29 @@ struct JacobiUpdate
     x[2] += a00 * m[2];
     residual = fit.RMSResidual;
     size = fit.NumberOfPoints;
+  }
+
+  // The position vertex i moves to, one vertex alone (the Gauss-Seidel update).
+  static void UpdateVertex(polysmooth::VertexFitter& fitter, const MeshTopology& topology,
+    const double* points, const double* vertexNormals, const double* medianNormals,
+    const unsigned char* movable, const polysmooth::FitSettings& settings, vtkIdType i,
+    double x[3], double& residual, int& size, unsigned char& failed)
+  {
+    if (!movable[i])
+    {
+      const double* xi = points + 3 * i;
+      std::copy(xi, xi + 3, x);
+      residual = 0.0;
+      size = 0;
+      failed = 0;
+      return;
+    }
+    polysmooth::LocalFrame frame;
+    polysmooth::PolynomialFit fit;
+    const bool fitted =
+      fitter.Fit(topology, points, vertexNormals, medianNormals, i, settings, frame, fit);
+    Place(points, medianNormals, i, fit, fitted, fitter.CoveredComponent(), x, residual, size,
+      failed);
   }
 };
 
