@@ -707,13 +707,13 @@ public:
         {
           biggest = diagonal[i] > diagonal[biggest] ? i : biggest;
         }
-        this->Transpositions[l][k] = biggest;
         std::swap(diagonal[k], diagonal[biggest]);
         std::swap(perm[k], perm[biggest]);
       }
       POLYSMOOTH_UNROLL
       for (int j = 0; j < K; ++j)
       {
+        this->Permutation[l][j] = perm[j];
         POLYSMOOTH_UNROLL
         for (int i = j; i < K; ++i)
         {
@@ -726,7 +726,7 @@ public:
     {
       for (int j = 0; j < K; ++j)
       {
-        this->Transpositions[l][j] = j;
+        this->Permutation[l][j] = j;
         for (int i = j; i < K; ++i)
         {
           lanes[i][j][l] = i == j ? 1.0 : 0.0;
@@ -802,32 +802,19 @@ public:
 
   double D(int l, int i) const { return this->L(i, i)[l]; }
 
-  /// x = A^-1 b lane by lane, as FixedLDLT::Solve.
+  /**
+   * x = A^-1 b lane by lane, as FixedLDLT::Solve. Its transpositions, applied one after the
+   * other to b, leave b[perm[k]] at k (perm: the same transpositions applied to 0, 1, ...), and
+   * applied in reverse they put entry k back at perm[k]: here both as one gather or scatter.
+   */
   POLYSMOOTH_INLINE void Solve(const double b[Lanes][K], double x[Lanes][K]) const
   {
     Pack v[K];
+    POLYSMOOTH_UNROLL
+    for (int k = 0; k < K; ++k)
     {
-      double permuted[K][Lanes];
-      for (int l = 0; l < Lanes; ++l)
-      {
-        double y[K];
-        std::copy(b[l], b[l] + K, y);
-        POLYSMOOTH_UNROLL
-        for (int k = 0; k < K; ++k)
-        {
-          std::swap(y[k], y[this->Transpositions[l][k]]);
-        }
-        POLYSMOOTH_UNROLL
-        for (int k = 0; k < K; ++k)
-        {
-          permuted[k][l] = y[k];
-        }
-      }
-      POLYSMOOTH_UNROLL
-      for (int k = 0; k < K; ++k)
-      {
-        Set(v[k], permuted[k][0], permuted[k][1], permuted[k][2], permuted[k][3]);
-      }
+      Set(v[k], b[0][this->Permutation[0][k]], b[1][this->Permutation[1][k]],
+        b[2][this->Permutation[2][k]], b[3][this->Permutation[3][k]]);
     }
     Pack zero, minusOne;
     Splat(zero, 0.0);
@@ -923,15 +910,7 @@ public:
     {
       for (int l = 0; l < Lanes; ++l)
       {
-        x[l][k] = v[k][l];
-      }
-    }
-    for (int l = 0; l < Lanes; ++l)
-    {
-      POLYSMOOTH_UNROLL
-      for (int k = K - 1; k >= 0; --k)
-      {
-        std::swap(x[l][k], x[l][this->Transpositions[l][k]]);
+        x[l][this->Permutation[l][k]] = v[k][l];
       }
     }
   }
@@ -980,7 +959,7 @@ private:
   }
 
   Pack Factors[K * K]; // row-major, the lower triangle used: L below the diagonal, D on it
-  int Transpositions[Lanes][K];
+  int Permutation[Lanes][K]; // row k of lane l's permuted matrix is row Permutation[l][k]
 };
 
 // (A^T A)(a, b) = moment of exponents (pa + pb, qa + qb): which moment each entry of the
