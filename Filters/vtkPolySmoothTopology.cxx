@@ -51,6 +51,33 @@ void* AllocateBytes(std::size_t bytes)
   return memory;
 }
 
+double EnclosedVolume(const MeshTopology& topology, const double* points)
+{
+  if (topology.GetNumberOfFaces() == 0)
+  {
+    return 0.0;
+  }
+  const double* origin = points + 3 * topology.FaceBegin(0)[0];
+  double sum = 0.0;
+  for (vtkIdType f = 0; f < topology.GetNumberOfFaces(); ++f)
+  {
+    const vtkIdType* ids = topology.FaceBegin(f);
+    const double* p0 = points + 3 * ids[0];
+    const double a[3] = { p0[0] - origin[0], p0[1] - origin[1], p0[2] - origin[2] };
+    for (vtkIdType k = 1; k + 1 < topology.FaceSize(f); ++k)
+    {
+      const double* p1 = points + 3 * ids[k];
+      const double* p2 = points + 3 * ids[k + 1];
+      const double b[3] = { p1[0] - origin[0], p1[1] - origin[1], p1[2] - origin[2] };
+      const double c[3] = { p2[0] - origin[0], p2[1] - origin[1], p2[2] - origin[2] };
+      const double bxc[3] = { b[1] * c[2] - b[2] * c[1], b[2] * c[0] - b[0] * c[2],
+        b[0] * c[1] - b[1] * c[0] };
+      sum += a[0] * bxc[0] + a[1] * bxc[1] + a[2] * bxc[2];
+    }
+  }
+  return sum / 6.0;
+}
+
 std::vector<double> CopyPoints(vtkPolyData* input)
 {
   const vtkIdType n = input->GetNumberOfPoints();

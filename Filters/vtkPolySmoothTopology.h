@@ -152,6 +152,13 @@ public:
   bool IsNonManifold(vtkIdType p) const { return (this->PointFlags[p] & OnNonManifold) != 0; }
   bool IsReferenced(vtkIdType p) const { return (this->PointFlags[p] & Referenced) != 0; }
 
+  /// Every edge used by exactly two faces and no face left out for a non-finite point.
+  bool IsClosed() const
+  {
+    return this->NumberOfBoundaryEdges == 0 && this->NumberOfNonManifoldEdges == 0 &&
+      this->NumberOfNonFiniteFaces == 0;
+  }
+
   /// Mean length of the distinct edges (0 when there is none).
   double GetMeanEdgeLength() const { return this->MeanEdgeLength; }
 
@@ -196,6 +203,13 @@ private:
   std::vector<unsigned char> PointFlags;
   double MeanEdgeLength = 0.0;
 };
+
+/**
+ * Signed volume enclosed by the faces of @p topology at @p points (divergence theorem, polygons
+ * fanned from their first vertex), relative to the first vertex of face 0 to limit
+ * cancellation. Meaningful when the surface is closed; 0 without faces.
+ */
+double EnclosedVolume(const MeshTopology& topology, const double* points);
 
 /**
  * Breadth-first l-ring neighbourhoods. One instance a thread; Initialize() once, then Collect()

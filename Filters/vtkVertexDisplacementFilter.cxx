@@ -84,8 +84,7 @@ struct Surface
   // Closed: some face, every edge shared by exactly two faces, no face left out.
   bool IsClosed() const
   {
-    return this->HasFaces && this->Topology.NumberOfBoundaryEdges == 0 &&
-      this->Topology.NumberOfNonManifoldEdges == 0 && this->Topology.NumberOfNonFiniteFaces == 0;
+    return this->HasFaces && this->Topology.IsClosed();
   }
 };
 
@@ -290,33 +289,6 @@ vtkSmartPointer<vtkPolyData> MakeLocatorSurface(const Surface& surface)
   mesh->SetPoints(points);
   mesh->SetPolys(polys);
   return mesh;
-}
-
-// Signed volume enclosed by the faces (divergence theorem, polygons fanned from their first
-// vertex), relative to the first vertex of the mesh to limit cancellation.
-double EnclosedVolume(const Surface& surface)
-{
-  const polysmooth::MeshTopology& topology = surface.Topology;
-  const double* points = surface.Points.data();
-  const double* origin = points + 3 * topology.FaceBegin(0)[0];
-  double sum = 0.0;
-  for (vtkIdType f = 0; f < topology.GetNumberOfFaces(); ++f)
-  {
-    const vtkIdType* ids = topology.FaceBegin(f);
-    const double* p0 = points + 3 * ids[0];
-    const double a[3] = { p0[0] - origin[0], p0[1] - origin[1], p0[2] - origin[2] };
-    for (vtkIdType k = 1; k + 1 < topology.FaceSize(f); ++k)
-    {
-      const double* p1 = points + 3 * ids[k];
-      const double* p2 = points + 3 * ids[k + 1];
-      const double b[3] = { p1[0] - origin[0], p1[1] - origin[1], p1[2] - origin[2] };
-      const double c[3] = { p2[0] - origin[0], p2[1] - origin[1], p2[2] - origin[2] };
-      const double bxc[3] = { b[1] * c[2] - b[2] * c[1], b[2] * c[0] - b[0] * c[2],
-        b[0] * c[1] - b[1] * c[0] };
-      sum += Dot(a, bxc);
-    }
-  }
-  return sum / 6.0;
 }
 
 struct Statistics
@@ -576,11 +548,13 @@ int vtkVertexDisplacementFilter::RequestData(vtkInformation* vtkNotUsed(request)
   this->P95Displacement = statistics.P95;
   if (!distributed.IsParallel() && referenceSurface.IsClosed())
   {
-    this->ReferenceVolume = EnclosedVolume(referenceSurface);
+    this->ReferenceVolume =
+      polysmooth::EnclosedVolume(referenceSurface.Topology, referenceSurface.Points.data());
   }
   if (!distributed.IsParallel() && deformedSurface.IsClosed())
   {
-    this->DeformedVolume = EnclosedVolume(deformedSurface);
+    this->DeformedVolume =
+      polysmooth::EnclosedVolume(deformedSurface.Topology, deformedSurface.Points.data());
   }
   distributedReference.ClosedVolume(
     referenceSurface.Topology, referenceSurface.Points.data(), this->ReferenceVolume);
