@@ -434,6 +434,59 @@ RobustOutcome RobustVertexUpdater::Update(const MeshTopology& topology, const do
   return outcome;
 }
 
+void ComputeOffsetDirections(const MeshTopology& topology, const double* points,
+  const double* faceNormals, const unsigned char* movable, std::vector<double>& directions)
+{
+  const vtkIdType numPoints = topology.GetNumberOfPoints();
+  const vtkIdType numFaces = topology.GetNumberOfFaces();
+  std::vector<double> areas, centroids;
+  FaceAreasAndCentroids(topology, points, areas, centroids);
+  // Slivers: an altitude below a tenth of the longest edge.
+  std::vector<unsigned char> sliver(static_cast<size_t>(numFaces));
+  vtkSMPTools::For(0, numFaces, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType f = begin; f < end; ++f)
+    {
+      const vtkIdType* ids = topology.FaceBegin(f);
+      const vtkIdType n = topology.FaceSize(f);
+      double longest = 0.0;
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        const double* a = points + 3 * ids[k];
+        const double* b = points + 3 * ids[(k + 1) % n];
+        const double e[3] = { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+        longest = std::max(longest, Dot(e, e));
+      }
+      sliver[f] = 2.0 * areas[f] < 0.1 * longest;
+    }
+  });
+  directions.assign(3 * static_cast<size_t>(numPoints), 0.0);
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      if (!movable[i])
+      {
+        continue;
+      }
+      const vtkIdType* faces = topology.PointFacesBegin(i);
+      double d[3] = { 0.0, 0.0, 0.0 };
+      bool keep = true;
+      for (vtkIdType k = 0, nk = topology.PointFaceCount(i); k < nk && keep; ++k)
+      {
+        const double* n = faceNormals + 3 * faces[k];
+        keep = IsDefined(n) && !sliver[faces[k]];
+        for (int c = 0; c < 3; ++c)
+        {
+          d[c] += areas[faces[k]] * n[c];
+        }
+      }
+      if (keep && Normalize(d))
+      {
+        std::copy(d, d + 3, directions.data() + 3 * i);
+      }
+    }
+  });
+}
+
 double EstimateNoiseLevel(const std::vector<RobustOutcome>& outcomes, double meanEdgeLength)
 {
   std::vector<double> residuals;

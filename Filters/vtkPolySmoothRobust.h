@@ -140,6 +140,17 @@ private:
 };
 
 /**
+ * Directions of the volume restoration (PreserveVolume): the unit area-weighted vertex normal,
+ * (0, 0, 0) where @p movable is 0, where an incident face normal is undefined and at the
+ * vertices of slivers (faces whose altitude is below a tenth of their longest edge). A sliver's
+ * normal turns by tens of degrees when its vertices move by a hundredth of an edge relative to
+ * each other, as the vertex normals on both sides of the thin strips of slivers along a CAD
+ * part's creases would make them. @p faceNormals are the unit face normals at @p points.
+ */
+void ComputeOffsetDirections(const MeshTopology& topology, const double* points,
+  const double* faceNormals, const unsigned char* movable, std::vector<double>& directions);
+
+/**
  * Noise level estimated from the fits of one iteration: the median RMS fit residual of the
  * fitted vertices divided by @p meanEdgeLength (0 when nothing was fitted).
  */

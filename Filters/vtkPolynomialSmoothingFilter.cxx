@@ -507,6 +507,69 @@ double MeanResidual(const polysmooth::DistributedMesh& distributed,
   distributed.Sum(sums, 2);
   return sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
 }
+
+// Collective: whether the whole surface is closed and then its signed volume in @p volume.
+bool SurfaceVolume(const polysmooth::DistributedMesh& distributed,
+  const polysmooth::MeshTopology& topology, const double* points, double& volume)
+{
+  if (distributed.IsParallel())
+  {
+    return distributed.ClosedVolume(topology, points, volume);
+  }
+  if (!topology.IsClosed() || topology.GetNumberOfFaces() == 0)
+  {
+    return false;
+  }
+  volume = polysmooth::EnclosedVolume(topology, points);
+  return true;
+}
+
+// PreserveVolume, collective: move the points of @p current by t d_i along their offset
+// directions (polysmooth::ComputeOffsetDirections) with the t that makes the enclosed volume
+// @p target, by secant steps (the volume is a cubic in t, nearly linear over the offsets
+// needed: three or four steps). Every rank takes the same decisions: the volumes are global
+// figures, bitwise the same everywhere. Returns false, and leaves @p current alone, when the
+// volume does not respond.
+bool RestoreVolume(const polysmooth::DistributedMesh& distributed,
+  const polysmooth::MeshTopology& topology, const unsigned char* movable, double meanEdge,
+  double target, std::vector<double>& current, std::vector<double>& scratch)
+{
+  std::vector<double> faceNormals, directions;
+  polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals);
+  polysmooth::ComputeOffsetDirections(
+    topology, current.data(), faceNormals.data(), movable, directions);
+  auto volumeAt = [&](double t) {
+    for (size_t k = 0; k < current.size(); ++k)
+    {
+      scratch[k] = current[k] + t * directions[k];
+    }
+    distributed.UpdateGhosts(scratch.data(), 3);
+    double volume = 0.0;
+    SurfaceVolume(distributed, topology, scratch.data(), volume);
+    return volume;
+  };
+  // Secant steps from t = 0 and a small offset, until the volume is the target to rounding.
+  double t0 = 0.0, v0 = volumeAt(t0);
+  double t1 = 1e-3 * meanEdge, v1 = volumeAt(t1);
+  for (int step = 0; step < 6 && std::abs(v1 - target) > 1e-13 * std::abs(target); ++step)
+  {
+    if (!(v1 != v0) || !std::isfinite(v1))
+    {
+      break;
+    }
+    const double t2 = t1 + (target - v1) * (t1 - t0) / (v1 - v0);
+    t0 = t1;
+    v0 = v1;
+    t1 = t2;
+    v1 = volumeAt(t1);
+  }
+  if (!(std::abs(v1 - target) <= 1e-6 * std::abs(target)))
+  {
+    return false;
+  }
+  current.swap(scratch);
+  return true;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -541,6 +604,8 @@ void vtkPolynomialSmoothingFilter::SetPreset(int preset)
   follow(this->ConnectedErosion, 0, 1);
   follow(this->MultiSurfaceUpdate, 0, 1);
   follow(this->AlignmentPasses, 0, 10);
+  follow(this->AlignAlongMedianNormal, 1, 0);
+  follow(this->PreserveVolume, 0, 1);
   this->Preset = to;
   this->Modified();
 }
@@ -704,6 +769,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
   vtkIdType covered = 0;
   vtkSMPThreadLocal<polysmooth::VertexFitter> fitters;
+  double inputVolume = 0.0;
+  const bool closed =
+    this->PreserveVolume && SurfaceVolume(distributed, topology, original.data(), inputVolume);
 
   // The robust mode: its own iteration (filtered normals, face-based connected erosion,
   // multi-surface update), Jacobi only.
@@ -895,6 +963,12 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       current.swap(next);
     }
   }
+  if (this->PreserveVolume && closed && this->NumberOfIterationsRun > 0 &&
+    !RestoreVolume(distributed, topology, movable.data(), meanEdge, inputVolume, current, next))
+  {
+    vtkWarningMacro("PreserveVolume: the enclosed volume does not respond to offsetting the "
+                    "surface (degenerate faces?); it was not restored.");
+  }
   if (covered > 0)
   {
     vtkWarningMacro(<< covered
@@ -971,6 +1045,7 @@ void vtkPolynomialSmoothingFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AlignmentRangeSigma: " << this->AlignmentRangeSigma << "\n";
   os << indent << "AlignAlongMedianNormal: " << (this->AlignAlongMedianNormal ? "On" : "Off")
      << "\n";
+  os << indent << "PreserveVolume: " << (this->PreserveVolume ? "On" : "Off") << "\n";
   os << indent << "AutomaticParameters: " << (this->AutomaticParameters ? "On" : "Off") << "\n";
   os << indent << "ResidualTolerance: " << this->ResidualTolerance << "\n";
   os << indent << "EstimatedNoiseLevel: " << this->EstimatedNoiseLevel << "\n";

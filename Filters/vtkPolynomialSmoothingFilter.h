@@ -80,6 +80,8 @@
  *    MaximumErosionAngle;
  *  - AlignmentPasses: after the last iteration, the vertex update of bilateral normal
  *    filtering turns every face towards its filtered normal (sliver triangles need it);
+ *  - PreserveVolume: at the end, a closed surface is offset along its vertex normals until it
+ *    encloses the input's volume (also on the paper's code path when turned on);
  *  - AutomaticParameters: the erosion angle is chosen from the noise level that the fit
  *    residuals of a first, discarded iteration estimate (field data "EstimatedNoiseLevel");
  *  - ResidualTolerance: stop when the mean fit residual (over all ranks when distributed)
@@ -240,23 +242,25 @@ public:
   enum Presets
   {
     PAPER = 0, // the paper's method and settings: the defaults
-    ROBUST = 1 // filtered normals, face-based connected erosion, multi-surface update
+    ROBUST = 1 // filtered normals, face-based connected erosion, multi-surface update,
+               // alignment, volume restoration
   };
 
   ///@{
   /**
    * The method's preset, PAPER (default) or ROBUST; other values are clamped. The presets
-   * differ in eight knobs: PAPER has order 3, 10 iterations, EndWidth 2, no AlignmentPasses and
-   * NormalFiltering, FaceBasedErosion, ConnectedErosion and MultiSurfaceUpdate off (the paper's
-   * method and settings, the constructor's values); ROBUST has order 2, 20 iterations, EndWidth
-   * 3, 10 AlignmentPasses and those four on. Every other knob has the same default in both
+   * differ in ten knobs: PAPER has order 3, 10 iterations, EndWidth 2, no AlignmentPasses,
+   * AlignAlongMedianNormal on and NormalFiltering, FaceBasedErosion, ConnectedErosion,
+   * MultiSurfaceUpdate and PreserveVolume off (the paper's method and settings, the
+   * constructor's values); ROBUST has order 2, 20 iterations, EndWidth 3, 10 AlignmentPasses,
+   * AlignAlongMedianNormal off and those five on. Every other knob has the same default in both
    * (ErosionAngle 5, StartWidth 6, 20 then 5 filtering passes, spatial sigma 1, range sigma 0.5,
    * ClusterAngle 50, MaximumSurfaceMove 2, widening up to 20 degrees below 2 points a
-   * coefficient, AlignmentRangeSigma 0.3 along the median normal, AutomaticParameters off,
-   * ResidualTolerance 0). Changing the preset moves each of the eight knobs that still holds
-   * the old preset's value to the new preset's value and leaves the knobs set to something
-   * else alone, so the result does not depend on whether a knob was set before or after the
-   * preset (ParaView pushes properties in an order of its own).
+   * coefficient, AlignmentRangeSigma 0.3, AutomaticParameters off, ResidualTolerance 0).
+   * Changing the preset moves each of the ten knobs that still holds the old preset's value to
+   * the new preset's value and leaves the knobs set to something else alone, so the result does
+   * not depend on whether a knob was set before or after the preset (ParaView pushes
+   * properties in an order of its own).
    */
   void SetPreset(int preset);
   vtkGetMacro(Preset, int);
@@ -347,9 +351,12 @@ public:
    * of bilateral normal filtering (Sun et al. 2007) move every vertex by the mean over its
    * faces f of n_f (n_f . (c_f - x_i)), turning each face towards its filtered normal whatever
    * its size. The fits leave offsets of a tenth of the noise, and those turn sliver triangles
-   * by degrees. With AlignAlongMedianNormal (default on) only the move along the median normal
-   * is kept. The passes are not rows of the convergence table. On the quality benchmark, 10
-   * passes lowered the Block's error at 0.4 noise from 11.9 to 11.2 degrees, fandisk's stayed.
+   * by degrees. With AlignAlongMedianNormal (default on, off in the Robust preset) only the
+   * move along the median normal is kept. The passes are not rows of the convergence table. On
+   * the quality benchmark, 10 passes lowered the Block's error at 0.4 noise from 11.9 to 11.2
+   * degrees, fandisk's stayed; letting the vertices move freely (AlignAlongMedianNormal off)
+   * lowered it to 11.1 and was as good or better on every mesh and level (fandisk 0.5: 4.84 to
+   * 4.76, Block 0.3: 9.82 to 9.61).
    */
   vtkSetClampMacro(AlignmentPasses, int, 0, 1000);
   vtkGetMacro(AlignmentPasses, int);
@@ -358,6 +365,25 @@ public:
   vtkSetMacro(AlignAlongMedianNormal, vtkTypeBool);
   vtkGetMacro(AlignAlongMedianNormal, vtkTypeBool);
   vtkBooleanMacro(AlignAlongMedianNormal, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Restore the enclosed volume of a closed input (default off; on in the Robust preset; either
+   * code path). After the last iteration and the alignment, every vertex moves by t along its
+   * area-weighted vertex normal, with the one t (found by a Newton and a secant step) that gives
+   * the output the input's signed volume. The vertices of sliver faces (altitude below a tenth
+   * of the longest edge) stay: a sliver's normal turns by tens of degrees when its vertices move
+   * by a hundredth of an edge relative to each other. This undoes the slow creep of the robust
+   * iterations towards the centres of curvature (a noisy sphere shrank by 1.1 %, the bore of the
+   * benchmark's Block widened), but it restores the noisy input's volume, not the clean one: on
+   * the benchmark's Block the noise alone changes the volume by up to 0.5 %. Ignored when the
+   * surface is not closed (a boundary or non-manifold edge, a face left out). Distributed, the
+   * volume is summed over the owned faces of all ranks and every rank takes the same t.
+   */
+  vtkSetMacro(PreserveVolume, vtkTypeBool);
+  vtkGetMacro(PreserveVolume, vtkTypeBool);
+  vtkBooleanMacro(PreserveVolume, vtkTypeBool);
   ///@}
 
   ///@{
@@ -438,6 +464,7 @@ protected:
   int AlignmentPasses = 0;
   double AlignmentRangeSigma = 0.3;
   vtkTypeBool AlignAlongMedianNormal = true;
+  vtkTypeBool PreserveVolume = false;
   vtkTypeBool AutomaticParameters = false;
   double ResidualTolerance = 0.0;
   double EstimatedNoiseLevel = 0.0;

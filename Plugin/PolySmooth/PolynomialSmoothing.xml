@@ -57,13 +57,14 @@
           beyond the paper, for strong noise (normals tens of degrees off): bilateral
           normal filtering, face-based connected erosion with widening, the multi-surface
           update at creases and corners, and a final alignment of the faces to their
-          filtered normals. The presets differ in eight properties: Paper has Polynomial
-          Order 3, 10 iterations, End Width 2, no Alignment Passes and Normal Filtering,
-          Face Based Erosion, Connected Erosion and Multi Surface Update off; Robust has
-          order 2, 20 iterations, End Width 3, 10 Alignment Passes and those four on.
-          Changing the preset moves each of them that still holds the old preset's value
-          to the new one's and leaves the others alone; the panel keeps showing the values
-          it had, so set those eight explicitly to see them.
+          filtered normals, then the input's volume restored on closed surfaces. The presets
+          differ in ten properties: Paper has Polynomial Order 3, 10 iterations, End Width 2,
+          no Alignment Passes, Align Along Median Normal on and Normal Filtering, Face Based
+          Erosion, Connected Erosion, Multi Surface Update and Preserve Volume off; Robust has
+          order 2, 20 iterations, End Width 3, 10 Alignment Passes, Align Along Median Normal
+          off and those five on. Changing the preset moves each of them that still holds the
+          old preset's value to the new one's and leaves the others alone; the panel keeps
+          showing the values it had, so set those ten explicitly to see them.
         </Documentation>
       </IntVectorProperty>
 
@@ -440,7 +441,24 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Keep only the part of each alignment move along the vertex's median normal
-          (default on), so vertices do not slide along the surface.
+          (default on; off in the Robust preset, which measured as good or better on every
+          mesh of the quality benchmark), so vertices do not slide along the surface.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="PreserveVolume"
+                         command="SetPreserveVolume"
+                         label="Preserve Volume"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Restore the enclosed volume of a closed input (default off; on in the Robust
+          preset): after the last iteration and the alignment every vertex moves along its
+          vertex normal by the one distance that gives the output the input's signed
+          volume; the vertices of sliver faces stay. Ignored on open surfaces. Distributed,
+          the volume is summed over all ranks.
         </Documentation>
       </IntVectorProperty>
 
@@ -531,6 +549,7 @@
         <Property name="AlignmentPasses"/>
         <Property name="AlignmentRangeSigma"/>
         <Property name="AlignAlongMedianNormal"/>
+        <Property name="PreserveVolume"/>
         <Property name="AutomaticParameters"/>
         <Property name="ResidualTolerance"/>
       </PropertyGroup>

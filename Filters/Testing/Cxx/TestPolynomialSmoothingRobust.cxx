@@ -1,7 +1,8 @@
 // The robust preset (issue 7): on a cube with noise of 0.3 mean edge lengths along the normals
 // the sharp edges come back (where the paper preset leaves the noise) and every corner sits at
 // the intersection of its three smoothed planes; a noisy sphere and cylinder keep their radius
-// and volume within stated bounds; the presets move only the knobs still at their values;
+// and volume within stated bounds, PreserveVolume restoring the input's volume of closed
+// surfaces (both code paths) and leaving open ones alone; the presets move only the knobs still at their values;
 // AutomaticParameters' noise estimate follows the noise and ResidualTolerance stops early;
 // Sequential and 2 STDThread threads give the same bits; the input is never modified.
 #include "PolySmoothTestUtilities.h"
@@ -97,12 +98,17 @@ vtkSmartPointer<vtkPolyData> MakeTube(double r, double height, int nu, int nv)
   return MakePolyData(points, polys);
 }
 
-vtkSmartPointer<vtkPolyData> Smooth(vtkPolyData* input, bool robust)
+vtkSmartPointer<vtkPolyData> Smooth(vtkPolyData* input, bool robust,
+  const std::function<void(vtkPolynomialSmoothingFilter*)>& configure = nullptr)
 {
   vtkNew<vtkPolynomialSmoothingFilter> filter;
   if (robust)
   {
     filter->SetPresetToRobust();
+  }
+  if (configure)
+  {
+    configure(filter);
   }
   filter->SetInputData(input);
   filter->Update();
@@ -347,8 +353,12 @@ void TestCube(Checker& check)
   // the noise put the corners: the smoothed planes keep that much low-frequency noise.
   check.Expect(corner[1] < 0.25, Format("corners within 0.25 edge of the truth (%.4f)", corner[1]));
   const double volumeChange = SignedVolume(robust) / SignedVolume(cube) - 1.0;
-  check.Info(Format("cube: volume change %.4f %%", 100.0 * volumeChange));
-  check.Expect(std::abs(volumeChange) < 0.01, "cube: volume within 1 % (measured -0.72 %)");
+  const double inputChange = SignedVolume(noisy) / SignedVolume(cube) - 1.0;
+  check.Info(Format("cube: volume change %.4f %% (noisy input %.4f %%)", 100.0 * volumeChange,
+    100.0 * inputChange));
+  // PreserveVolume restores the noisy input's volume (measured -0.14 %; -0.72 % without it).
+  check.Expect(std::abs(volumeChange) < 0.003, "cube: volume within 0.3 %");
+  check.Expect(std::abs(volumeChange - inputChange) < 1e-9, "cube: the input's volume");
 }
 
 void TestSphereAndTube(Checker& check)
@@ -360,22 +370,47 @@ void TestSphereAndTube(Checker& check)
     return std::array<double, 3>{ x[0] / r, x[1] / r, x[2] / r };
   };
   auto noisy = AddNoise(sphere, 0.3 * edge, 11, radial);
+  auto radiusError = [&](vtkPolyData* mesh) {
+    double sum = 0.0;
+    for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      mesh->GetPoint(p, x);
+      sum += std::abs(vtkMath::Norm(x) - 1.0);
+    }
+    return sum / mesh->GetNumberOfPoints() / edge;
+  };
+  auto volumeChange = [&](vtkPolyData* mesh) {
+    return SignedVolume(mesh) / SignedVolume(sphere) - 1.0;
+  };
   auto robust = Smooth(noisy, true);
-  double sum = 0.0;
-  for (vtkIdType p = 0; p < robust->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    robust->GetPoint(p, x);
-    sum += std::abs(vtkMath::Norm(x) - 1.0);
-  }
-  const double radiusError = sum / robust->GetNumberOfPoints();
-  const double volumeChange = SignedVolume(robust) / SignedVolume(sphere) - 1.0;
-  check.Info(Format("sphere: mean radius error %.4f edges, volume change %.4f %%",
-    radiusError / edge, 100.0 * volumeChange));
+  auto creeping = Smooth(noisy, true, [](vtkPolynomialSmoothingFilter* f) {
+    f->PreserveVolumeOff();
+  });
+  check.Info(Format("sphere: mean radius error %.4f edges, volume change %.4f %% (noisy input "
+                    "%.4f %%)",
+    radiusError(robust), 100.0 * volumeChange(robust), 100.0 * volumeChange(noisy)));
+  check.Info(Format("sphere without PreserveVolume: mean radius error %.4f edges, volume change "
+                    "%.4f %%",
+    radiusError(creeping), 100.0 * volumeChange(creeping)));
   // A 5 degree erosion on a surface turning 2.2 degrees an edge keeps neighbours selectively:
-  // the sphere shrinks by about 1 % (radius 0.1 edge) at this noise.
-  check.Expect(radiusError < 0.15 * edge, "sphere: mean radius error below 0.15 edge");
-  check.Expect(std::abs(volumeChange) < 0.015, "sphere: volume within 1.5 %");
+  // without PreserveVolume the sphere creeps inwards, shrinking by 1.1 % (radius error 0.10
+  // edge). The preset restores the input's volume (measured -0.09 %, radius error 0.04 edge).
+  check.Expect(volumeChange(creeping) < -0.005, "sphere: shrinks without PreserveVolume");
+  check.Expect(std::abs(volumeChange(robust)) < 0.003, "sphere: volume within 0.3 %");
+  check.Expect(std::abs(SignedVolume(robust) / SignedVolume(noisy) - 1.0) < 1e-9,
+    "sphere: PreserveVolume restores the input's volume");
+  check.Expect(radiusError(robust) < 0.06, "sphere: mean radius error below 0.06 edge");
+  check.Expect(radiusError(robust) < 0.6 * radiusError(creeping),
+    "sphere: PreserveVolume removes most of the radius error");
+  // Both code paths: the paper preset's (unchanged when off) restores the volume too.
+  auto paper = Smooth(noisy, false);
+  auto paperVolume = Smooth(noisy, false, [](vtkPolynomialSmoothingFilter* f) {
+    f->PreserveVolumeOn();
+  });
+  check.Expect(std::abs(SignedVolume(paperVolume) / SignedVolume(noisy) - 1.0) < 1e-9 &&
+      MaxPointDistance(paper, paperVolume) > 1e-6 * edge,
+    "paper preset with PreserveVolume: the input's volume");
 
   auto tube = MakeTube(1.0, 3.0, 128, 61);
   const double tubeEdge = MeanEdgeLength(tube);
@@ -384,6 +419,10 @@ void TestSphereAndTube(Checker& check)
     return std::array<double, 3>{ x[0] / r, x[1] / r, 0.0 };
   });
   auto robustTube = Smooth(noisyTube, true);
+  auto tubeKept = Smooth(noisyTube, true, [](vtkPolynomialSmoothingFilter* f) {
+    f->PreserveVolumeOff();
+  });
+  check.Expect(BitIdentical(robustTube, tubeKept), "tube: PreserveVolume ignores open surfaces");
   double signedSum = 0.0, absSum = 0.0;
   int count = 0;
   for (vtkIdType p = 0; p < robustTube->GetNumberOfPoints(); ++p)
@@ -483,7 +522,8 @@ void TestPresets(Checker& check)
   check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::ROBUST, "preset is Robust");
   check.Expect(filter->GetNormalFiltering() && filter->GetFaceBasedErosion() &&
       filter->GetConnectedErosion() && filter->GetMultiSurfaceUpdate() &&
-      filter->GetAlignmentPasses() == 10,
+      filter->GetAlignmentPasses() == 10 && !filter->GetAlignAlongMedianNormal() &&
+      filter->GetPreserveVolume(),
     "Robust turns the robust knobs on");
   filter->SetPresetToPaper();
   check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::PAPER &&
@@ -493,7 +533,9 @@ void TestPresets(Checker& check)
       filter->GetStartWidth() == paper->GetStartWidth() &&
       filter->GetEndWidth() == paper->GetEndWidth() && !filter->GetNormalFiltering() &&
       !filter->GetFaceBasedErosion() && !filter->GetConnectedErosion() &&
-      !filter->GetMultiSurfaceUpdate() && filter->GetAlignmentPasses() == 0,
+      !filter->GetMultiSurfaceUpdate() && filter->GetAlignmentPasses() == 0 &&
+      filter->GetAlignAlongMedianNormal() && !filter->GetPreserveVolume() &&
+      paper->GetAlignAlongMedianNormal() && !paper->GetPreserveVolume(),
     "Paper restores the defaults");
 
   // Knobs set to something else than the old preset's value stay, before or after the preset.
@@ -506,11 +548,13 @@ void TestPresets(Checker& check)
   after->SetPolynomialOrder(4);
   after->SetClusterAngle(30.0);
   after->SetNumberOfIterations(7);
+  after->PreserveVolumeOff();
   for (vtkPolynomialSmoothingFilter* f : { before.GetPointer(), after.GetPointer() })
   {
     check.Expect(f->GetPolynomialOrder() == 4 && f->GetClusterAngle() == 30.0 &&
         f->GetNumberOfIterations() == 7 && f->GetEndWidth() == 3 && f->GetNormalFiltering() &&
-        f->GetMultiSurfaceUpdate() && f->GetAlignmentPasses() == 10,
+        f->GetMultiSurfaceUpdate() && f->GetAlignmentPasses() == 10 &&
+        !f->GetAlignAlongMedianNormal() && f->GetPreserveVolume() == (f == before.GetPointer()),
       "knobs set before or after the preset keep their values, the others take the preset's");
   }
   filter->SetPreset(7);
