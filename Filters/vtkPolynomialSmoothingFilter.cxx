@@ -963,11 +963,14 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       current.swap(next);
     }
   }
-  if (this->PreserveVolume && closed && this->NumberOfIterationsRun > 0 &&
-    !RestoreVolume(distributed, topology, movable.data(), meanEdge, inputVolume, current, next))
+  // Closed is a global figure: every rank restores, or none.
+  if (closed && this->NumberOfIterationsRun > 0 &&
+    !RestoreVolume(distributed, topology, movable.data(), meanEdge, inputVolume, current, next) &&
+    distributed.GetLocalProcessId() == 0)
   {
     vtkWarningMacro("PreserveVolume: the enclosed volume does not respond to offsetting the "
-                    "surface (degenerate faces?); it was not restored.");
+                    "surface along its vertex normals (every vertex on a sliver or a degenerate "
+                    "face?); it was not restored.");
   }
   if (covered > 0)
   {

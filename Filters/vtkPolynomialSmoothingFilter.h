@@ -371,15 +371,15 @@ public:
   /**
    * Restore the enclosed volume of a closed input (default off; on in the Robust preset; either
    * code path). After the last iteration and the alignment, every vertex moves by t along its
-   * area-weighted vertex normal, with the one t (found by a Newton and a secant step) that gives
-   * the output the input's signed volume. The vertices of sliver faces (altitude below a tenth
-   * of the longest edge) stay: a sliver's normal turns by tens of degrees when its vertices move
-   * by a hundredth of an edge relative to each other. This undoes the slow creep of the robust
-   * iterations towards the centres of curvature (a noisy sphere shrank by 1.1 %, the bore of the
-   * benchmark's Block widened), but it restores the noisy input's volume, not the clean one: on
-   * the benchmark's Block the noise alone changes the volume by up to 0.5 %. Ignored when the
-   * surface is not closed (a boundary or non-manifold edge, a face left out). Distributed, the
-   * volume is summed over the owned faces of all ranks and every rank takes the same t.
+   * area-weighted vertex normal, with the one t (found by secant steps) that gives the output the
+   * input's signed volume. The vertices of sliver faces (altitude below a tenth of the longest
+   * edge) stay: a sliver's normal turns by tens of degrees when its vertices move by a hundredth of
+   * an edge relative to each other. This undoes the slow creep of the robust iterations towards the
+   * centres of curvature (a noisy sphere shrank by 1.1 %, the curved patches of the benchmark's
+   * Block moved outwards), but it restores the noisy input's volume, not the clean one: on the
+   * benchmark's Block the noise alone changes it by up to 0.5 %. Ignored when the surface is not
+   * closed (a boundary or non-manifold edge, a face left out). Distributed, the volume is summed
+   * over the owned faces of all ranks and every rank takes the same t.
    */
   vtkSetMacro(PreserveVolume, vtkTypeBool);
   vtkGetMacro(PreserveVolume, vtkTypeBool);

@@ -2,8 +2,9 @@
 // the sharp edges come back (where the paper preset leaves the noise) and every corner sits at
 // the intersection of its three smoothed planes; a noisy sphere and cylinder keep their radius
 // and volume within stated bounds, PreserveVolume restoring the input's volume of closed
-// surfaces (both code paths) and leaving open ones alone; the presets move only the knobs still at their values;
-// AutomaticParameters' noise estimate follows the noise and ResidualTolerance stops early;
+// surfaces (both code paths) and leaving open ones alone; the presets move only the knobs still
+// at their values; AutomaticParameters' noise estimate follows the noise and ResidualTolerance
+// stops early;
 // Sequential and 2 STDThread threads give the same bits; the input is never modified.
 #include "PolySmoothTestUtilities.h"
 #include "vtkPolynomialSmoothingFilter.h"
