@@ -14,9 +14,10 @@
 // --schedule: the paper's full schedule (order 3, widths 6 down to 2, 10 iterations, erosion
 // 5 degrees unless --erosion says otherwise) at one thread count, one markdown row.
 //
-// Every figure is the wall time of a run, the shortest of --repeat N runs (default 1) made one
-// after the other: on a shared machine the other processes only ever add time, so the shortest
-// run is the closest to the cost of the code itself. "busy" is the CPU time over the wall time
+// Every figure is the wall time of a run, the shortest of --repeat N (default 1): the sweep
+// makes N rounds of all its cases at all thread counts, the schedule N runs in a row. On a
+// shared machine other processes only ever add time, so the shortest run is the closest to
+// the cost of the code itself. "busy" is the CPU time over the wall time
 // and thread count of the runs kept: well below 100% means other processes had the cores.
 #include "vtkPolySmoothTopology.h" // private to the module: timed on its own
 #include "vtkPolynomialSmoothingFilter.h"
@@ -473,28 +474,48 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
     std::map<std::pair<int, int>, SmoothRun> Runs;
   };
   std::map<int, PerThreads> results;
-  for (int threads : options.Threads)
+  // Rounds of every case at every thread count, the fastest of each kept: a slow spell of the
+  // machine then spoils one round of each case, not every run of one case.
+  auto keep = [](double& best, double seconds) {
+    best = best > 0.0 ? std::min(best, seconds) : seconds;
+  };
+  for (int round = 0; round < options.Repeat; ++round)
   {
-    vtkSMPTools::Initialize(threads);
-    PerThreads& r = results[threads];
-    const int repeat = options.Repeat;
-    RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion); // warm the thread pool and the allocator
-    r.Setup = Fastest(repeat, [&] { return RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion); })
-                .Seconds;
-    r.Topology = Fastest(repeat, [&] { return RunTopology(mesh); });
-    r.Sinc = Fastest(repeat, [&] { return RunWindowedSinc(mesh); });
-    r.Laplacian = Fastest(repeat, [&] { return RunLaplacian(mesh); });
-    for (int order : options.Orders)
+    for (int threads : options.Threads)
     {
-      for (int width : options.Widths)
+      vtkSMPTools::Initialize(threads);
+      PerThreads& r = results[threads];
+      if (round == 0)
       {
-        SmoothRun run = Fastest(repeat,
-          [&] { return RunPolySmooth(mesh, order, width, width, 1, options.Erosion); });
-        r.Wall += run.Seconds;
-        r.CPU += run.CPU;
-        run.Seconds -= r.Setup;
-        r.Runs[{ order, width }] = run;
+        RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion); // warm the thread pool, the allocator
       }
+      keep(r.Setup, RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion).Seconds);
+      keep(r.Topology, RunTopology(mesh));
+      keep(r.Sinc, RunWindowedSinc(mesh));
+      keep(r.Laplacian, RunLaplacian(mesh));
+      for (int order : options.Orders)
+      {
+        for (int width : options.Widths)
+        {
+          const SmoothRun run = RunPolySmooth(mesh, order, width, width, 1, options.Erosion);
+          auto found = r.Runs.find({ order, width });
+          if (found == r.Runs.end() || run.Seconds < found->second.Seconds)
+          {
+            r.Runs[{ order, width }] = run;
+          }
+        }
+      }
+    }
+  }
+  // Iterations: the fastest one-iteration run minus the fastest zero-iteration run.
+  for (auto& entry : results)
+  {
+    PerThreads& r = entry.second;
+    for (auto& run : r.Runs)
+    {
+      r.Wall += run.second.Seconds;
+      r.CPU += run.second.CPU;
+      run.second.Seconds -= r.Setup;
     }
   }
   const bool speedUp = results.count(1) && results.size() > 1;
@@ -504,7 +525,7 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
     static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(mesh->GetNumberOfPolys()), choice.Description);
   std::printf("One iteration at a constant width, erosion %g degrees, every run the fastest of "
-              "%d. time: seconds of the iteration (a one-iteration run minus a zero-iteration "
+              "%d rounds. time: seconds of the iteration (a one-iteration run minus a zero-iteration "
               "run); rate: million vertex-updates per second per core; x sinc: the iteration "
               "over one iteration of vtkWindowedSincPolyDataFilter at the same thread count.\n\n",
     options.Erosion, options.Repeat);

@@ -1,24 +1,28 @@
 #!/usr/bin/env bash
 # Runs PolySmoothBenchmark and prints the results as markdown (the README's benchmark section).
 #
-#   Benchmarks/run-benchmark.sh [--quick] [BUILD_DIR]
+#   Benchmarks/run-benchmark.sh [--quick] [--repeat N] [BUILD_DIR]
 #
 # BUILD_DIR is the CMake build tree holding bin/PolySmoothBenchmark (default: ./build). The full
 # run takes about five minutes on two cores: the sweep (orders 2-4, widths 1-6, 1 and 2 threads)
 # on the 100k and 1M panels and the 1M sphere, then the paper's full schedule on the 1M panel
 # once per thread count, each in its own process so that its peak RSS is its own. --quick (about
 # a minute): the sweep on the 100k panel at order 3, widths 3 and 6, and the schedule with 2
-# threads.
+# threads. Every figure is the fastest of --repeat N runs (default 3; the full run then takes
+# about three times as long): on a shared machine other processes only ever add time.
 set -euo pipefail
 
 quick=0
+repeat=3
 build=build
-for arg in "$@"; do
-  case "$arg" in
+while [ $# -gt 0 ]; do
+  case "$1" in
     --quick) quick=1 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
-    *) build="$arg" ;;
+    --repeat) repeat="$2"; shift ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    *) build="$1" ;;
   esac
+  shift
 done
 bench="$build/bin/PolySmoothBenchmark"
 if [ ! -x "$bench" ]; then
@@ -34,7 +38,7 @@ start=$(date +%s)
 echo "Measured $(date -u +%Y-%m-%d) on ${model}, ${cores} cores ($(lscpu | sed -n 's/^Thread(s) per core: *//p') thread(s) per core), load average before the run: $(cut -d' ' -f1-3 /proc/loadavg)."
 echo
 
-run() { "$bench" "$@" 2>/dev/null; }
+run() { "$bench" --repeat "$repeat" "$@" 2>/dev/null; }
 
 if [ "$quick" = 1 ]; then
   run --mesh panel100k --orders 3 --widths 3,6 --threads 1,2
@@ -50,7 +54,8 @@ fi
 
 echo "### The paper's full schedule"
 echo
-echo "Order 3, widths 6 down to 2, 10 iterations, erosion 5 degrees, one process per row. rate:"
+echo "Order 3, widths 6 down to 2, 10 iterations, erosion 5 degrees, one process per row, the"
+echo "fastest of $repeat runs (peak RSS: of the whole process, all its runs). rate:"
 echo "million vertex-updates per second per core over the 10 iterations; x sinc: the whole run over"
 echo "20 iterations of vtkWindowedSincPolyDataFilter on the same mesh and threads; unmoved: vertices"
 echo "no fit could be made for in the last iteration; RSS in MB, of the mesh alone and the peak of"
