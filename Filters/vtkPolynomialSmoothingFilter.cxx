@@ -897,39 +897,34 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       polysmooth::ComputeVertexNormals(topology, current.data(), faceNormals.data(), vertexNormals);
       polysmooth::ComputeMedianNormals(
         topology, faceNormals.data(), vertexNormals.data(), medianNormals);
+      if (this->UpdateScheme == JACOBI || distributed.IsParallel())
+      {
+        JacobiUpdate update(topology, current.data(), next.data(), vertexNormals.data(),
+          medianNormals.data(), movable.data(), settings, residual.data(),
+          neighborhoodSize.data(), failed.data(), fitters);
+        // Small chunks: vertices whose fit falls back (near creases, with erosion) cost several
+        // times the others and come in bands.
+        vtkSMPTools::For(0, numPoints, 1024, update);
+      }
+      else
+      {
+        // In place, in point order: vertex i sees the new positions of 0..i-1.
+        next = current;
+        polysmooth::VertexFitter fitter;
+        fitter.Initialize(numPoints);
+        for (vtkIdType i = 0; i < numPoints; ++i)
+        {
+          JacobiUpdate::UpdateVertex(fitter, topology, next.data(), vertexNormals.data(),
+            medianNormals.data(), movable.data(), settings, i, next.data() + 3 * i, residual[i],
+            neighborhoodSize[i], failed[i]);
+        }
+      }
     }
     if (iteration == 0 && degenerate > 0)
     {
       vtkWarningMacro(<< degenerate
                       << " faces have zero area; they are left out of the normals (their "
                          "vertices still take part through their other faces).");
-    }
-
-    if (robust)
-    {
-      // Done above: the robust iteration has its own vertex loop.
-    }
-    else if (this->UpdateScheme == JACOBI || distributed.IsParallel())
-    {
-      JacobiUpdate update(topology, current.data(), next.data(), vertexNormals.data(),
-        medianNormals.data(), movable.data(), settings, residual.data(), neighborhoodSize.data(),
-        failed.data(), fitters);
-      // Small chunks: vertices whose fit falls back (near creases, with erosion) cost several
-      // times the others and come in bands.
-      vtkSMPTools::For(0, numPoints, 1024, update);
-    }
-    else
-    {
-      // In place, in point order: vertex i sees the new positions of 0..i-1.
-      next = current;
-      polysmooth::VertexFitter fitter;
-      fitter.Initialize(numPoints);
-      for (vtkIdType i = 0; i < numPoints; ++i)
-      {
-        JacobiUpdate::UpdateVertex(fitter, topology, next.data(), vertexNormals.data(),
-          medianNormals.data(), movable.data(), settings, i, next.data() + 3 * i, residual[i],
-          neighborhoodSize[i], failed[i]);
-      }
     }
 
     distributed.UpdateGhosts(next.data(), 3);
