@@ -870,10 +870,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
   {
 #if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
-    if (this->CheckAbort())
+    const bool abort = this->CheckAbort();
 #else
-    if (this->GetAbortExecute())
+    const bool abort = this->GetAbortExecute() != 0;
 #endif
+    // Collective: an iteration exchanges ghosts and sums with the other ranks, so all of them
+    // stop together when any is asked to.
+    if (distributed.Anywhere(abort))
     {
       break;
     }
