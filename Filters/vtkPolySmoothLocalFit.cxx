@@ -324,6 +324,234 @@ void ComputeMoments(int order, const double* u, const double* v, const double* h
   }
 }
 
+// The steps of the solve with the LDL^T factors that FixedLDLT writes out itself (more than 8
+// unknowns), once for one system (T = double) and for four side by side (T = Pack, one system
+// a lane): the same operations in the same order, a branch of the scalar code a select per
+// lane, so that a lane's results are the scalar code's to the last bit. m(i, j) is entry (i, j)
+// of the factors: L below the diagonal, D on it.
+POLYSMOOTH_INLINE void Constant(double& x, double value)
+{
+  x = value;
+}
+
+POLYSMOOTH_INLINE void Constant(Pack& x, double value)
+{
+  Splat(x, value);
+}
+
+// x = value where test is not zero (Eigen skips a column of the lower solve whose x is zero).
+POLYSMOOTH_INLINE void AssignIfNonZero(const double& test, const double& value, double& x)
+{
+  if (test != 0.0)
+  {
+    x = value;
+  }
+}
+
+POLYSMOOTH_INLINE void AssignIfNonZero(const Pack& test, const Pack& value, Pack& x)
+{
+#if defined(__GNUC__)
+  const Pack zero = { 0.0, 0.0, 0.0, 0.0 };
+  x = test != zero ? value : x;
+#else
+  for (int l = 0; l < Lanes; ++l)
+  {
+    x[l] = test[l] != 0.0 ? value[l] : x[l];
+  }
+#endif
+}
+
+// x = D^+ x for one pivot d: pivots down to the smallest normal number are inverted, smaller
+// ones (and NaN) give zero.
+POLYSMOOTH_INLINE void ApplyPseudoInversePivot(const double& d, double& x)
+{
+  if (std::abs(d) > std::numeric_limits<double>::min())
+  {
+    x /= d;
+  }
+  else
+  {
+    x = 0.0;
+  }
+}
+
+POLYSMOOTH_INLINE void ApplyPseudoInversePivot(const Pack& d, Pack& x)
+{
+#if defined(__GNUC__)
+  const Pack zero = { 0.0, 0.0, 0.0, 0.0 };
+  Pack tiny;
+  Splat(tiny, std::numeric_limits<double>::min());
+  const Pack magnitude = d < zero ? zero - d : d;
+  const Pack quotient = x / d;
+  x = magnitude > tiny ? quotient : zero;
+#else
+  for (int l = 0; l < Lanes; ++l)
+  {
+    ApplyPseudoInversePivot(d[l], x[l]);
+  }
+#endif
+}
+
+// Eigen's vectorised sum of a run-time sized expression with two-lane packets: two packet
+// accumulators over groups of four, a last pair, the lanes added, an odd element last.
+template <typename T>
+POLYSMOOTH_INLINE void PacketSum(const T* e, int size, T& sum)
+{
+  const int pairs = (size / 2) * 2;
+  const int quads = (size / 4) * 4;
+  if (pairs == 0)
+  {
+    sum = e[0];
+    return;
+  }
+  T p00 = e[0], p01 = e[1];
+  if (pairs > 2)
+  {
+    T p10 = e[2], p11 = e[3];
+    POLYSMOOTH_UNROLL
+    for (int i = 4; i < quads; i += 4)
+    {
+      p00 += e[i];
+      p01 += e[i + 1];
+      p10 += e[i + 2];
+      p11 += e[i + 3];
+    }
+    p00 += p10;
+    p01 += p11;
+    if (pairs > quads)
+    {
+      p00 += e[quads];
+      p01 += e[quads + 1];
+    }
+  }
+  sum = p00 + p01;
+  for (int i = pairs; i < size; ++i)
+  {
+    sum += e[i];
+  }
+}
+
+constexpr int TriangularPanel = 8; // Eigen's EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH
+
+// x = L^-1 x, by panels from the top, as Eigen's column-major unit-lower solve.
+template <int K, typename T, typename Factors>
+POLYSMOOTH_INLINE void SolveUnitLower(Factors&& m, T* x)
+{
+  T minusOne;
+  Constant(minusOne, -1.0);
+  POLYSMOOTH_UNROLL
+  for (int begin = 0; begin < K; begin += TriangularPanel)
+  {
+    const int end = std::min(K, begin + TriangularPanel);
+    POLYSMOOTH_UNROLL
+    for (int i = begin; i < end; ++i)
+    {
+      POLYSMOOTH_UNROLL
+      for (int j = i + 1; j < end; ++j)
+      {
+        AssignIfNonZero(x[i], x[j] - x[i] * m(j, i), x[j]);
+      }
+    }
+    POLYSMOOTH_UNROLL
+    for (int j = end; j < K; ++j)
+    {
+      T c;
+      Constant(c, 0.0);
+      POLYSMOOTH_UNROLL
+      for (int col = begin; col < end; ++col)
+      {
+        c = m(j, col) * x[col] + c;
+      }
+      x[j] = c * minusOne + x[j];
+    }
+  }
+}
+
+// x = L^-T x, by panels from the bottom, as Eigen's row-major unit-upper solve of L^T:
+// U(i, j) = L(j, i).
+template <int K, typename T, typename Factors>
+POLYSMOOTH_INLINE void SolveUnitUpperOfTranspose(Factors&& m, T* x)
+{
+  T minusOne;
+  Constant(minusOne, -1.0);
+  POLYSMOOTH_UNROLL
+  for (int end = K; end > 0; end -= TriangularPanel)
+  {
+    const int begin = std::max(0, end - TriangularPanel);
+    if (end < K)
+    {
+      POLYSMOOTH_UNROLL
+      for (int row = begin; row < end; ++row)
+      {
+        // Two-lane packets over pairs of columns, the lanes added, an odd column last.
+        T lane0, lane1;
+        Constant(lane0, 0.0);
+        Constant(lane1, 0.0);
+        int j = end;
+        POLYSMOOTH_UNROLL
+        for (; j + 2 <= K; j += 2)
+        {
+          lane0 = m(j, row) * x[j] + lane0;
+          lane1 = m(j + 1, row) * x[j + 1] + lane1;
+        }
+        T c = lane0 + lane1;
+        POLYSMOOTH_UNROLL
+        for (; j < K; ++j)
+        {
+          c += m(j, row) * x[j];
+        }
+        x[row] += minusOne * c;
+      }
+    }
+    POLYSMOOTH_UNROLL
+    for (int i = end - 1; i >= begin; --i)
+    {
+      const int count = end - 1 - i;
+      if (count > 0)
+      {
+        T e[TriangularPanel];
+        POLYSMOOTH_UNROLL
+        for (int j = 0; j < count; ++j)
+        {
+          e[j] = m(i + 1 + j, i) * x[i + 1 + j];
+        }
+        T sum;
+        PacketSum(e, count, sum);
+        x[i] = x[i] - sum;
+      }
+    }
+  }
+}
+
+// Eigen's diagonal pivoting: each pivot is the largest in magnitude of the diagonal entries no
+// earlier step has changed yet (the first one on ties), so the whole permutation follows from
+// the diagonal. Step k swaps rows k and transpositions[k]; perm[k] is the row of the matrix
+// that ends up as row k.
+template <int K, typename Diagonal>
+POLYSMOOTH_INLINE void DiagonalPivots(Diagonal&& diagonalEntry, int perm[K], int transpositions[K])
+{
+  double diagonal[K];
+  POLYSMOOTH_UNROLL
+  for (int i = 0; i < K; ++i)
+  {
+    perm[i] = i;
+    diagonal[i] = std::abs(diagonalEntry(i));
+  }
+  POLYSMOOTH_UNROLL
+  for (int k = 0; k < K; ++k)
+  {
+    int biggest = k;
+    POLYSMOOTH_UNROLL
+    for (int i = k + 1; i < K; ++i)
+    {
+      biggest = diagonal[i] > diagonal[biggest] ? i : biggest;
+    }
+    transpositions[k] = biggest;
+    std::swap(diagonal[k], diagonal[biggest]);
+    std::swap(perm[k], perm[biggest]);
+  }
+}
+
 // P A P^T = L D L^T with diagonal pivoting (L unit lower, D diagonal) for a fixed-size
 // symmetric matrix given by its lower triangle, and the solve with it. These are the operations
 // of Eigen 3.4's LDLT<Matrix, Lower> (ldlt_inplace<Lower>::unblocked, _solve_impl_transposed,
@@ -351,27 +579,7 @@ public:
   POLYSMOOTH_INLINE bool Compute(Entry&& entry)
   {
     int perm[K];
-    double diagonal[K];
-    POLYSMOOTH_UNROLL
-    for (int i = 0; i < K; ++i)
-    {
-      perm[i] = i;
-      diagonal[i] = std::abs(entry(i, i));
-    }
-    POLYSMOOTH_UNROLL
-    for (int k = 0; k < K; ++k)
-    {
-      // The largest of the trailing diagonal, the first one on ties.
-      int biggest = k;
-      POLYSMOOTH_UNROLL
-      for (int i = k + 1; i < K; ++i)
-      {
-        biggest = diagonal[i] > diagonal[biggest] ? i : biggest;
-      }
-      this->Transpositions[k] = biggest;
-      std::swap(diagonal[k], diagonal[biggest]);
-      std::swap(perm[k], perm[biggest]);
-    }
+    DiagonalPivots<K>([&](int i) { return entry(i, i); }, perm, this->Transpositions);
     MatrixK& m = this->LD;
     POLYSMOOTH_UNROLL
     for (int j = 0; j < K; ++j)
@@ -506,34 +714,27 @@ public:
     }
     // Eigen unrolls the triangular solves of up to 8 unknowns itself (and fast); larger ones
     // run by panels of 8 with products of run-time size, replayed here.
-    if constexpr (K <= Panel)
+    auto factors = [&m](int i, int j) -> const double& { return m(i, j); };
+    if constexpr (K <= TriangularPanel)
     {
       m.template triangularView<Eigen::UnitLower>().solveInPlace(x);
     }
     else
     {
-      this->SolveLower(x);
+      SolveUnitLower<K>(factors, x.data());
     }
-    // x = D^+ x: pivots down to the smallest normal number are inverted, smaller ones zero.
     POLYSMOOTH_UNROLL
     for (int i = 0; i < K; ++i)
     {
-      if (std::abs(m(i, i)) > std::numeric_limits<double>::min())
-      {
-        x[i] /= m(i, i);
-      }
-      else
-      {
-        x[i] = 0.0;
-      }
+      ApplyPseudoInversePivot(m(i, i), x[i]);
     }
-    if constexpr (K <= Panel)
+    if constexpr (K <= TriangularPanel)
     {
       m.transpose().template triangularView<Eigen::UnitUpper>().solveInPlace(x);
     }
     else
     {
-      this->SolveUpper(x);
+      SolveUnitUpperOfTranspose<K>(factors, x.data());
     }
     POLYSMOOTH_UNROLL
     for (int k = K - 1; k >= 0; --k)
@@ -544,128 +745,6 @@ public:
   }
 
 private:
-  static constexpr int Panel = 8; // Eigen's EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH
-
-  // x = L^-1 x, by panels from the top, as Eigen's column-major unit-lower solve.
-  void SolveLower(VectorK& x) const
-  {
-    const MatrixK& m = this->LD;
-    POLYSMOOTH_UNROLL
-    for (int begin = 0; begin < K; begin += Panel)
-    {
-      const int end = std::min(K, begin + Panel);
-      POLYSMOOTH_UNROLL
-      for (int i = begin; i < end; ++i)
-      {
-        if (x[i] != 0.0)
-        {
-          POLYSMOOTH_UNROLL
-          for (int j = i + 1; j < end; ++j)
-          {
-            x[j] -= x[i] * m(j, i);
-          }
-        }
-      }
-      POLYSMOOTH_UNROLL
-      for (int j = end; j < K; ++j)
-      {
-        double c = 0.0;
-        POLYSMOOTH_UNROLL
-        for (int col = begin; col < end; ++col)
-        {
-          c = m(j, col) * x[col] + c;
-        }
-        x[j] = c * -1.0 + x[j];
-      }
-    }
-  }
-
-  // x = L^-T x, by panels from the bottom, as Eigen's row-major unit-upper solve of L^T:
-  // U(i, j) = L(j, i).
-  void SolveUpper(VectorK& x) const
-  {
-    const MatrixK& m = this->LD;
-    POLYSMOOTH_UNROLL
-    for (int end = K; end > 0; end -= Panel)
-    {
-      const int begin = std::max(0, end - Panel);
-      if (end < K)
-      {
-        POLYSMOOTH_UNROLL
-        for (int row = begin; row < end; ++row)
-        {
-          // Two-lane packets over pairs of columns, the lanes added, an odd column last.
-          double lane0 = 0.0, lane1 = 0.0;
-          int j = end;
-          for (; j + 2 <= K; j += 2)
-          {
-            lane0 = m(j, row) * x[j] + lane0;
-            lane1 = m(j + 1, row) * x[j + 1] + lane1;
-          }
-          double c = lane0 + lane1;
-          for (; j < K; ++j)
-          {
-            c += m(j, row) * x[j];
-          }
-          x[row] += -1.0 * c;
-        }
-      }
-      POLYSMOOTH_UNROLL
-      for (int i = end - 1; i >= begin; --i)
-      {
-        const int count = end - 1 - i;
-        if (count > 0)
-        {
-          double e[Panel];
-          POLYSMOOTH_UNROLL
-          for (int j = 0; j < count; ++j)
-          {
-            e[j] = m(i + 1 + j, i) * x[i + 1 + j];
-          }
-          x[i] -= PacketSum(e, count);
-        }
-      }
-    }
-  }
-
-  // Eigen's vectorised sum of a run-time sized expression with two-lane packets: two packet
-  // accumulators over groups of four, a last pair, the lanes added, an odd element last.
-  static double PacketSum(const double* e, int size)
-  {
-    const int pairs = (size / 2) * 2;
-    const int quads = (size / 4) * 4;
-    if (pairs == 0)
-    {
-      return e[0];
-    }
-    double p0[2] = { e[0], e[1] };
-    if (pairs > 2)
-    {
-      double p1[2] = { e[2], e[3] };
-      POLYSMOOTH_UNROLL
-      for (int i = 4; i < quads; i += 4)
-      {
-        p0[0] += e[i];
-        p0[1] += e[i + 1];
-        p1[0] += e[i + 2];
-        p1[1] += e[i + 3];
-      }
-      p0[0] += p1[0];
-      p0[1] += p1[1];
-      if (pairs > quads)
-      {
-        p0[0] += e[quads];
-        p0[1] += e[quads + 1];
-      }
-    }
-    double sum = p0[0] + p0[1];
-    for (int i = pairs; i < size; ++i)
-    {
-      sum += e[i];
-    }
-    return sum;
-  }
-
   MatrixK LD; // L below the diagonal, D on it
   int Transpositions[K];
 };
@@ -690,26 +769,8 @@ public:
     double lanes[K][K][Lanes];
     for (int l = 0; l < n; ++l)
     {
-      int perm[K];
-      double diagonal[K];
-      POLYSMOOTH_UNROLL
-      for (int i = 0; i < K; ++i)
-      {
-        perm[i] = i;
-        diagonal[i] = std::abs(entry(l, i, i));
-      }
-      POLYSMOOTH_UNROLL
-      for (int k = 0; k < K; ++k)
-      {
-        int biggest = k;
-        POLYSMOOTH_UNROLL
-        for (int i = k + 1; i < K; ++i)
-        {
-          biggest = diagonal[i] > diagonal[biggest] ? i : biggest;
-        }
-        std::swap(diagonal[k], diagonal[biggest]);
-        std::swap(perm[k], perm[biggest]);
-      }
+      int perm[K], transpositions[K];
+      DiagonalPivots<K>([&](int i) { return entry(l, i, i); }, perm, transpositions);
       POLYSMOOTH_UNROLL
       for (int j = 0; j < K; ++j)
       {
@@ -816,95 +877,14 @@ public:
       Set(v[k], b[0][this->Permutation[0][k]], b[1][this->Permutation[1][k]],
         b[2][this->Permutation[2][k]], b[3][this->Permutation[3][k]]);
     }
-    Pack zero, minusOne;
-    Splat(zero, 0.0);
-    Splat(minusOne, -1.0);
-    // FixedLDLT::SolveLower.
-    POLYSMOOTH_UNROLL
-    for (int begin = 0; begin < K; begin += Panel)
-    {
-      const int end = std::min(K, begin + Panel);
-      POLYSMOOTH_UNROLL
-      for (int i = begin; i < end; ++i)
-      {
-        POLYSMOOTH_UNROLL
-        for (int j = i + 1; j < end; ++j)
-        {
-          const Pack updated = v[j] - v[i] * this->L(j, i);
-          v[j] = v[i] != zero ? updated : v[j];
-        }
-      }
-      POLYSMOOTH_UNROLL
-      for (int j = end; j < K; ++j)
-      {
-        Pack c;
-        Splat(c, 0.0);
-        POLYSMOOTH_UNROLL
-        for (int col = begin; col < end; ++col)
-        {
-          c = this->L(j, col) * v[col] + c;
-        }
-        v[j] = c * minusOne + v[j];
-      }
-    }
-    // D^+.
-    Pack tiny;
-    Splat(tiny, std::numeric_limits<double>::min());
+    auto factors = [this](int i, int j) -> const Pack& { return this->L(i, j); };
+    SolveUnitLower<K>(factors, v);
     POLYSMOOTH_UNROLL
     for (int i = 0; i < K; ++i)
     {
-      const Pack d = this->L(i, i);
-      const Pack magnitude = d < zero ? zero - d : d;
-      const Pack quotient = v[i] / d;
-      v[i] = magnitude > tiny ? quotient : zero;
+      ApplyPseudoInversePivot(this->L(i, i), v[i]);
     }
-    // FixedLDLT::SolveUpper.
-    POLYSMOOTH_UNROLL
-    for (int end = K; end > 0; end -= Panel)
-    {
-      const int begin = std::max(0, end - Panel);
-      if (end < K)
-      {
-        POLYSMOOTH_UNROLL
-        for (int row = begin; row < end; ++row)
-        {
-          Pack lane0, lane1;
-          Splat(lane0, 0.0);
-          Splat(lane1, 0.0);
-          int j = end;
-          POLYSMOOTH_UNROLL
-          for (; j + 2 <= K; j += 2)
-          {
-            lane0 = this->L(j, row) * v[j] + lane0;
-            lane1 = this->L(j + 1, row) * v[j + 1] + lane1;
-          }
-          Pack c = lane0 + lane1;
-          POLYSMOOTH_UNROLL
-          for (; j < K; ++j)
-          {
-            c += this->L(j, row) * v[j];
-          }
-          v[row] += minusOne * c;
-        }
-      }
-      POLYSMOOTH_UNROLL
-      for (int i = end - 1; i >= begin; --i)
-      {
-        const int count = end - 1 - i;
-        if (count > 0)
-        {
-          Pack e[Panel];
-          POLYSMOOTH_UNROLL
-          for (int j = 0; j < count; ++j)
-          {
-            e[j] = this->L(i + 1 + j, i) * v[i + 1 + j];
-          }
-          Pack sum;
-          PacketSum(e, count, sum);
-          v[i] = v[i] - sum;
-        }
-      }
-    }
+    SolveUnitUpperOfTranspose<K>(factors, v);
     POLYSMOOTH_UNROLL
     for (int k = 0; k < K; ++k)
     {
@@ -916,47 +896,8 @@ public:
   }
 
 private:
-  static constexpr int Panel = 8;
-
   Pack& L(int i, int j) { return this->Factors[i * K + j]; }
   const Pack& L(int i, int j) const { return this->Factors[i * K + j]; }
-
-  // FixedLDLT::PacketSum on packs (into a reference: see Set()).
-  static POLYSMOOTH_INLINE void PacketSum(const Pack* e, int size, Pack& sum)
-  {
-    const int pairs = (size / 2) * 2;
-    const int quads = (size / 4) * 4;
-    if (pairs == 0)
-    {
-      sum = e[0];
-      return;
-    }
-    Pack p00 = e[0], p01 = e[1];
-    if (pairs > 2)
-    {
-      Pack p10 = e[2], p11 = e[3];
-      POLYSMOOTH_UNROLL
-      for (int i = 4; i < quads; i += 4)
-      {
-        p00 += e[i];
-        p01 += e[i + 1];
-        p10 += e[i + 2];
-        p11 += e[i + 3];
-      }
-      p00 += p10;
-      p01 += p11;
-      if (pairs > quads)
-      {
-        p00 += e[quads];
-        p01 += e[quads + 1];
-      }
-    }
-    sum = p00 + p01;
-    for (int i = pairs; i < size; ++i)
-    {
-      sum += e[i];
-    }
-  }
 
   Pack Factors[K * K]; // row-major, the lower triangle used: L below the diagonal, D on it
   int Permutation[Lanes][K]; // row k of lane l's permuted matrix is row Permutation[l][k]
