@@ -1069,6 +1069,12 @@ void SolveMomentLanes(int order, const Moments* moments, int n, PolynomialFit* f
   }
 }
 
+// The order VertexFitter tries first: the setting, within 1 .. MaximumOrder.
+int FittedOrder(const FitSettings& settings)
+{
+  return std::max(1, std::min(settings.Order, MaximumOrder));
+}
+
 // u = Q (x - origin), as LocalFrame::ToLocal, inlined into the neighbourhood loop.
 inline void ToFrame(const LocalFrame& frame, const double* x, double& u, double& v, double& w)
 {
@@ -1391,19 +1397,29 @@ POLYSMOOTH_MULTIVERSION int VertexFitter::Begin(const MeshTopology& topology,
   this->Kept = 1;
   this->Radius2 = 0.0;
   this->AppendKept(points, vertexNormals, frame, 0, cosine, erode);
-  const int order = std::max(1, std::min(settings.Order, MaximumOrder));
-  if (this->Kept < NumberOfCoefficients(order))
+  Moments& sums = *static_cast<Moments*>(moments);
+  sums.Order = 0;
+  return this->PrepareMoments(FittedOrder(settings), &sums) ? Ready : TooFew;
+}
+
+bool VertexFitter::PrepareMoments(int degree, void* moments) const
+{
+  Moments& sums = *static_cast<Moments*>(moments);
+  if (this->Kept < NumberOfCoefficients(degree))
   {
-    return TooFew;
+    return false;
   }
-  const double radius = std::sqrt(this->Radius2);
-  if (!(radius > 0.0) || !std::isfinite(radius))
+  if (sums.Order < degree)
   {
-    return TooFew;
+    const double radius = std::sqrt(this->Radius2);
+    if (!(radius > 0.0) || !std::isfinite(radius))
+    {
+      return false;
+    }
+    ComputeMoments<1>(degree, this->U.data(), this->V.data(), this->H.data(), this->Count,
+      this->Kept, radius, sums);
   }
-  ComputeMoments<1>(order, this->U.data(), this->V.data(), this->H.data(), this->Count,
-    this->Kept, radius, *static_cast<Moments*>(moments));
-  return Ready;
+  return true;
 }
 
 POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
@@ -1422,24 +1438,10 @@ POLYSMOOTH_MULTIVERSION bool VertexFitter::Fit(const MeshTopology& topology,
   }
   const bool erode = settings.ErosionAngle < 180.0;
   auto fitOrder = [&](int degree) {
-    if (this->Kept < NumberOfCoefficients(degree))
-    {
-      return false;
-    }
-    if (sums.Order < degree)
-    {
-      const double radius = std::sqrt(this->Radius2);
-      if (!(radius > 0.0) || !std::isfinite(radius))
-      {
-        return false;
-      }
-      ComputeMoments<1>(degree, this->U.data(), this->V.data(), this->H.data(), this->Count,
-        this->Kept, radius, sums);
-    }
-    return SolveMoments(degree, sums, fit);
+    return this->PrepareMoments(degree, &sums) && SolveMoments(degree, sums, fit);
   };
 
-  const int order = std::max(1, std::min(settings.Order, MaximumOrder));
+  const int order = FittedOrder(settings);
   if (start == Ready && SolveMoments(order, sums, fit))
   {
     return true;
@@ -1473,52 +1475,46 @@ void VertexFitter::FitFour(const MeshTopology& topology, const double* points,
   const double* vertexNormals, const double* medianNormals, const vtkIdType* ids, int n,
   const FitSettings& settings, PolynomialFit* fits, bool* fitted, bool* covered)
 {
-  const int order = std::max(1, std::min(settings.Order, MaximumOrder));
-  if (NumberOfCoefficients(order) <= 8)
+  const int order = FittedOrder(settings);
+  bool retry[Lanes];
+  std::fill(retry, retry + n, true);
+  // At orders 1 and 2 there is nothing to gain (the small solves are short): every vertex is
+  // fitted alone below.
+  if (NumberOfCoefficients(order) > 8)
   {
-    // Nothing to gain: the small solves are short.
+    Moments sums[Lanes];
+    int lane[Lanes]; // the vertices whose first solve runs side by side, as indices into ids
+    int ready = 0;
     for (int l = 0; l < n; ++l)
     {
       LocalFrame frame;
-      fitted[l] = this->Fit(
-        topology, points, vertexNormals, medianNormals, ids[l], settings, frame, fits[l]);
+      double cosine = 1.0;
+      const int start = this->Begin(topology, points, vertexNormals, medianNormals, ids[l],
+        settings, frame, cosine, &sums[ready]);
       covered[l] = this->Covered;
+      fitted[l] = false;
+      if (start == Ready)
+      {
+        lane[ready++] = l;
+      }
+      retry[l] = start == TooFew;
     }
-    return;
-  }
-  Moments sums[Lanes];
-  int lane[Lanes]; // the vertices whose first solve runs side by side, as indices into ids
-  int ready = 0;
-  bool retry[Lanes] = {};
-  for (int l = 0; l < n; ++l)
-  {
-    LocalFrame frame;
-    double cosine = 1.0;
-    const int start = this->Begin(topology, points, vertexNormals, medianNormals, ids[l],
-      settings, frame, cosine, &sums[ready]);
-    covered[l] = this->Covered;
-    fitted[l] = false;
-    if (start == Ready)
+    PolynomialFit solvedFits[Lanes];
+    bool solved[Lanes] = {};
+    SolveMomentLanes(order, sums, ready, solvedFits, solved);
+    for (int r = 0; r < ready; ++r)
     {
-      lane[ready++] = l;
-    }
-    retry[l] = start == TooFew;
-  }
-  PolynomialFit solvedFits[Lanes];
-  bool solved[Lanes] = {};
-  SolveMomentLanes(order, sums, ready, solvedFits, solved);
-  for (int r = 0; r < ready; ++r)
-  {
-    const int l = lane[r];
-    fitted[l] = solved[r];
-    retry[l] = !solved[r];
-    if (solved[r])
-    {
-      fits[l] = solvedFits[r];
+      const int l = lane[r];
+      fitted[l] = solved[r];
+      retry[l] = !solved[r];
+      if (solved[r])
+      {
+        fits[l] = solvedFits[r];
+      }
     }
   }
-  // The rest as Fit() alone: it makes the same first attempt (and fails it the same way), then
-  // grows the neighbourhood or lowers the order.
+  // The rest as Fit() alone: after a failed first solve it makes the same attempt (and fails it
+  // the same way), then grows the neighbourhood or lowers the order.
   for (int l = 0; l < n; ++l)
   {
     if (retry[l])

@@ -163,6 +163,9 @@ private:
   int Begin(const MeshTopology& topology, const double* points, const double* vertexNormals,
     const double* medianNormals, vtkIdType i, const FitSettings& settings, LocalFrame& frame,
     double& cosine, void* moments);
+  // Whether the kept points can be fitted at @p degree (enough of them, a usable radius), with
+  // the Moments @p moments then serving that degree (computed unless they already do).
+  bool PrepareMoments(int degree, void* moments) const;
   void AppendKept(const double* points, const double* vertexNormals, const LocalFrame& frame,
     std::size_t from, double cosine, bool erode);
 

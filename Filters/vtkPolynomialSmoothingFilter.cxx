@@ -105,11 +105,8 @@ struct JacobiUpdate
     {
       if (!this->Movable[i])
       {
-        const double* xi = this->Current + 3 * i;
-        std::copy(xi, xi + 3, this->Next + 3 * i);
-        this->Residual[i] = 0.0;
-        this->NeighborhoodSize[i] = 0;
-        this->Failed[i] = 0;
+        Stay(this->Current, i, this->Next + 3 * i, this->Residual[i], this->NeighborhoodSize[i],
+          this->Failed[i]);
         continue;
       }
       group[n++] = i;
@@ -126,15 +123,23 @@ struct JacobiUpdate
 
   void Reduce() {}
 
-  // Where vertex i goes with the outcome of its fit: the paper's step 7.
-  static void Place(const double* points, const double* medianNormals, vtkIdType i,
-    const polysmooth::PolynomialFit& fit, bool fitted, bool covered, double x[3],
-    double& residual, int& size, unsigned char& failed)
+  // Vertex i where it is, with no fit: the outcome of a vertex that is not movable.
+  static void Stay(const double* points, vtkIdType i, double x[3], double& residual, int& size,
+    unsigned char& failed)
   {
     const double* xi = points + 3 * i;
     std::copy(xi, xi + 3, x);
     residual = 0.0;
     size = 0;
+    failed = 0;
+  }
+
+  // Where vertex i goes with the outcome of its fit: the paper's step 7.
+  static void Place(const double* points, const double* medianNormals, vtkIdType i,
+    const polysmooth::PolynomialFit& fit, bool fitted, bool covered, double x[3],
+    double& residual, int& size, unsigned char& failed)
+  {
+    Stay(points, i, x, residual, size, failed);
     failed = (fitted ? 0 : NotFitted) | (covered ? CoveredComponent : 0);
     if (!fitted)
     {
@@ -157,11 +162,7 @@ struct JacobiUpdate
   {
     if (!movable[i])
     {
-      const double* xi = points + 3 * i;
-      std::copy(xi, xi + 3, x);
-      residual = 0.0;
-      size = 0;
-      failed = 0;
+      Stay(points, i, x, residual, size, failed);
       return;
     }
     polysmooth::LocalFrame frame;
