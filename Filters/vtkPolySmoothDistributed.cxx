@@ -768,7 +768,12 @@ bool DistributedMesh::ClosedVolume(
 {
   if (!this->Controller)
   {
-    return false;
+    if (topology.GetNumberOfFaces() == 0 || !topology.IsClosed())
+    {
+      return false;
+    }
+    volume = EnclosedVolume(topology, points);
+    return true;
   }
   // A point common to all ranks: the owned point of lowest global id.
   long long lowest = std::numeric_limits<long long>::max(), globalLowest = 0;

@@ -151,11 +151,12 @@ public:
     double& rms, double& maximum, double& percentile) const;
 
   /**
-   * Collective, parallel only (serial: returns false at once): whether the whole surface is
-   * closed (it has faces, every edge of an owned face is used by exactly two faces, no owned
-   * point is non-finite) and then its signed enclosed volume (divergence theorem over the owned
-   * faces, fanned from their first vertex, about a point common to all ranks) in @p volume.
-   * Needs one ghost level. Returns false and leaves @p volume alone when the surface is open.
+   * Collective: whether the whole surface is closed (it has faces, every edge of an owned face
+   * is used by exactly two faces, no owned point is non-finite) and then its signed enclosed
+   * volume (divergence theorem over the owned faces, fanned from their first vertex, about a
+   * point common to all ranks) in @p volume. Needs one ghost level. Serial: the same test on
+   * the whole mesh and EnclosedVolume(). Returns false and leaves @p volume alone when the
+   * surface is open.
    */
   bool ClosedVolume(const MeshTopology& topology, const double* points, double& volume) const;
 

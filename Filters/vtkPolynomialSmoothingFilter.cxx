@@ -551,22 +551,6 @@ double MeanResidual(const polysmooth::DistributedMesh& distributed,
   return sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
 }
 
-// Collective: whether the whole surface is closed and then its signed volume in @p volume.
-bool SurfaceVolume(const polysmooth::DistributedMesh& distributed,
-  const polysmooth::MeshTopology& topology, const double* points, double& volume)
-{
-  if (distributed.IsParallel())
-  {
-    return distributed.ClosedVolume(topology, points, volume);
-  }
-  if (!topology.IsClosed() || topology.GetNumberOfFaces() == 0)
-  {
-    return false;
-  }
-  volume = polysmooth::EnclosedVolume(topology, points);
-  return true;
-}
-
 // PreserveVolume, collective: move the points of @p current by t d_i along their offset
 // directions (polysmooth::ComputeOffsetDirections) with the t that makes the enclosed volume
 // @p target, by secant steps (the volume is a cubic in t, nearly linear over the offsets
@@ -588,7 +572,7 @@ bool RestoreVolume(const polysmooth::DistributedMesh& distributed,
     }
     distributed.UpdateGhosts(scratch.data(), 3);
     double volume = 0.0;
-    SurfaceVolume(distributed, topology, scratch.data(), volume);
+    distributed.ClosedVolume(topology, scratch.data(), volume);
     return volume;
   };
   // Secant steps from t = 0 and a small offset, until the volume is the target to rounding.
@@ -814,7 +798,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   vtkSMPThreadLocal<polysmooth::VertexFitter> fitters;
   double inputVolume = 0.0;
   const bool closed =
-    this->PreserveVolume && SurfaceVolume(distributed, topology, original.data(), inputVolume);
+    this->PreserveVolume && distributed.ClosedVolume(topology, original.data(), inputVolume);
 
   // The robust mode: its own iteration (filtered normals, face-based connected erosion,
   // multi-surface update), Jacobi only.

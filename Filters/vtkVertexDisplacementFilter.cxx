@@ -80,12 +80,6 @@ struct Surface
     polysmooth::ComputeVertexNormals(
       this->Topology, this->Points.data(), this->FaceNormals.data(), this->VertexNormals);
   }
-
-  // Closed: some face, every edge shared by exactly two faces, no face left out.
-  bool IsClosed() const
-  {
-    return this->HasFaces && this->Topology.IsClosed();
-  }
 };
 
 // Per-point output: the displacement vector, its magnitude and the signed measure
@@ -546,16 +540,6 @@ int vtkVertexDisplacementFilter::RequestData(vtkInformation* vtkNotUsed(request)
   this->RMSDisplacement = statistics.RMS;
   this->MaxDisplacement = statistics.Max;
   this->P95Displacement = statistics.P95;
-  if (!distributed.IsParallel() && referenceSurface.IsClosed())
-  {
-    this->ReferenceVolume =
-      polysmooth::EnclosedVolume(referenceSurface.Topology, referenceSurface.Points.data());
-  }
-  if (!distributed.IsParallel() && deformedSurface.IsClosed())
-  {
-    this->DeformedVolume =
-      polysmooth::EnclosedVolume(deformedSurface.Topology, deformedSurface.Points.data());
-  }
   distributedReference.ClosedVolume(
     referenceSurface.Topology, referenceSurface.Points.data(), this->ReferenceVolume);
   distributed.ClosedVolume(
