@@ -19,6 +19,7 @@
 
 #include "vtkPolySmoothTopology.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace polysmooth
@@ -33,9 +34,20 @@ inline bool IsDefined(const double* n)
 vtkIdType ComputeFaceNormals(
   const MeshTopology& topology, const double* points, std::vector<double>& faceNormals);
 
+/// The same into an array of 3 x faces doubles the caller allocated (every entry written).
+vtkIdType ComputeFaceNormals(
+  const MeshTopology& topology, const double* points, double* faceNormals);
+
 /// Angle-weighted unit vertex normals (paper eq. 8).
 void ComputeVertexNormals(const MeshTopology& topology, const double* points,
   const double* faceNormals, std::vector<double>& vertexNormals);
+
+/**
+ * The same into an array of 3 x points doubles the caller allocated, and, when
+ * @p medianNormals is not null, the median normals (as ComputeMedianNormals) in the same pass.
+ */
+void ComputeVertexNormals(const MeshTopology& topology, const double* points,
+  const double* faceNormals, double* vertexNormals, double* medianNormals);
 
 /// Median normals from face and vertex normals.
 void ComputeMedianNormals(const MeshTopology& topology, const double* faceNormals,
@@ -43,6 +55,13 @@ void ComputeMedianNormals(const MeshTopology& topology, const double* faceNormal
 
 /// Angle in radians between two unit vectors, accurate near 0 and pi.
 double AngleBetween(const double* a, const double* b);
+
+/**
+ * atan2(sines[k], cosines[k]) for sines[k] >= 0, k < count: the corner angles of the vertex
+ * normals' weights, four at a time without a branch, within 4 ulp of std::atan2.
+ */
+void ComputeCornerAngles(
+  const double* sines, const double* cosines, std::size_t count, double* angles);
 
 } // namespace polysmooth
 

@@ -781,7 +781,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
 
   std::vector<double> current = original;
   std::vector<double> next = original;
-  std::vector<double> faceNormals, vertexNormals, medianNormals;
+  // Allocated here, first touched by the parallel passes that fill them.
+  polysmooth::UninitializedArray<double> faceNormals, vertexNormals, medianNormals;
   std::vector<double> residual(static_cast<size_t>(numPoints), 0.0);
   std::vector<int> neighborhoodSize(static_cast<size_t>(numPoints), 0);
   std::vector<unsigned char> failed(static_cast<size_t>(numPoints), 0);
@@ -881,10 +882,12 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     }
     else
     {
-      degenerate = polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals);
-      polysmooth::ComputeVertexNormals(topology, current.data(), faceNormals.data(), vertexNormals);
-      polysmooth::ComputeMedianNormals(
-        topology, faceNormals.data(), vertexNormals.data(), medianNormals);
+      faceNormals.Allocate(3 * static_cast<size_t>(topology.GetNumberOfFaces()), false);
+      vertexNormals.Allocate(3 * static_cast<size_t>(numPoints), false);
+      medianNormals.Allocate(3 * static_cast<size_t>(numPoints), false);
+      degenerate = polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals.data());
+      polysmooth::ComputeVertexNormals(topology, current.data(), faceNormals.data(),
+        vertexNormals.data(), medianNormals.data());
       if (this->UpdateScheme == JACOBI || distributed.IsParallel())
       {
         JacobiUpdate update(topology, current.data(), next.data(), vertexNormals.data(),
