@@ -3,7 +3,14 @@
 // of a few settings, measured against the clean mesh. Prints a table; asserts nothing.
 //
 //   polysmooth_quality_benchmark [--data DIR] [--mesh fandisk|block|panel]... [--noise L]...
-//                                [--method noisy|paper|robust|sinc|laplace]...
+//                                [--method noisy|paper|robust|robust-novol|sinc|laplace]...
+//                                [--seeds N]
+//
+// robust-novol (the robust preset with PreserveVolume off) runs only when named. With --seeds N
+// above 1 every mesh and level is noised with N fixed seeds (the first is the seed of the
+// single-seed table), the table shows the means over the seeds, and a second table the spread of
+// the volume change on the closed meshes: PreserveVolume restores the noisy input's volume, so
+// the question is how far the noise alone moves it, seed to seed.
 #include "vtkPolySmoothNoiseStream.h"
 #include "vtkPolySmoothNormals.h"
 #include "vtkPolySmoothTopology.h"
@@ -131,6 +138,9 @@ struct Reference
   vtkSmartPointer<vtkStaticCellLocator> Locator;
   double MeanEdge = 0.0;
   double Volume = 0.0;
+  // sqrt(sum_i (g_i . n_i)^2) / |V|, g_i the gradient of the volume at vertex i: per unit sigma,
+  // the first-order standard deviation of the relative volume change the normal noise causes.
+  double VolumeSensitivity = 0.0;
   bool Closed = false;
 };
 
@@ -151,6 +161,55 @@ double SignedVolume(const polysmooth::MeshTopology& topology, const double* x)
     }
   }
   return volume;
+}
+
+// The volume is linear in each vertex (a face's term is a triple product of three distinct
+// vertices), so noise of zero mean leaves its expectation at the clean volume, and to first order
+// the change is sum_i sigma g_i (grad_i . n_i): its standard deviation is sigma times this sum's
+// root of squares. grad_i = 1/6 sum over the faces of i of (next x previous) corner, which on a
+// closed surface is one third of the area-weighted normal sum at i.
+double VolumeSensitivity(const Reference& ref)
+{
+  if (!ref.Closed || ref.Volume == 0.0)
+  {
+    return std::nan("");
+  }
+  const vtkIdType numPoints = ref.Topology.GetNumberOfPoints();
+  std::vector<double> gradient(static_cast<size_t>(3 * numPoints), 0.0);
+  const double* x = ref.Points.data();
+  for (vtkIdType f = 0; f < ref.Topology.GetNumberOfFaces(); ++f)
+  {
+    const vtkIdType* ids = ref.Topology.FaceBegin(f);
+    for (vtkIdType k = 1; k + 1 < ref.Topology.FaceSize(f); ++k)
+    {
+      // The triangle (a, b, c) of the fan adds a . (b x c) / 6, cyclic in its corners.
+      const vtkIdType corners[3] = { ids[0], ids[k], ids[k + 1] };
+      for (int c = 0; c < 3; ++c)
+      {
+        const double* b = x + 3 * corners[(c + 1) % 3];
+        const double* d = x + 3 * corners[(c + 2) % 3];
+        double* g = gradient.data() + 3 * corners[c];
+        g[0] += (b[1] * d[2] - b[2] * d[1]) / 6.0;
+        g[1] += (b[2] * d[0] - b[0] * d[2]) / 6.0;
+        g[2] += (b[0] * d[1] - b[1] * d[0]) / 6.0;
+      }
+    }
+  }
+  double sum2 = 0.0;
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    const double* g = gradient.data() + 3 * p;
+    const double* n = ref.VertexNormals.data() + 3 * p;
+    const double along = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+    sum2 += along * along;
+  }
+  return std::sqrt(sum2) / std::abs(ref.Volume);
+}
+
+double VolumeChange(const Reference& ref, const double* x)
+{
+  return ref.Closed ? 100.0 * (SignedVolume(ref.Topology, x) - ref.Volume) / std::abs(ref.Volume)
+                    : std::nan("");
 }
 
 std::vector<double> OneRingMeanCurvature(vtkPolyData* mesh)
@@ -178,6 +237,7 @@ void BuildReference(Reference& ref)
   polysmooth::ComputeVertexNormals(
     ref.Topology, ref.Points.data(), ref.FaceNormals.data(), ref.VertexNormals);
   ref.Volume = SignedVolume(ref.Topology, ref.Points.data());
+  ref.VolumeSensitivity = VolumeSensitivity(ref);
 
   // Feature edges: dihedral angle above 15 degrees. Ring distance of every vertex from them.
   const vtkIdType numPoints = ref.Topology.GetNumberOfPoints();
@@ -326,9 +386,7 @@ Metrics Measure(const Reference& ref, vtkPolyData* mesh)
     ++counted;
   }
   m.Distance = sumDistance / std::max<vtkIdType>(1, counted) / ref.MeanEdge;
-  m.VolumeChange = ref.Closed
-    ? 100.0 * (SignedVolume(ref.Topology, x.data()) - ref.Volume) / std::abs(ref.Volume)
-    : std::nan("");
+  m.VolumeChange = VolumeChange(ref, x.data());
 
   const std::vector<double> h = OneRingMeanCurvature(mesh);
   double sum = 0.0, sum2 = 0.0;
@@ -371,11 +429,14 @@ std::vector<Candidate> PaperCandidates()
             } } };
 }
 
-std::vector<Candidate> RobustCandidates()
+// preserveVolume false: the robust preset without the final volume restoration, to see what the
+// restoration adds on closed meshes.
+std::vector<Candidate> RobustCandidates(bool preserveVolume)
 {
-  return { { "defaults", [](vtkPolyData* in) {
+  return { { "defaults", [=](vtkPolyData* in) {
               vtkNew<vtkPolynomialSmoothingFilter> filter;
               filter->SetPresetToRobust();
+              filter->SetPreserveVolume(preserveVolume);
               filter->SetInputData(in);
               filter->Update();
               return Copy(filter->GetOutput());
@@ -429,6 +490,9 @@ std::vector<Candidate> LaplaceCandidates()
   return out;
 }
 
+// The width of the method column: 7, or the longest method asked for when it is longer.
+int MethodWidth = 7;
+
 void PrintRow(const char* mesh, double level, const char* method, const std::string& setting,
   const Metrics& m, double seconds)
 {
@@ -441,15 +505,93 @@ void PrintRow(const char* mesh, double level, const char* method, const std::str
   {
     std::snprintf(volume, sizeof(volume), "%+8.3f", m.VolumeChange);
   }
-  std::printf("| %-7s | %4.2f | %-7s | %6.2f | %6.2f | %6.3f | %s | %7.4f | %6.2f | %s\n", mesh,
-    level, method, m.NormalError, m.FeatureError, m.Distance, volume, m.CurvatureNoise, seconds,
-    setting.c_str());
+  std::printf("| %-7s | %4.2f | %-*s | %6.2f | %6.2f | %6.3f | %s | %7.4f | %6.2f | %s\n", mesh,
+    level, MethodWidth, method, m.NormalError, m.FeatureError, m.Distance, volume,
+    m.CurvatureNoise, seconds, setting.c_str());
   std::fflush(stdout);
+}
+
+// Each metric's mean over the seeds; with one seed, that seed's metrics to the bit.
+Metrics MeanMetrics(const std::vector<Metrics>& all)
+{
+  Metrics mean;
+  for (const Metrics& m : all)
+  {
+    mean.NormalError += m.NormalError;
+    mean.FeatureError += m.FeatureError;
+    mean.Distance += m.Distance;
+    mean.VolumeChange += m.VolumeChange;
+    mean.CurvatureNoise += m.CurvatureNoise;
+  }
+  const double n = static_cast<double>(all.size());
+  mean.NormalError /= n;
+  mean.FeatureError /= n;
+  mean.Distance /= n;
+  mean.VolumeChange /= n;
+  mean.CurvatureNoise /= n;
+  return mean;
+}
+
+// The target for the volume change on closed meshes, in percent.
+constexpr double VolumeTarget = 0.3;
+
+// The volume change of one method over the seeds of one mesh and level, beside the noisy
+// input's, which PreserveVolume restores.
+struct VolumeSpread
+{
+  const char* Mesh;
+  double Level;
+  std::string Method;
+  double Predicted; // first-order standard deviation of the input's change, percent
+  std::vector<double> Input;
+  std::vector<double> Output;
+};
+
+void PrintVolumeSpread(const VolumeSpread& v)
+{
+  const size_t n = v.Output.size();
+  const double count = static_cast<double>(n);
+  double meanIn = 0.0, meanOut = 0.0, meanAbs = 0.0;
+  int within = 0;
+  for (size_t k = 0; k < n; ++k)
+  {
+    meanIn += v.Input[k] / count;
+    meanOut += v.Output[k] / count;
+    meanAbs += std::abs(v.Output[k]) / count;
+    within += std::abs(v.Output[k]) <= VolumeTarget ? 1 : 0;
+  }
+  double varIn = 0.0, varOut = 0.0, cov = 0.0;
+  for (size_t k = 0; k < n; ++k)
+  {
+    varIn += (v.Input[k] - meanIn) * (v.Input[k] - meanIn);
+    varOut += (v.Output[k] - meanOut) * (v.Output[k] - meanOut);
+    cov += (v.Input[k] - meanIn) * (v.Output[k] - meanOut);
+  }
+  const double deviation = std::sqrt(varOut / (count - 1.0));
+  char correlation[32];
+  if (varIn > 0.0 && varOut > 0.0)
+  {
+    std::snprintf(correlation, sizeof(correlation), "%+10.4f", cov / std::sqrt(varIn * varOut));
+  }
+  else
+  {
+    std::snprintf(correlation, sizeof(correlation), "%10s", "-");
+  }
+  std::printf("| %-7s | %4.2f | %-*s | %+8.3f | %7.3f | %7.3f | %8.3f | %4d/%-4zu | %s |\n", v.Mesh,
+    v.Level, MethodWidth, v.Method.c_str(), meanOut, deviation, v.Predicted, meanAbs, within, n,
+    correlation);
 }
 
 bool Contains(const std::vector<std::string>& list, const std::string& item)
 {
   return list.empty() || std::find(list.begin(), list.end(), item) != list.end();
+}
+
+// Seed k of a noise level: seed 0 is the single-seed table's; the others are a million apart,
+// clear of every level's seed 0 (1000 + 1000 x level).
+std::uint64_t NoiseSeed(double level, int k)
+{
+  return 1000 + static_cast<std::uint64_t>(level * 1000) + 1000000 * static_cast<std::uint64_t>(k);
 }
 } // namespace
 
@@ -458,6 +600,7 @@ int main(int argc, char* argv[])
   std::string dataDir = POLYSMOOTH_SHARED_DATA_DIR;
   std::vector<std::string> meshes, methods;
   std::vector<double> levels;
+  int seeds = 1;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
@@ -477,11 +620,15 @@ int main(int argc, char* argv[])
     {
       methods.emplace_back(argv[++a]);
     }
+    else if (arg == "--seeds" && a + 1 < argc && std::atoi(argv[a + 1]) >= 1)
+    {
+      seeds = std::atoi(argv[++a]);
+    }
     else
     {
       std::fprintf(stderr,
         "usage: %s [--data DIR] [--mesh fandisk|block|panel]... [--noise LEVEL]... "
-        "[--method noisy|paper|robust|sinc|laplace]...\n",
+        "[--method noisy|paper|robust|robust-novol|sinc|laplace]... [--seeds N]\n",
         argv[0]);
       return 2;
     }
@@ -490,17 +637,30 @@ int main(int argc, char* argv[])
   {
     levels = { 0.1, 0.2, 0.3, 0.4, 0.5 };
   }
+  for (const std::string& method : methods)
+  {
+    MethodWidth = std::max(MethodWidth, static_cast<int>(method.size()));
+  }
 
   std::printf("Noise: Gaussian along the clean angle-weighted vertex normals, sigma = level x mean "
               "edge length.\nerr: mean face-normal error (degrees), all faces / faces within 2 "
               "rings of an edge with dihedral > 15 deg; dist: mean vertex distance to the clean "
               "surface (edge lengths); vol: signed volume change (%%); curv: std of (H - H_clean) "
               "x edge over smooth interior vertices; s: seconds. VTK filters at their best "
-              "setting (lowest err all).\n\n");
-  std::printf("| mesh    | noise| method  | err    | err ft | dist   | vol %%    | curv    | s      "
-              "| setting\n");
-  std::printf("|---------|------|---------|--------|--------|--------|----------|---------|--------"
-              "|--------\n");
+              "setting (lowest err all).\n");
+  if (seeds > 1)
+  {
+    std::printf("Each row: the mean over %d seeds (the VTK filters at their best setting for "
+                "each seed).\n",
+      seeds);
+  }
+  const std::string methodRule(static_cast<size_t>(MethodWidth) + 2, '-');
+  std::printf("\n| mesh    | noise| %-*s | err    | err ft | dist   | vol %%    | curv    | s      "
+              "| setting\n",
+    MethodWidth, "method");
+  std::printf("|---------|------|%s|--------|--------|--------|----------|---------|--------"
+              "|--------\n",
+    methodRule.c_str());
 
   struct Input
   {
@@ -517,11 +677,18 @@ int main(int argc, char* argv[])
         return Copy(source->GetOutput());
       } },
   };
-  const std::vector<std::pair<const char*, std::vector<Candidate>>> families = { { "paper",
-                                                                                   PaperCandidates() },
-    { "robust", RobustCandidates() }, { "sinc", SincCandidates() },
-    { "laplace", LaplaceCandidates() } };
+  struct Family
+  {
+    const char* Name;
+    std::vector<Candidate> Candidates;
+    bool OnlyWhenNamed; // a variant for a question, not a row of the full table
+  };
+  const std::vector<Family> families = { { "paper", PaperCandidates(), false },
+    { "robust", RobustCandidates(true), false },
+    { "robust-novol", RobustCandidates(false), true }, { "sinc", SincCandidates(), false },
+    { "laplace", LaplaceCandidates(), false } };
 
+  std::vector<VolumeSpread> spreads;
   for (const Input& input : inputs)
   {
     if (!Contains(meshes, input.Name))
@@ -540,38 +707,99 @@ int main(int argc, char* argv[])
     for (size_t l = 0; l < levels.size(); ++l)
     {
       const double level = levels[l];
-      const auto noisy = MakeNoisy(ref, level, 1000 + static_cast<std::uint64_t>(level * 1000));
+      std::vector<vtkSmartPointer<vtkPolyData>> noisy;
+      std::vector<double> noisyVolume;
+      for (int k = 0; k < seeds; ++k)
+      {
+        noisy.push_back(MakeNoisy(ref, level, NoiseSeed(level, k)));
+        noisyVolume.push_back(VolumeChange(ref, polysmooth::CopyPoints(noisy.back()).data()));
+      }
+      // The spread of the noisy input's own change is the reference of every method's.
+      const bool spread = seeds > 1 && ref.Closed;
+      const double predicted = 100.0 * level * ref.MeanEdge * ref.VolumeSensitivity;
+      if (spread)
+      {
+        spreads.push_back({ input.Name, level, "noisy", predicted, noisyVolume, noisyVolume });
+      }
       if (Contains(methods, "noisy"))
       {
-        PrintRow(input.Name, level, "noisy", "", Measure(ref, noisy), 0.0);
+        std::vector<Metrics> all;
+        for (const auto& mesh : noisy)
+        {
+          all.push_back(Measure(ref, mesh));
+        }
+        PrintRow(input.Name, level, "noisy", "", MeanMetrics(all), 0.0);
       }
-      for (const auto& family : families)
+      for (const Family& family : families)
       {
-        if (!Contains(methods, family.first))
+        if (!Contains(methods, family.Name) || (family.OnlyWhenNamed && methods.empty()))
         {
           continue;
         }
-        Metrics best;
-        std::string bestSetting;
-        double bestSeconds = 0.0;
-        bool first = true;
-        for (const Candidate& candidate : family.second)
+        std::vector<Metrics> all;
+        std::vector<std::string> settings;
+        double seconds = 0.0;
+        for (const auto& mesh : noisy)
         {
-          const auto start = std::chrono::steady_clock::now();
-          const auto out = candidate.Run(noisy);
-          const double seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          const Metrics m = Measure(ref, out);
-          if (first || m.NormalError < best.NormalError)
+          Metrics best;
+          std::string bestSetting;
+          double bestSeconds = 0.0;
+          bool first = true;
+          for (const Candidate& candidate : family.Candidates)
           {
-            best = m;
-            bestSetting = candidate.Setting;
-            bestSeconds = seconds;
-            first = false;
+            const auto start = std::chrono::steady_clock::now();
+            const auto out = candidate.Run(mesh);
+            const double elapsed =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const Metrics m = Measure(ref, out);
+            if (first || m.NormalError < best.NormalError)
+            {
+              best = m;
+              bestSetting = candidate.Setting;
+              bestSeconds = elapsed;
+              first = false;
+            }
           }
+          all.push_back(best);
+          settings.push_back(bestSetting);
+          seconds += bestSeconds / seeds;
         }
-        PrintRow(input.Name, level, family.first, bestSetting, best, bestSeconds);
+        const bool sameSetting =
+          std::count(settings.begin(), settings.end(), settings.front()) == seeds;
+        PrintRow(input.Name, level, family.Name,
+          sameSetting ? settings.front() : "varies; seed 0: " + settings.front(),
+          MeanMetrics(all), seconds);
+        if (spread)
+        {
+          VolumeSpread v{ input.Name, level, family.Name, predicted, noisyVolume, {} };
+          for (const Metrics& m : all)
+          {
+            v.Output.push_back(m.VolumeChange);
+          }
+          spreads.push_back(v);
+        }
       }
+    }
+  }
+
+  if (!spreads.empty())
+  {
+    std::printf("\nVolume change over %d seeds, closed meshes: mean and standard deviation of the "
+                "signed change (%%); pred: the first-order standard deviation of the noisy "
+                "input's change, sigma x sqrt(sum_i (grad_i V . n_i)^2) / V from the clean mesh "
+                "(noisy rows: check it against std); mean abs: mean |change| (%%); within: seeds "
+                "within %.1f %%; corr: correlation with the noisy input's change over the seeds. "
+                "PreserveVolume restores the noisy input's volume.\n\n",
+      seeds, VolumeTarget);
+    std::printf("| mesh    | noise| %-*s | mean %%   | std %%   | pred %%  | mean abs | within    "
+                "| corr       |\n",
+      MethodWidth, "method");
+    std::printf("|---------|------|%s|----------|---------|---------|----------|-----------"
+                "|------------|\n",
+      methodRule.c_str());
+    for (const VolumeSpread& v : spreads)
+    {
+      PrintVolumeSpread(v);
     }
   }
   return 0;

@@ -1,6 +1,7 @@
 #!/bin/sh
 # Build the quality benchmark in BUILD (default ./build) and print its table, on 2 threads.
-#   QualityBenchmark/run.sh [BUILD] [benchmark options: --mesh NAME --noise LEVEL --method NAME]
+#   QualityBenchmark/run.sh [BUILD] [benchmark options: --mesh NAME --noise LEVEL --method NAME
+#                                   --seeds N]
 set -e
 build=${1:-build}
 [ $# -gt 0 ] && shift
