@@ -5,7 +5,8 @@
 // gets its own process).
 //
 //   PolySmoothBenchmark [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]
-//                       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N] [--schedule]
+//                       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N]
+//                       [--schedule | --machine]
 //
 // Sweep (default): one iteration per order and constant width, at each thread count. The time
 // of an iteration is that of a one-iteration run minus that of a zero-iteration run (the fixed
@@ -13,6 +14,11 @@
 // (polysmooth::MeshTopology::Build: faces, adjacency, 1-rings).
 // --schedule: the paper's full schedule (order 3, widths 6 down to 2, 10 iterations, erosion
 // 5 degrees unless --erosion says otherwise) at one thread count, one markdown row.
+// --machine: what two threads can gain on this machine at all, from two kernels that touch no
+// memory: one that keeps the vector units busy every cycle (as the fit's SIMD loops try to),
+// one that waits on a chain of dependent operations. Two virtual cores that are hyperthreads
+// of one physical core (the guest cannot tell) give the second kernel 2 x and the first far
+// less; the smoothing's speed-up is bounded by the first.
 //
 // Every figure is the wall time of a run, the shortest of --repeat N (default 1): the sweep
 // makes N rounds of all its cases at all thread counts, the schedule N runs in a row. On a
@@ -38,6 +44,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <thread>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -382,6 +389,121 @@ auto Fastest(int repeat, F&& run) -> decltype(run())
 }
 
 //------------------------------------------------------------------------------------------------
+// The machine's own two-thread ceiling
+
+// Twelve independent chains of four-wide multiply-adds: more than the latency of a multiply
+// and an add times the units that issue them, so the vector units, not the chains, set the pace.
+POLYSMOOTH_MULTIVERSION double ThroughputKernel(long rounds)
+{
+#if defined(__GNUC__)
+  typedef double Quad __attribute__((vector_size(4 * sizeof(double))));
+  const Quad m = { 1.0000001, 1.0000002, 1.0000003, 1.0000004 };
+  const Quad c = { 1e-7, 2e-7, 3e-7, 4e-7 };
+  Quad a[12];
+  for (int k = 0; k < 12; ++k)
+  {
+    a[k] = Quad{ 1.0 * k, 1.0 * k + 0.25, 1.0 * k + 0.5, 1.0 * k + 0.75 };
+  }
+  for (long r = 0; r < rounds; ++r)
+  {
+    for (int k = 0; k < 12; ++k)
+    {
+      a[k] = a[k] * m + c;
+    }
+  }
+  double sum = 0.0;
+  for (int k = 0; k < 12; ++k)
+  {
+    sum += (a[k][0] + a[k][1]) + (a[k][2] + a[k][3]);
+  }
+  return sum;
+#else
+  double a[48];
+  for (int k = 0; k < 48; ++k)
+  {
+    a[k] = 0.25 * k;
+  }
+  for (long r = 0; r < rounds; ++r)
+  {
+    for (int k = 0; k < 48; ++k)
+    {
+      a[k] = a[k] * 1.0000001 + 1e-7;
+    }
+  }
+  double sum = 0.0;
+  for (int k = 0; k < 48; ++k)
+  {
+    sum += a[k];
+  }
+  return sum;
+#endif
+}
+
+// One chain of dependent multiply-adds: every operation waits for the one before.
+double LatencyKernel(long rounds)
+{
+  double x = 1.0, y = 0.5;
+  for (long r = 0; r < rounds; ++r)
+  {
+    x = x * 1.0000001 + y;
+    y = y * 0.9999999 - 1e-9;
+  }
+  return x + y;
+}
+
+// Seconds for @p threads threads to run @p kernel once each, side by side.
+double RunSideBySide(int threads, double (*kernel)(long), long rounds)
+{
+  std::vector<double> results(static_cast<size_t>(threads));
+  return Time([&] {
+    std::vector<std::thread> workers;
+    for (int t = 0; t < threads; ++t)
+    {
+      workers.emplace_back([&, t] { results[t] = kernel(rounds); });
+    }
+    for (std::thread& w : workers)
+    {
+      w.join();
+    }
+  }).Wall +
+    0.0 * results[0]; // the results are used, so the kernels are not optimised away
+}
+
+void Machine(int most, int repeat)
+{
+  struct Kernel
+  {
+    const char* Name;
+    double (*Run)(long);
+    long Rounds;
+    double One = 0.0;
+    double Many = 0.0;
+  };
+  Kernel kernels[] = { { "vector throughput (12 chains of 4-wide multiply-adds)", ThroughputKernel,
+                         20000000 },
+    { "latency (one chain of dependent multiply-adds)", LatencyKernel, 100000000 } };
+  // Interleaved rounds, the fastest of each kept, as in the sweep.
+  for (int round = 0; round < std::max(3, repeat); ++round)
+  {
+    for (Kernel& k : kernels)
+    {
+      const double one = RunSideBySide(1, k.Run, k.Rounds);
+      const double many = RunSideBySide(most, k.Run, k.Rounds);
+      k.One = round == 0 ? one : std::min(k.One, one);
+      k.Many = round == 0 ? many : std::min(k.Many, many);
+    }
+  }
+  std::printf("| kernel (no memory traffic) | 1 thread (s) | %d threads side by side (s) | "
+              "speed-up |\n|---|---:|---:|---:|\n",
+    most);
+  for (const Kernel& k : kernels)
+  {
+    std::printf("| %s | %.3f | %.3f | %.2f |\n", k.Name, k.One, k.Many, most * k.One / k.Many);
+  }
+  std::printf("\n");
+}
+
+//------------------------------------------------------------------------------------------------
 // Command line
 
 std::vector<int> ParseList(const char* text)
@@ -405,6 +527,7 @@ struct Options
   double Erosion = -1.0; // sweep: 180, schedule: 5
   int Repeat = 1;
   bool Schedule = false;
+  bool Machine = false;
 };
 
 bool Parse(int argc, char* argv[], Options& options)
@@ -416,6 +539,10 @@ bool Parse(int argc, char* argv[], Options& options)
     if (arg == "--schedule")
     {
       options.Schedule = true;
+    }
+    else if (arg == "--machine")
+    {
+      options.Machine = true;
     }
     else if (arg == "--mesh" && hasValue)
     {
@@ -445,7 +572,7 @@ bool Parse(int argc, char* argv[], Options& options)
     {
       std::fprintf(stderr,
         "usage: %s [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]\n"
-        "       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N] [--schedule]\n",
+        "       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N] [--schedule | --machine]\n",
         argv[0]);
       return false;
     }
@@ -627,6 +754,11 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr, "warning: SMP backend is %s, thread counts have no effect\n",
       vtkSMPTools::GetBackend());
+  }
+  if (options.Machine)
+  {
+    Machine(options.Threads.back(), options.Repeat);
+    return 0;
   }
   vtkSmartPointer<vtkPolyData> mesh = choice->Make();
   if (options.Schedule)

@@ -40,6 +40,18 @@ echo
 
 run() { "$bench" --repeat "$repeat" "$@" 2>/dev/null; }
 
+# What two threads can gain here at all (virtual cores may be hyperthreads of one physical
+# core): before the sweeps and again after them, since a shared host changes under the run.
+machine() {
+  echo "### This machine's two-thread ceiling ($1)"
+  echo
+  echo "Two kernels that touch no memory, 1 thread and then 2 side by side doing the same work each,"
+  echo "the fastest of $repeat rounds (at least 3): speed-up = 2 x (1-thread time) / (2-thread time)."
+  echo
+  "$bench" --repeat "$repeat" --machine --threads 1,2 2>/dev/null
+}
+machine "before the sweeps"
+
 if [ "$quick" = 1 ]; then
   run --mesh panel100k --orders 3 --widths 3,6 --threads 1,2
   meshes_schedule=(panel1m)
@@ -69,4 +81,5 @@ for mesh in "${meshes_schedule[@]}"; do
   done
 done
 echo
+machine "after the runs"
 echo "Load average after: $(cut -d' ' -f1-3 /proc/loadavg); the whole benchmark took $(( $(date +%s) - start )) s."

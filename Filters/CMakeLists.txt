@@ -18,3 +18,10 @@ vtk_module_add_module(PolySmooth::Filters
   PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS vtkPolySmoothNoiseStream.h)
 vtk_module_link(PolySmooth::Filters PRIVATE Eigen3::Eigen)
+
+# The private helpers are exported for the tests and the benchmark, but nothing interposes
+# them: calls inside the library bind directly (no PLT) and may be inlined. The same code
+# and the same bits, fewer indirect calls in the hot loops.
+if (CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  vtk_module_compile_options(PolySmooth::Filters PRIVATE -fno-semantic-interposition)
+endif ()

@@ -180,6 +180,19 @@ double Distance(const double* a, const double* b)
     (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
+// The convergence table's figures of one block of points (FigureBlock of them).
+struct IterationFigures
+{
+  double MaxMove = 0.0;
+  double SumMove = 0.0;
+  double MaxDisplacement = 0.0;
+  double SumDisplacement = 0.0;
+  vtkIdType Counted = 0;
+  vtkIdType Unmoved = 0;
+  vtkIdType Covered = 0;
+};
+constexpr vtkIdType FigureBlock = 4096;
+
 // Number of referenced points whose exact coordinates another referenced point has too, one
 // point of each such group not counted: the referenced points minus their distinct positions.
 // Equal positions hash alike: the points are bucketed by the top bits of their hash (a counting
@@ -786,7 +799,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   std::vector<double> residual(static_cast<size_t>(numPoints), 0.0);
   std::vector<int> neighborhoodSize(static_cast<size_t>(numPoints), 0);
   std::vector<unsigned char> failed(static_cast<size_t>(numPoints), 0);
-  std::vector<double> moves(static_cast<size_t>(numPoints)), displacements(moves.size());
+  std::vector<IterationFigures> figures;
   const double meanEdge = distributed.MeanEdgeLength(topology, original.data());
   if (this->UpdateScheme == GAUSS_SEIDEL && distributed.IsParallel() &&
     distributed.GetLocalProcessId() == 0)
@@ -920,36 +933,51 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
 
     distributed.UpdateGhosts(next.data(), 3);
 
-    // Figures over the points with finite coordinates: the distances in parallel, the sums in
-    // point order (thread independent).
-    vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType p = begin; p < end; ++p)
+    // Figures over the owned points with finite coordinates, in blocks of points summed in
+    // parallel and then added in block order: the same sums whatever the threads.
+    const vtkIdType numBlocks = (numPoints + FigureBlock - 1) / FigureBlock;
+    figures.assign(static_cast<size_t>(numBlocks), IterationFigures());
+    vtkSMPTools::For(0, numBlocks, 1, [&](vtkIdType first, vtkIdType last) {
+      for (vtkIdType b = first; b < last; ++b)
       {
-        moves[p] = Distance(next.data() + 3 * p, current.data() + 3 * p);
-        displacements[p] = Distance(next.data() + 3 * p, original.data() + 3 * p);
+        IterationFigures& f = figures[b];
+        for (vtkIdType p = b * FigureBlock, end = std::min(numPoints, p + FigureBlock); p < end;
+             ++p)
+        {
+          f.Unmoved += (failed[p] & NotFitted) ? 1 : 0;
+          f.Covered += (failed[p] & CoveredComponent) ? 1 : 0;
+          if ((topology.Flags(p) & polysmooth::NonFinite) || !distributed.IsOwned(p))
+          {
+            continue;
+          }
+          const double move = Distance(next.data() + 3 * p, current.data() + 3 * p);
+          const double displacement = Distance(next.data() + 3 * p, original.data() + 3 * p);
+          f.MaxMove = std::max(f.MaxMove, move);
+          f.SumMove += move;
+          f.MaxDisplacement = std::max(f.MaxDisplacement, displacement);
+          f.SumDisplacement += displacement;
+          ++f.Counted;
+        }
       }
     });
-    double maxMove = 0.0, sumMove = 0.0, maxDisplacement = 0.0, sumDisplacement = 0.0;
-    vtkIdType counted = 0;
-    for (vtkIdType p = 0; p < numPoints; ++p)
+    IterationFigures all;
+    for (const IterationFigures& f : figures)
     {
-      if ((topology.Flags(p) & polysmooth::NonFinite) || !distributed.IsOwned(p))
-      {
-        continue;
-      }
-      maxMove = std::max(maxMove, moves[p]);
-      sumMove += moves[p];
-      maxDisplacement = std::max(maxDisplacement, displacements[p]);
-      sumDisplacement += displacements[p];
-      ++counted;
+      all.MaxMove = std::max(all.MaxMove, f.MaxMove);
+      all.SumMove += f.SumMove;
+      all.MaxDisplacement = std::max(all.MaxDisplacement, f.MaxDisplacement);
+      all.SumDisplacement += f.SumDisplacement;
+      all.Counted += f.Counted;
+      all.Unmoved += f.Unmoved;
+      all.Covered += f.Covered;
     }
+    double maxMove = all.MaxMove, sumMove = all.SumMove;
+    double maxDisplacement = all.MaxDisplacement, sumDisplacement = all.SumDisplacement;
     distributed.Reduce({ &sumMove, &sumDisplacement }, { &maxMove, &maxDisplacement });
-    counted = distributed.SumCount(counted);
+    const vtkIdType counted = distributed.SumCount(all.Counted);
     current.swap(next);
-    const vtkIdType unmoved = distributed.SumCount(std::count_if(
-      failed.begin(), failed.end(), [](unsigned char f) { return (f & NotFitted) != 0; }));
-    covered = std::max<vtkIdType>(covered, distributed.SumCount(std::count_if(failed.begin(),
-      failed.end(), [](unsigned char f) { return (f & CoveredComponent) != 0; })));
+    const vtkIdType unmoved = distributed.SumCount(all.Unmoved);
+    covered = std::max<vtkIdType>(covered, distributed.SumCount(all.Covered));
     this->NumberOfUnmovedVertices = unmoved;
     ++this->NumberOfIterationsRun;
 
