@@ -12,12 +12,19 @@ namespace polysmooth
 
 namespace
 {
-inline double Angle(const double* a, const double* b)
+// |a x b| and a . b: the sine and cosine of the angle of a and b, times |a| |b|.
+inline void SineAndCosine(const double* a, const double* b, double& sine, double& cosine)
 {
   const double c[3] = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
     a[0] * b[1] - a[1] * b[0] };
-  const double sine = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-  const double cosine = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  sine = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+  cosine = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+inline double Angle(const double* a, const double* b)
+{
+  double sine, cosine;
+  SineAndCosine(a, b, sine, cosine);
   return std::atan2(sine, cosine);
 }
 
@@ -260,10 +267,7 @@ POLYSMOOTH_MULTIVERSION void VertexNormalsOf(const MeshTopology& topology, const
           {
             continue;
           }
-          const double c[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-            e1[0] * e2[1] - e1[1] * e2[0] };
-          scratch.Sines[corners] = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-          scratch.Cosines[corners] = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+          SineAndCosine(e1, e2, scratch.Sines[corners], scratch.Cosines[corners]);
           scratch.Faces[corners] = faces[k];
           ++corners;
         }
