@@ -523,11 +523,7 @@ vtkIdType RobustIteration::Run(const MeshTopology& topology, const double* curre
   const RobustSettings& settings, std::vector<RobustOutcome>& outcomes)
 {
   const vtkIdType numPoints = topology.GetNumberOfPoints();
-  const vtkIdType degenerate = ComputeFaceNormals(topology, current, this->FaceNormals);
-  FilterFaceNormals(topology, this->Neighborhoods, current, filter, this->FaceNormals);
-  ComputeVertexNormals(topology, current, this->FaceNormals.data(), this->VertexNormals);
-  ComputeMedianNormals(
-    topology, this->FaceNormals.data(), this->VertexNormals.data(), this->MedianNormals);
+  const vtkIdType degenerate = this->FilteredNormals(topology, current, filter);
   outcomes.assign(static_cast<size_t>(numPoints), RobustOutcome());
   vtkSMPThreadLocal<RobustVertexUpdater> updaters;
   vtkSMPTools::For(0, numPoints, 1024, [&](vtkIdType begin, vtkIdType end) {
@@ -548,14 +544,23 @@ vtkIdType RobustIteration::Run(const MeshTopology& topology, const double* curre
   return degenerate;
 }
 
+vtkIdType RobustIteration::FilteredNormals(
+  const MeshTopology& topology, const double* current, const NormalFilterSettings& filter)
+{
+  const vtkIdType degenerate = ComputeFaceNormals(topology, current, this->FaceNormals);
+  FilterFaceNormals(topology, this->Neighborhoods, current, filter, this->FaceNormals);
+  const size_t size = 3 * static_cast<size_t>(topology.GetNumberOfPoints());
+  this->VertexNormals.resize(size);
+  this->MedianNormals.resize(size);
+  ComputeVertexNormals(topology, current, this->FaceNormals.data(), this->VertexNormals.data(),
+    this->MedianNormals.data());
+  return degenerate;
+}
+
 void RobustIteration::PrepareAlignment(
   const MeshTopology& topology, const double* current, const NormalFilterSettings& filter)
 {
-  ComputeFaceNormals(topology, current, this->FaceNormals);
-  FilterFaceNormals(topology, this->Neighborhoods, current, filter, this->FaceNormals);
-  ComputeVertexNormals(topology, current, this->FaceNormals.data(), this->VertexNormals);
-  ComputeMedianNormals(
-    topology, this->FaceNormals.data(), this->VertexNormals.data(), this->MedianNormals);
+  this->FilteredNormals(topology, current, filter);
 }
 
 void RobustIteration::Align(const MeshTopology& topology, const double* current, double* next,

@@ -202,6 +202,11 @@ public:
   const std::vector<double>& GetVertexNormals() const { return this->VertexNormals; }
 
 private:
+  // Face normals of @p current after @p filter's passes, and the vertex and median normals
+  // they give (one pass); returns the number of degenerate faces.
+  vtkIdType FilteredNormals(
+    const MeshTopology& topology, const double* current, const NormalFilterSettings& filter);
+
   FaceNeighborhoods Neighborhoods;
   std::vector<double> FaceNormals;
   std::vector<double> VertexNormals;
