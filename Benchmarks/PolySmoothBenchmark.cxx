@@ -451,22 +451,24 @@ double LatencyKernel(long rounds)
   return x + y;
 }
 
-// Seconds for @p threads threads to run @p kernel once each, side by side.
+// Seconds for @p threads threads to run @p kernel once each, side by side. Each result goes to
+// a volatile, so the kernels are not optimised away.
 double RunSideBySide(int threads, double (*kernel)(long), long rounds)
 {
-  std::vector<double> results(static_cast<size_t>(threads));
   return Time([&] {
     std::vector<std::thread> workers;
     for (int t = 0; t < threads; ++t)
     {
-      workers.emplace_back([&, t] { results[t] = kernel(rounds); });
+      workers.emplace_back([&] {
+        volatile double result = kernel(rounds);
+        (void)result;
+      });
     }
     for (std::thread& w : workers)
     {
       w.join();
     }
-  }).Wall +
-    0.0 * results[0]; // the results are used, so the kernels are not optimised away
+  }).Wall;
 }
 
 void Machine(int most, int repeat)
