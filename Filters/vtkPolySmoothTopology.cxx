@@ -21,9 +21,8 @@
 namespace polysmooth
 {
 
-void* AllocateBytes(std::size_t bytes, bool hugePages)
+void* AllocateBytes(std::size_t bytes)
 {
-  (void)hugePages; // without madvise: ordinary pages either way
   if (bytes == 0)
   {
     return nullptr;
@@ -31,7 +30,7 @@ void* AllocateBytes(std::size_t bytes, bool hugePages)
   void* memory = nullptr;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::size_t Huge = std::size_t(2) << 20;
-  if (hugePages && bytes >= 2 * Huge)
+  if (bytes >= 2 * Huge)
   {
     const std::size_t rounded = (bytes + Huge - 1) / Huge * Huge;
     memory = std::aligned_alloc(Huge, rounded);

@@ -46,16 +46,14 @@ namespace polysmooth
 {
 
 /// Memory for UninitializedArray (std::free releases it); nullptr for 0 bytes.
-void* AllocateBytes(std::size_t bytes, bool hugePages = true);
+void* AllocateBytes(std::size_t bytes);
 
 /**
  * A heap array of a trivial type whose elements are left uninitialised when it is allocated:
  * the parallel passes that fill it are the first to touch its pages (a std::vector would zero
  * them all first, on one thread). Large arrays ask Linux for transparent huge pages: a fresh
- * 4 KiB page costs a fault of its own, about as much as filling it. Allocate() keeps the
- * contents when the size does not change. Arrays written once in order and then read in order
- * (normals, positions) may do better without huge pages: a huge page is zeroed whole by the
- * thread that touches it first, on one core.
+ * 4 KiB page costs a fault of its own, about as much as filling it, or more in a virtual
+ * machine. Allocate() keeps the contents when the size does not change.
  */
 template <typename T>
 class UninitializedArray
@@ -63,11 +61,11 @@ class UninitializedArray
   static_assert(std::is_trivial<T>::value, "elements are not constructed");
 
 public:
-  void Allocate(std::size_t size, bool hugePages = true)
+  void Allocate(std::size_t size)
   {
     if (size != this->Size)
     {
-      this->Data.reset(static_cast<T*>(AllocateBytes(size * sizeof(T), hugePages)));
+      this->Data.reset(static_cast<T*>(AllocateBytes(size * sizeof(T))));
       this->Size = size;
     }
   }

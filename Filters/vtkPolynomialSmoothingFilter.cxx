@@ -895,9 +895,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     }
     else
     {
-      faceNormals.Allocate(3 * static_cast<size_t>(topology.GetNumberOfFaces()), false);
-      vertexNormals.Allocate(3 * static_cast<size_t>(numPoints), false);
-      medianNormals.Allocate(3 * static_cast<size_t>(numPoints), false);
+      faceNormals.Allocate(3 * static_cast<size_t>(topology.GetNumberOfFaces()));
+      vertexNormals.Allocate(3 * static_cast<size_t>(numPoints));
+      medianNormals.Allocate(3 * static_cast<size_t>(numPoints));
       degenerate = polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals.data());
       polysmooth::ComputeVertexNormals(topology, current.data(), faceNormals.data(),
         vertexNormals.data(), medianNormals.data());
