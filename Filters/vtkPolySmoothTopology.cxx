@@ -30,7 +30,7 @@ void* AllocateBytes(std::size_t bytes)
   void* memory = nullptr;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::size_t Huge = std::size_t(2) << 20;
-  if (bytes >= 2 * Huge)
+  if (bytes >= Huge)
   {
     const std::size_t rounded = (bytes + Huge - 1) / Huge * Huge;
     memory = std::aligned_alloc(Huge, rounded);
