@@ -122,6 +122,30 @@ inline void Splat(Pack& p, double x)
   Set(p, x, x, x, x);
 }
 
+// The coordinates of four points as three packs (all x, all y, all z): the (x, y) of each
+// point in one 16-byte load and two interleaves, rather than eight loads into lanes.
+inline void Gather(const double* const x[Lanes], Pack out[3])
+{
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12
+  typedef double Pair __attribute__((vector_size(2 * sizeof(double))));
+  Pair xy[Lanes];
+  for (int l = 0; l < Lanes; ++l)
+  {
+    std::memcpy(&xy[l], x[l], sizeof(Pair));
+  }
+  const Pack even = __builtin_shufflevector(xy[0], xy[2], 0, 1, 2, 3); // x0 y0 x2 y2
+  const Pack odd = __builtin_shufflevector(xy[1], xy[3], 0, 1, 2, 3);  // x1 y1 x3 y3
+  out[0] = __builtin_shufflevector(even, odd, 0, 4, 2, 6);
+  out[1] = __builtin_shufflevector(even, odd, 1, 5, 3, 7);
+  Set(out[2], x[0][2], x[1][2], x[2][2], x[3][2]);
+#else
+  for (int c = 0; c < 3; ++c)
+  {
+    Set(out[c], x[0][c], x[1][c], x[2][c], x[3][c]);
+  }
+#endif
+}
+
 inline double LaneSum(const Pack& p)
 {
   return (p[0] + p[1]) + (p[2] + p[3]);
@@ -1267,9 +1291,9 @@ POLYSMOOTH_MULTIVERSION bool SetFrameAtVertex(const MeshTopology& topology,
       x[l] = points + 3 * ring[k + l < nk ? k + l : nk - 1];
     }
     Pack e[3];
+    Gather(x, e);
     for (int c = 0; c < 3; ++c)
     {
-      Set(e[c], x[0][c], x[1][c], x[2][c], x[3][c]);
       e[c] = e[c] - origin[c];
     }
     const Pack len2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
@@ -1325,8 +1349,9 @@ POLYSMOOTH_MULTIVERSION void VertexFitter::AppendKept(const double* points,
     Splat(axes[1][c], f.V[c]);
     Splat(axes[2][c], f.W[c]);
   }
-  Pack radius2;
+  Pack radius2, keptLanes;
   Splat(radius2, this->Radius2);
+  Splat(keptLanes, 0.0); // counts of whole numbers: exact
   // Four neighbours at a time, every one written: an eroded one (or a lane past the end) as
   // (0, 0, 0), which adds nothing to the moments, and not counted. No branch to mispredict.
   for (size_t k = from; k < end; k += Lanes, count += Lanes)
@@ -1341,18 +1366,18 @@ POLYSMOOTH_MULTIVERSION void VertexFitter::AppendKept(const double* points,
       nj[l] = vertexNormals + 3 * j;
     }
     Pack d[3], n[3];
+    Gather(x, d);
+    Gather(nj, n);
     for (int c = 0; c < 3; ++c)
     {
-      Set(d[c], x[0][c], x[1][c], x[2][c], x[3][c]);
       d[c] = d[c] - origin[c];
-      Set(n[c], nj[0][c], nj[1][c], nj[2][c], nj[3][c]);
     }
     // As Dot(n_j, W) and ToFrame, lane by lane.
     const Pack cosines = n[0] * axes[2][0] + n[1] * axes[2][1] + n[2] * axes[2][2];
     Pack keep;
     KeepFactors(n, cosines, cosine, erode, static_cast<int>(std::min<size_t>(Lanes, end - k)),
       keep);
-    kept += static_cast<int>(LaneSum(keep));
+    keptLanes += keep;
     Pack local[3];
     for (int a = 0; a < 3; ++a)
     {
@@ -1365,7 +1390,7 @@ POLYSMOOTH_MULTIVERSION void VertexFitter::AppendKept(const double* points,
   }
   this->Radius2 = std::max(std::max(radius2[0], radius2[1]), std::max(radius2[2], radius2[3]));
   this->Count = count;
-  this->Kept = kept;
+  this->Kept = kept + static_cast<int>(LaneSum(keptLanes));
 }
 
 POLYSMOOTH_MULTIVERSION int VertexFitter::Begin(const MeshTopology& topology,
