@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <new>
 #include <numeric>
 
@@ -21,34 +23,75 @@
 namespace polysmooth
 {
 
+namespace
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+constexpr std::size_t HugePage = std::size_t(2) << 20;
+
+std::size_t HugeRounded(std::size_t bytes)
+{
+  return (bytes + HugePage - 1) / HugePage * HugePage;
+}
+#endif
+}
+
 void* AllocateBytes(std::size_t bytes)
 {
   if (bytes == 0)
   {
     return nullptr;
   }
-  void* memory = nullptr;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::size_t Huge = std::size_t(2) << 20;
-  if (bytes >= Huge)
+  if (bytes >= HugePage)
   {
-    const std::size_t rounded = (bytes + Huge - 1) / Huge * Huge;
-    memory = std::aligned_alloc(Huge, rounded);
-    if (memory)
+    // A huge page more than needed, then the unaligned ends given back: the array starts on a
+    // huge-page boundary, so that every 2 MiB of it can be one page.
+    const std::size_t rounded = HugeRounded(bytes);
+    void* mapped =
+      mmap(nullptr, rounded + HugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (mapped == MAP_FAILED)
     {
-      madvise(memory, rounded, MADV_HUGEPAGE); // a hint: without it, ordinary pages
+      throw std::bad_alloc();
     }
+    char* raw = static_cast<char*>(mapped);
+    char* start = reinterpret_cast<char*>(
+      (reinterpret_cast<std::uintptr_t>(raw) + HugePage - 1) / HugePage * HugePage);
+    if (start > raw)
+    {
+      munmap(raw, static_cast<std::size_t>(start - raw));
+    }
+    char* end = start + rounded;
+    char* mappedEnd = raw + rounded + HugePage;
+    if (mappedEnd > end)
+    {
+      munmap(end, static_cast<std::size_t>(mappedEnd - end));
+    }
+    madvise(start, rounded, MADV_HUGEPAGE); // a hint: without it, ordinary pages
+    return start;
   }
 #endif
-  if (!memory)
-  {
-    memory = std::malloc(bytes);
-  }
+  void* memory = std::malloc(bytes);
   if (!memory)
   {
     throw std::bad_alloc();
   }
   return memory;
+}
+
+void ReleaseBytes(void* memory, std::size_t bytes)
+{
+  if (!memory)
+  {
+    return;
+  }
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (bytes >= HugePage)
+  {
+    munmap(memory, HugeRounded(bytes));
+    return;
+  }
+#endif
+  std::free(memory);
 }
 
 double EnclosedVolume(const MeshTopology& topology, const double* points)

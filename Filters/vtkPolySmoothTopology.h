@@ -45,15 +45,22 @@ class vtkPolyData;
 namespace polysmooth
 {
 
-/// Memory for UninitializedArray (std::free releases it); nullptr for 0 bytes.
+/**
+ * Memory for UninitializedArray: nullptr for 0 bytes; throws std::bad_alloc when there is none.
+ * From 2 MiB on Linux, whole transparent huge pages mapped for the array alone: a fresh 4 KiB
+ * page costs a fault of its own, about as much as filling it (more in a virtual machine), and
+ * the mapping goes back to the system when the array is released, so that repeated executions
+ * do not leave huge pages behind in the heap. Smaller arrays come from malloc.
+ */
 void* AllocateBytes(std::size_t bytes);
+/// Releases what AllocateBytes(@p bytes) returned (nullptr: nothing).
+void ReleaseBytes(void* memory, std::size_t bytes);
 
 /**
  * A heap array of a trivial type whose elements are left uninitialised when it is allocated:
  * the parallel passes that fill it are the first to touch its pages (a std::vector would zero
- * them all first, on one thread). Large arrays ask Linux for transparent huge pages: a fresh
- * 4 KiB page costs a fault of its own, about as much as filling it, or more in a virtual
- * machine. Allocate() keeps the contents when the size does not change.
+ * them all first, on one thread). Allocate() keeps the contents when the size does not change.
+ * Movable, not copyable.
  */
 template <typename T>
 class UninitializedArray
@@ -61,11 +68,37 @@ class UninitializedArray
   static_assert(std::is_trivial<T>::value, "elements are not constructed");
 
 public:
+  UninitializedArray() = default;
+  ~UninitializedArray() { this->Release(); }
+  UninitializedArray(const UninitializedArray&) = delete;
+  UninitializedArray& operator=(const UninitializedArray&) = delete;
+  UninitializedArray(UninitializedArray&& other) noexcept
+    : Data(other.Data)
+    , Size(other.Size)
+  {
+    other.Data = nullptr;
+    other.Size = 0;
+  }
+  UninitializedArray& operator=(UninitializedArray&& other) noexcept
+  {
+    if (this != &other)
+    {
+      this->Release();
+      this->Data = other.Data;
+      this->Size = other.Size;
+      other.Data = nullptr;
+      other.Size = 0;
+    }
+    return *this;
+  }
+
   void Allocate(std::size_t size)
   {
     if (size != this->Size)
     {
-      this->Data.reset(static_cast<T*>(AllocateBytes(size * sizeof(T))));
+      T* data = static_cast<T*>(AllocateBytes(size * sizeof(T)));
+      this->Release();
+      this->Data = data;
       this->Size = size;
     }
   }
@@ -74,24 +107,27 @@ public:
   {
     if (size > this->Size)
     {
-      std::unique_ptr<T[], Free> data(static_cast<T*>(AllocateBytes(size * sizeof(T))));
-      std::copy(this->Data.get(), this->Data.get() + this->Size, data.get());
-      this->Data = std::move(data);
+      T* data = static_cast<T*>(AllocateBytes(size * sizeof(T)));
+      std::copy(this->Data, this->Data + this->Size, data);
+      this->Release();
+      this->Data = data;
       this->Size = size;
     }
   }
-  T* data() { return this->Data.get(); }
-  const T* data() const { return this->Data.get(); }
+  T* data() { return this->Data; }
+  const T* data() const { return this->Data; }
   std::size_t size() const { return this->Size; }
   T& operator[](std::size_t k) { return this->Data[k]; }
   const T& operator[](std::size_t k) const { return this->Data[k]; }
 
 private:
-  struct Free
+  void Release()
   {
-    void operator()(T* p) const { std::free(p); }
-  };
-  std::unique_ptr<T[], Free> Data;
+    ReleaseBytes(this->Data, this->Size * sizeof(T));
+    this->Data = nullptr;
+    this->Size = 0;
+  }
+  T* Data = nullptr;
   std::size_t Size = 0;
 };
 
