@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <numeric>
 
@@ -44,6 +45,10 @@ void* AllocateBytes(std::size_t bytes)
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   if (bytes >= HugePage)
   {
+    if (bytes > std::numeric_limits<std::size_t>::max() - 2 * HugePage)
+    {
+      throw std::bad_alloc(); // the rounding below would wrap around
+    }
     // A huge page more than needed, then the unaligned ends given back: the array starts on a
     // huge-page boundary, so that every 2 MiB of it can be one page.
     const std::size_t rounded = HugeRounded(bytes);

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
+#include <new>
 #include <string>
 #include <utility>
 
@@ -80,6 +82,18 @@ int TestUninitializedArray(int, char*[])
                    static_cast<std::uint32_t>(size - 1) * 2654435761u + 7),
       "size " + std::to_string(size) + ": Allocate() of the same size keeps the contents");
   }
+
+  // A size whose rounding to huge pages would wrap around is refused, not mapped short.
+  bool refused = false;
+  try
+  {
+    polysmooth::AllocateBytes(std::numeric_limits<std::size_t>::max() - 1000);
+  }
+  catch (const std::bad_alloc&)
+  {
+    refused = true;
+  }
+  check.Expect(refused, "an allocation of nearly SIZE_MAX bytes throws std::bad_alloc");
 
   // Grow() from malloc'd to mapped memory and between mapped sizes keeps the first elements.
   polysmooth::UninitializedArray<std::uint32_t> grown;
