@@ -24,8 +24,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstdlib>
-#include <memory>
 #include <type_traits>
 #include <vector>
 
