@@ -6,7 +6,7 @@
 //
 //   PolySmoothBenchmark [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]
 //                       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N]
-//                       [--schedule | --machine]
+//                       [--schedule | --machine | --after-idle]
 //
 // Sweep (default): one iteration per order and constant width, at each thread count. The time
 // of an iteration is that of a one-iteration run minus that of a zero-iteration run (the fixed
@@ -19,6 +19,9 @@
 // one that waits on a chain of dependent operations. Two virtual cores that are hyperthreads
 // of one physical core (the guest cannot tell) give the second kernel 2 x and the first far
 // less; the smoothing's speed-up is bounded by the first.
+// --after-idle: one-iteration runs of the first order and width right after an untimed run of
+// the filter, after vtkSmoothPolyDataFilter (one thread), and after 0.2 s of one thread
+// spinning: why the sweep runs its references first and the filter once untimed before timing.
 //
 // Every figure is the wall time of a run, the shortest of --repeat N (default 1): the sweep
 // makes N rounds of all its cases at all thread counts, the schedule N runs in a row. On a
@@ -530,6 +533,7 @@ struct Options
   int Repeat = 1;
   bool Schedule = false;
   bool Machine = false;
+  bool AfterIdle = false;
 };
 
 bool Parse(int argc, char* argv[], Options& options)
@@ -545,6 +549,10 @@ bool Parse(int argc, char* argv[], Options& options)
     else if (arg == "--machine")
     {
       options.Machine = true;
+    }
+    else if (arg == "--after-idle")
+    {
+      options.AfterIdle = true;
     }
     else if (arg == "--mesh" && hasValue)
     {
@@ -574,7 +582,8 @@ bool Parse(int argc, char* argv[], Options& options)
     {
       std::fprintf(stderr,
         "usage: %s [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]\n"
-        "       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N] [--schedule | --machine]\n",
+        "       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N]\n"
+        "       [--schedule | --machine | --after-idle]\n",
         argv[0]);
       return false;
     }
@@ -614,14 +623,17 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
     {
       vtkSMPTools::Initialize(threads);
       PerThreads& r = results[threads];
-      if (round == 0)
-      {
-        RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion); // warm the thread pool, the allocator
-      }
-      keep(r.Setup, RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion).Seconds);
+      // The references first, then an untimed run of the smoothing filter, and only then the
+      // timed zero-iteration run and the cases. vtkSmoothPolyDataFilter runs on one thread, and
+      // on this virtual machine a run that follows a spell of one idle core is slower by a few
+      // milliseconds whatever it does (a 0.2 s spin of the main thread does the same): measured
+      // right after it, a one-iteration run would carry that into the iteration's time, which
+      // is a difference of two runs that must start alike.
       keep(r.Topology, RunTopology(mesh));
       keep(r.Sinc, RunWindowedSinc(mesh));
       keep(r.Laplacian, RunLaplacian(mesh));
+      RunPolySmooth(mesh, 3, 1, 1, 1, options.Erosion);
+      keep(r.Setup, RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion).Seconds);
       for (int order : options.Orders)
       {
         for (int width : options.Widths)
@@ -731,6 +743,69 @@ void Schedule(vtkPolyData* mesh, const MeshChoice& choice, const Options& option
 }
 } // namespace
 
+//------------------------------------------------------------------------------------------------
+// What runs before a timed run
+
+// The main thread spins for @p seconds, touching no memory, while the other cores idle.
+void Spin(double seconds)
+{
+  const auto start = std::chrono::steady_clock::now();
+  volatile double x = 1.0;
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds)
+  {
+    for (int k = 0; k < 1000; ++k)
+    {
+      x = x * 1.0000001;
+    }
+  }
+}
+
+// One-iteration runs of the first order and width, each right after one of three things: an
+// untimed run of the same filter, vtkSmoothPolyDataFilter (20 iterations, one thread), or 0.2 s
+// of one thread spinning. Interleaved rounds, the fastest of each kept, as in the sweep.
+void AfterIdle(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
+{
+  const int order = options.Orders.front();
+  const int width = options.Widths.front();
+  std::map<int, std::array<double, 3>> best;
+  for (int round = 0; round < options.Repeat; ++round)
+  {
+    for (int threads : options.Threads)
+    {
+      vtkSMPTools::Initialize(threads);
+      std::array<double, 3>& b = best[threads];
+      for (int before = 0; before < 3; ++before)
+      {
+        if (before == 0)
+        {
+          RunPolySmooth(mesh, order, width, width, 1, options.Erosion);
+        }
+        else if (before == 1)
+        {
+          RunLaplacian(mesh);
+        }
+        else
+        {
+          Spin(0.2);
+        }
+        const double seconds = RunPolySmooth(mesh, order, width, width, 1, options.Erosion).Seconds;
+        b[before] = round == 0 ? seconds : std::min(b[before], seconds);
+      }
+    }
+  }
+  std::printf("### %s: a one-iteration run (order %d, width %d, erosion %g degrees) after three "
+              "things, the fastest of %d rounds\n\n",
+    choice.Name, order, width, options.Erosion, options.Repeat);
+  std::printf("| threads | after an untimed run (s) | after vtkSmoothPolyDataFilter (s) | after 0.2 s "
+              "of one thread spinning (s) |\n|---:|---:|---:|---:|\n");
+  for (const auto& entry : best)
+  {
+    std::printf("| %d | %.4f | %.4f | %.4f |\n", entry.first, entry.second[0], entry.second[1],
+      entry.second[2]);
+  }
+  std::printf("\n");
+}
+
 int main(int argc, char* argv[])
 {
   Options options;
@@ -766,6 +841,10 @@ int main(int argc, char* argv[])
   if (options.Schedule)
   {
     Schedule(mesh, *choice, options);
+  }
+  else if (options.AfterIdle)
+  {
+    AfterIdle(mesh, *choice, options);
   }
   else
   {
