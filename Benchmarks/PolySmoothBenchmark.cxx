@@ -762,34 +762,31 @@ void Spin(double seconds)
 
 // One-iteration runs of the first order and width, each right after one of three things: an
 // untimed run of the same filter, vtkSmoothPolyDataFilter (20 iterations, one thread), or 0.2 s
-// of one thread spinning. Interleaved rounds, the fastest of each kept, as in the sweep.
+// of one thread spinning; and a second run right after the first of those after the spin.
+// Interleaved rounds, the fastest of each kept, as in the sweep.
 void AfterIdle(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
 {
   const int order = options.Orders.front();
   const int width = options.Widths.front();
-  std::map<int, std::array<double, 3>> best;
+  auto run = [&] { return RunPolySmooth(mesh, order, width, width, 1, options.Erosion).Seconds; };
+  std::map<int, std::array<double, 4>> best;
   for (int round = 0; round < options.Repeat; ++round)
   {
     for (int threads : options.Threads)
     {
       vtkSMPTools::Initialize(threads);
-      std::array<double, 3>& b = best[threads];
-      for (int before = 0; before < 3; ++before)
+      std::array<double, 4> seconds;
+      run();
+      seconds[0] = run();
+      RunLaplacian(mesh);
+      seconds[1] = run();
+      Spin(0.2);
+      seconds[2] = run();
+      seconds[3] = run();
+      std::array<double, 4>& b = best[threads];
+      for (int k = 0; k < 4; ++k)
       {
-        if (before == 0)
-        {
-          RunPolySmooth(mesh, order, width, width, 1, options.Erosion);
-        }
-        else if (before == 1)
-        {
-          RunLaplacian(mesh);
-        }
-        else
-        {
-          Spin(0.2);
-        }
-        const double seconds = RunPolySmooth(mesh, order, width, width, 1, options.Erosion).Seconds;
-        b[before] = round == 0 ? seconds : std::min(b[before], seconds);
+        b[k] = round == 0 ? seconds[k] : std::min(b[k], seconds[k]);
       }
     }
   }
@@ -797,11 +794,12 @@ void AfterIdle(vtkPolyData* mesh, const MeshChoice& choice, const Options& optio
               "things, the fastest of %d rounds\n\n",
     choice.Name, order, width, options.Erosion, options.Repeat);
   std::printf("| threads | after an untimed run (s) | after vtkSmoothPolyDataFilter (s) | after 0.2 s "
-              "of one thread spinning (s) |\n|---:|---:|---:|---:|\n");
+              "of one thread spinning (s) | the run after that one (s) |\n"
+              "|---:|---:|---:|---:|---:|\n");
   for (const auto& entry : best)
   {
-    std::printf("| %d | %.4f | %.4f | %.4f |\n", entry.first, entry.second[0], entry.second[1],
-      entry.second[2]);
+    const std::array<double, 4>& b = entry.second;
+    std::printf("| %d | %.4f | %.4f | %.4f | %.4f |\n", entry.first, b[0], b[1], b[2], b[3]);
   }
   std::printf("\n");
 }
