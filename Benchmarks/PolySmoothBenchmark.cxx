@@ -20,8 +20,9 @@
 // of one physical core (the guest cannot tell) give the second kernel 2 x and the first far
 // less; the smoothing's speed-up is bounded by the first.
 // --after-idle: one-iteration runs of the first order and width right after an untimed run of
-// the filter, after vtkSmoothPolyDataFilter (one thread), and after 0.2 s of one thread
-// spinning: why the sweep runs its references first and the filter once untimed before timing.
+// the filter, after vtkSmoothPolyDataFilter (one thread), after 0.2 s of one thread spinning,
+// and the run after that one: why the sweep runs its references first and the filter once
+// untimed before it times anything.
 //
 // Every figure is the wall time of a run, the shortest of --repeat N (default 1): the sweep
 // makes N rounds of all its cases at all thread counts, the schedule N runs in a row. On a
@@ -741,7 +742,6 @@ void Schedule(vtkPolyData* mesh, const MeshChoice& choice, const Options& option
     static_cast<long long>(run.Unmoved), 100.0 * run.CPU / (run.Seconds * threads), meshRSS,
     peakRSS);
 }
-} // namespace
 
 //------------------------------------------------------------------------------------------------
 // What runs before a timed run
@@ -803,6 +803,7 @@ void AfterIdle(vtkPolyData* mesh, const MeshChoice& choice, const Options& optio
   }
   std::printf("\n");
 }
+} // namespace
 
 int main(int argc, char* argv[])
 {
