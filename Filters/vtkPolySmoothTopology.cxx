@@ -29,9 +29,10 @@ namespace
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
 constexpr std::size_t HugePage = std::size_t(2) << 20;
 
-std::size_t HugeRounded(std::size_t bytes)
+// A size or an address rounded up to a whole number of huge pages.
+std::size_t HugeRounded(std::size_t value)
 {
-  return (bytes + HugePage - 1) / HugePage * HugePage;
+  return (value + HugePage - 1) / HugePage * HugePage;
 }
 #endif
 }
@@ -59,8 +60,7 @@ void* AllocateBytes(std::size_t bytes)
       throw std::bad_alloc();
     }
     char* raw = static_cast<char*>(mapped);
-    char* start = reinterpret_cast<char*>(
-      (reinterpret_cast<std::uintptr_t>(raw) + HugePage - 1) / HugePage * HugePage);
+    char* start = reinterpret_cast<char*>(HugeRounded(reinterpret_cast<std::uintptr_t>(raw)));
     if (start > raw)
     {
       munmap(raw, static_cast<std::size_t>(start - raw));
