@@ -15,6 +15,10 @@
 #include <string>
 #include <utility>
 
+#if defined(__linux__)
+#include <unistd.h> // sysconf
+#endif
+
 using namespace polysmooth_test;
 
 namespace
@@ -48,7 +52,7 @@ double ResidentMiB()
     long size = 0, pages = 0;
     if (std::fscanf(statm, "%ld %ld", &size, &pages) == 2)
     {
-      resident = pages * 4096.0 / MiB;
+      resident = static_cast<double>(pages) * static_cast<double>(sysconf(_SC_PAGESIZE)) / MiB;
     }
     std::fclose(statm);
   }
