@@ -368,6 +368,7 @@ RobustOutcome RobustVertexUpdater::Update(const MeshTopology& topology, const do
   }
   // One assignment step: each centre becomes the mean of its faces' normals.
   double sums[MaximumClusters][3] = {};
+  int counts[MaximumClusters] = {};
   for (vtkIdType k = 0; k < numFaces; ++k)
   {
     const double* fn = faceNormals + 3 * faces[k];
@@ -387,6 +388,22 @@ RobustOutcome RobustVertexUpdater::Update(const MeshTopology& topology, const do
     {
       sums[nearest][d] += fn[d];
     }
+    ++counts[nearest];
+  }
+  // A further cluster of too few faces is one face's normal gone astray (a thin face by a
+  // crease, at strong noise), not a second surface through i: drop it.
+  int kept = 1;
+  for (int c = 1; c < clusters; ++c)
+  {
+    if (counts[c] >= settings.MinimumClusterFaces)
+    {
+      std::copy(sums[c], sums[c] + 3, sums[kept++]);
+    }
+  }
+  clusters = kept;
+  if (clusters == 1)
+  {
+    return outcome;
   }
   Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();

@@ -24,9 +24,10 @@
  *       width are used, so a parallel sheet across a thin slot is not picked up.
  *     * Multi-surface update: the filtered normals of the faces around i are clustered (the
  *       median normal is the first centre, the face normal furthest from it starts a second
- *       cluster when more than ClusterAngle away, the one furthest from both a third). With one
- *       cluster the vertex moves along its median normal onto the polynomial, exactly as in the
- *       paper. With two or three, one eroded polynomial is fitted per cluster, each with its
+ *       cluster when more than ClusterAngle away, the one furthest from both a third; each face
+ *       then joins its nearest centre, and a second or third cluster of fewer than
+ *       MinimumClusterFaces faces is dropped with its faces). With one cluster the vertex
+ *       moves along its median normal onto the polynomial, exactly as in the paper. With two or three, one eroded polynomial is fitted per cluster, each with its
  *       cluster's mean normal as frame axis, and the vertex moves to the least-squares
  *       intersection of their tangent planes at the foot points: the x minimising
  *       sum_c (n_c . (x - p_c))^2 + lambda |x - x_i|^2, lambda = 0.01, so it slides along no
@@ -88,6 +89,7 @@ struct RobustSettings
   bool ConnectedErosion = true;
   bool MultiSurfaceUpdate = true;
   double ClusterAngle = 20.0;      // degrees
+  int MinimumClusterFaces = 1;     // faces of a second or third cluster
   double MaximumSurfaceMove = 2.0; // mean edge lengths
   double MeanEdgeLength = 1.0;
   int MinimumPointsFactor = 2;       // widen erosion below this many points per coefficient

@@ -536,6 +536,7 @@ void ConfigureRobust(vtkPolynomialSmoothingFilter* self, double meanEdge,
   settings.ConnectedErosion = self->GetConnectedErosion();
   settings.MultiSurfaceUpdate = self->GetMultiSurfaceUpdate();
   settings.ClusterAngle = self->GetClusterAngle();
+  settings.MinimumClusterFaces = self->GetMinimumClusterFaces();
   settings.MaximumSurfaceMove = self->GetMaximumSurfaceMove();
   settings.MaximumErosionAngle = self->GetMaximumErosionAngle();
   settings.MinimumPointsFactor = self->GetMinimumPointsPerCoefficient();
@@ -1097,6 +1098,7 @@ void vtkPolynomialSmoothingFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConnectedErosion: " << (this->ConnectedErosion ? "On" : "Off") << "\n";
   os << indent << "MultiSurfaceUpdate: " << (this->MultiSurfaceUpdate ? "On" : "Off") << "\n";
   os << indent << "ClusterAngle: " << this->ClusterAngle << "\n";
+  os << indent << "MinimumClusterFaces: " << this->MinimumClusterFaces << "\n";
   os << indent << "MaximumSurfaceMove: " << this->MaximumSurfaceMove << "\n";
   os << indent << "MaximumErosionAngle: " << this->MaximumErosionAngle << "\n";
   os << indent << "MinimumPointsPerCoefficient: " << this->MinimumPointsPerCoefficient << "\n";

@@ -73,9 +73,10 @@
  *    ErosionAngle of m_i (instead of its vertex normal);
  *  - ConnectedErosion: only neighbours reachable from i through kept vertices are used;
  *  - MultiSurfaceUpdate: at creases and corners (the faces around i fall into two or three
- *    clusters of normals more than ClusterAngle apart) one eroded polynomial is fitted per
- *    cluster and i moves to the least-squares intersection of their tangent planes; when that
- *    is more than MaximumSurfaceMove mean edge lengths away, the single-surface update is used;
+ *    clusters of normals more than ClusterAngle apart, each further cluster of at least
+ *    MinimumClusterFaces faces) one eroded polynomial is fitted per cluster and i moves to the
+ *    least-squares intersection of their tangent planes; when that is more than
+ *    MaximumSurfaceMove mean edge lengths away, the single-surface update is used;
  *  - erosion widening: where erosion leaves too few points the angle is doubled, up to
  *    MaximumErosionAngle;
  *  - AlignmentPasses: after the last iteration, the vertex update of bilateral normal
@@ -255,7 +256,7 @@ public:
    * constructor's values); ROBUST has order 2, 20 iterations, EndWidth 3, 10 AlignmentPasses,
    * AlignAlongMedianNormal off and those five on. Every other knob has the same default in both
    * (ErosionAngle 5, StartWidth 6, 20 then 5 filtering passes, spatial sigma 1, range sigma 0.5,
-   * ClusterAngle 50, MaximumSurfaceMove 2, widening up to 20 degrees below 2 points a
+   * ClusterAngle 60, MinimumClusterFaces 2, MaximumSurfaceMove 2, widening up to 20 degrees below 2 points a
    * coefficient, AlignmentRangeSigma 0.3, AutomaticParameters off, ResidualTolerance 0).
    * Changing the preset moves each of the ten knobs that still holds the old preset's value to
    * the new preset's value and leaves the knobs set to something else alone, so the result does
@@ -313,8 +314,13 @@ public:
   ///@{
   /**
    * Multi-surface update at creases and corners (default off). ClusterAngle (degrees, 1 to 90,
-   * default 50) separates the clusters of incident face normals (on the quality benchmark 50
-   * beat 20, 30 and 40: shallower creases do better with the single-surface update); MaximumSurfaceMove (mean edge
+   * default 60) separates the clusters of incident face normals (shallower creases do better
+   * with the single-surface update). MinimumClusterFaces (1 to 100, default 2) is the fewest
+   * incident faces a second or third cluster needs: one face whose filtered normal has gone to
+   * the other side of a nearby crease (a thin face next to it, at strong noise) does not make
+   * a crease of a vertex on a flat side, which would be pulled onto the crease line. On the
+   * quality benchmark (4 seeds) 2 faces and 60 degrees lowered the Block's error at 0.4 noise
+   * from 11.55 to 10.64 degrees against 1 face and 50 degrees. MaximumSurfaceMove (mean edge
    * lengths, 0 to 100, default 2) bounds the move to the planes' intersection, beyond which the
    * single-surface update is used.
    */
@@ -323,6 +329,8 @@ public:
   vtkBooleanMacro(MultiSurfaceUpdate, vtkTypeBool);
   vtkSetClampMacro(ClusterAngle, double, 1.0, 90.0);
   vtkGetMacro(ClusterAngle, double);
+  vtkSetClampMacro(MinimumClusterFaces, int, 1, 100);
+  vtkGetMacro(MinimumClusterFaces, int);
   vtkSetClampMacro(MaximumSurfaceMove, double, 0.0, 100.0);
   vtkGetMacro(MaximumSurfaceMove, double);
   ///@}
@@ -457,7 +465,8 @@ protected:
   vtkTypeBool FaceBasedErosion = false;
   vtkTypeBool ConnectedErosion = false;
   vtkTypeBool MultiSurfaceUpdate = false;
-  double ClusterAngle = 50.0;
+  double ClusterAngle = 60.0;
+  int MinimumClusterFaces = 2;
   double MaximumSurfaceMove = 2.0;
   double MaximumErosionAngle = 20.0;
   int MinimumPointsPerCoefficient = 2;

@@ -351,14 +351,29 @@
                             command="SetClusterAngle"
                             label="Cluster Angle"
                             number_of_elements="1"
-                            default_values="50.0"
+                            default_values="60.0"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1.0" max="90.0"/>
         <Documentation>
-          Angle in degrees, 1 to 90 (default 50), beyond which a face normal around a
+          Angle in degrees, 1 to 90 (default 60), beyond which a face normal around a
           vertex starts a new cluster (a second surface) for the Multi Surface Update.
         </Documentation>
       </DoubleVectorProperty>
+
+      <IntVectorProperty name="MinimumClusterFaces"
+                         command="SetMinimumClusterFaces"
+                         label="Minimum Cluster Faces"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>
+          Fewest faces around a vertex, 1 to 100 (default 2), that a second or third
+          cluster of face normals needs to count as a surface in the Multi Surface
+          Update. A single face whose filtered normal went to the other side of a
+          nearby crease then does not pull a vertex of a flat side onto the crease.
+        </Documentation>
+      </IntVectorProperty>
 
       <DoubleVectorProperty name="MaximumSurfaceMove"
                             command="SetMaximumSurfaceMove"
@@ -545,6 +560,7 @@
         <Property name="MinimumPointsPerCoefficient"/>
         <Property name="MultiSurfaceUpdate"/>
         <Property name="ClusterAngle"/>
+        <Property name="MinimumClusterFaces"/>
         <Property name="MaximumSurfaceMove"/>
         <Property name="AlignmentPasses"/>
         <Property name="AlignmentRangeSigma"/>

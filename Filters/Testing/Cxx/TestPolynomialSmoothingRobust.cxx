@@ -4,9 +4,13 @@
 // and volume within stated bounds, PreserveVolume restoring the input's volume of closed
 // surfaces (both code paths) and leaving open ones alone; the presets move only the knobs still
 // at their values; AutomaticParameters' noise estimate follows the noise and ResidualTolerance
-// stops early;
+// stops early; a second cluster of one face (a normal gone astray by a crease) does not make a
+// crease of a vertex of a flat side, while a crease vertex keeps both its surfaces;
 // Sequential and 2 STDThread threads give the same bits; the input is never modified.
 #include "PolySmoothTestUtilities.h"
+#include "vtkPolySmoothNormals.h"
+#include "vtkPolySmoothRobust.h"
+#include "vtkPolySmoothTopology.h"
 #include "vtkPolynomialSmoothingFilter.h"
 
 #include "vtkDataArray.h"
@@ -516,6 +520,116 @@ void TestThreadsAndInput(Checker& check)
   check.Expect(MaxPointDistance(one, noisy) > 0.01 * edge, "robust preset moved the points");
 }
 
+// A sheet folded along the y axis into a convex right-angled crease: for s <= 0 the point
+// (s, y, 0) of plane A (normal +z), for s > 0 the point (0, y, -s) of plane B (normal +x);
+// s and y in -5..5, unit spacing.
+vtkSmartPointer<vtkPolyData> MakeFold()
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int j = -5; j <= 5; ++j)
+  {
+    for (int i = -5; i <= 5; ++i)
+    {
+      if (i <= 0)
+      {
+        points->InsertNextPoint(i, j, 0.0);
+      }
+      else
+      {
+        points->InsertNextPoint(0.0, j, -i);
+      }
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  for (int j = 0; j < 10; ++j)
+  {
+    for (int i = 0; i < 10; ++i)
+    {
+      const vtkIdType a = 11 * j + i;
+      InsertQuad(polys, a, a + 1, a + 12, a + 11, (i + j) % 2 != 0);
+    }
+  }
+  return MakePolyData(points, polys);
+}
+
+// The multi-surface update's clusters, on exact positions and normals: vertex (-1, 0, 0) lies
+// one edge from the crease on plane A, and one of its faces, one that touches the crease, is
+// given plane B's normal (as bilateral filtering does to a thin face by a crease at strong
+// noise). With MinimumClusterFaces 1 that face is a second surface and the vertex is pulled
+// towards the crease line; with 2 (the default) it stays on plane A, unmoved. Before that face
+// goes astray, the crease vertex (0, 0, 0), three faces on each side, has two surfaces either
+// way and stays on the crease.
+void TestClusterSupport(Checker& check)
+{
+  vtkSmartPointer<vtkPolyData> fold = MakeFold();
+  const std::vector<double> points = polysmooth::CopyPoints(fold);
+  polysmooth::MeshTopology topology;
+  check.Expect(topology.Build(fold, points.data()), "fold: topology built");
+  std::vector<double> faceNormals;
+  polysmooth::ComputeFaceNormals(topology, points.data(), faceNormals);
+  const vtkIdType flat = 11 * 5 + 4, crease = 11 * 5 + 5; // (-1, 0, 0) and (0, 0, 0)
+  vtkIdType astray = -1;
+  for (vtkIdType k = 0; k < topology.PointFaceCount(flat); ++k)
+  {
+    const vtkIdType f = topology.PointFacesBegin(flat)[k];
+    const vtkIdType* ids = topology.FaceBegin(f);
+    if (astray < 0 && (ids[0] == crease || ids[1] == crease || ids[2] == crease))
+    {
+      astray = f;
+    }
+  }
+  check.Expect(astray >= 0 && std::abs(faceNormals[3 * astray + 2] - 1.0) < 1e-12,
+    "fold: a face of plane A at the flat vertex touches the crease vertex");
+  if (astray < 0)
+  {
+    return;
+  }
+  polysmooth::RobustSettings settings;
+  settings.Fit = polysmooth::FitSettings{ 2, 3, 5.0 };
+  settings.ClusterAngle = 60.0;
+  settings.MeanEdgeLength = 1.0;
+  polysmooth::RobustVertexUpdater updater;
+  updater.Initialize(topology.GetNumberOfPoints());
+  std::vector<double> vertexNormals, medianNormals;
+  auto update = [&](vtkIdType i, int minimum, double x[3]) {
+    settings.MinimumClusterFaces = minimum;
+    polysmooth::ComputeVertexNormals(topology, points.data(), faceNormals.data(), vertexNormals);
+    polysmooth::ComputeMedianNormals(
+      topology, faceNormals.data(), vertexNormals.data(), medianNormals);
+    return updater.Update(topology, points.data(), faceNormals.data(), vertexNormals.data(),
+      medianNormals.data(), i, settings, x);
+  };
+  auto distance = [&](const double x[3], vtkIdType i) {
+    return std::sqrt(vtkMath::Distance2BetweenPoints(x, points.data() + 3 * i));
+  };
+  double x[3];
+  for (int minimum : { 1, 2 })
+  {
+    const polysmooth::RobustOutcome outcome = update(crease, minimum, x);
+    check.Expect(outcome.Fitted && outcome.NumberOfSurfaces == 2 && distance(x, crease) < 1e-9,
+      Format("crease vertex, MinimumClusterFaces %.0f: two surfaces (%.0f), on the crease "
+             "(%.2g)",
+        minimum, outcome.NumberOfSurfaces, distance(x, crease)));
+  }
+  faceNormals[3 * astray + 0] = 1.0;
+  faceNormals[3 * astray + 1] = 0.0;
+  faceNormals[3 * astray + 2] = 0.0;
+  polysmooth::RobustOutcome outcome = update(flat, 1, x);
+  const double towards = x[0] - points[3 * flat];
+  check.Info(Format("fold: with MinimumClusterFaces 1 one astray face moves a vertex one edge "
+                    "from the crease %.3f edge towards it",
+    towards));
+  check.Expect(outcome.Fitted && outcome.NumberOfSurfaces == 2 && towards > 0.2,
+    Format("one astray face, MinimumClusterFaces 1: a second surface (%.0f), moved %.3f edge "
+           "towards the crease",
+      outcome.NumberOfSurfaces, towards));
+  outcome = update(flat, 2, x);
+  check.Expect(outcome.Fitted && outcome.NumberOfSurfaces == 1 && distance(x, flat) < 1e-9,
+    Format("one astray face, MinimumClusterFaces 2: one surface (%.0f), unmoved (%.2g)",
+      outcome.NumberOfSurfaces, distance(x, flat)));
+}
+
 void TestPresets(Checker& check)
 {
   vtkNew<vtkPolynomialSmoothingFilter> paper, filter;
@@ -570,6 +684,7 @@ int TestPolynomialSmoothingRobust(int, char*[])
   Checker check("TestPolynomialSmoothingRobust");
   vtkSMPTools::SetBackend("STDThread");
   TestPresets(check);
+  TestClusterSupport(check);
   TestCube(check);
   TestSphereAndTube(check);
   TestAutomaticAndStopping(check);
