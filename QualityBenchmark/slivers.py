@@ -1,11 +1,17 @@
-"""Where the Block's face-normal error comes from: its slivers.
+"""Where the Block's face-normal error comes from: its slivers and its crease vertices.
 
 The shared block.off has thin strips of sliver triangles along its creases, whose clean normals
 are set by offsets far below an edge length. This script noises the Block along its clean
 angle-weighted vertex normals (numpy's generator, its own seed: not the quality benchmark's
 noise), smooths it with the robust preset and prints the mean face-normal error of the slivers
 (altitude below 0.05 mean edge lengths) and of the other faces, and the slivers' altitude before
-and after. It asserts nothing.
+and after; then the other faces that touch a crease vertex (an end of a clean edge of dihedral
+angle above 15 degrees) and those that do not, and the crease vertices left more than 0.3 mean
+edge lengths off the clean plane of one of their faces (noise along a crease vertex's diagonal
+normal that the update took out along one side only) with the error of the faces around them.
+Before that it prints how well a sliver's normal can be guessed at all from the clean normals
+of the faces around it (the normalised sum of the means of their clusters, 20 degrees apart): a
+bound that no smoothing of the noisy mesh can beat on average. It asserts nothing.
 
   PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 QualityBenchmark/slivers.py \\
       ../shared/data/block.off [LEVEL ...]
@@ -74,6 +80,41 @@ def main():
     sliver = clean_altitude < 0.05 * edge
     print("%d of %d faces are slivers; their median altitude %.4f mean edge lengths"
           % (sliver.sum(), len(faces), np.median(clean_altitude[sliver]) / edge))
+    point_faces = [[] for _ in range(len(points))]
+    for f, face in enumerate(faces):
+        for v in face:
+            point_faces[v].append(f)
+    guess = []
+    for f in np.flatnonzero(sliver):
+        around = sorted({g for v in faces[f] for g in point_faces[v] if not sliver[g]})
+        clusters = []
+        for g in around:
+            for cluster in clusters:
+                if np.dot(cluster[0], normals[g]) > np.cos(np.radians(20.0)):
+                    cluster.append(normals[g])
+                    break
+            else:
+                clusters.append([normals[g]])
+        means = [np.mean(c, axis=0) for c in clusters]
+        bisector = np.sum([m / np.linalg.norm(m) for m in means], axis=0)
+        bisector /= np.linalg.norm(bisector)
+        guess.append(np.degrees(np.arccos(np.clip(np.dot(bisector, normals[f]), -1.0, 1.0))))
+    guess = np.array(guess)
+    print("sliver normals guessed from the clean normals around them: %.1f degrees off on average "
+          "(median %.1f; %d more than 90 off: slivers folded in the clean mesh); at that error "
+          "the slivers alone would add %.2f degrees to the mean over all faces"
+          % (guess.mean(), np.median(guess), (guess > 90).sum(), guess.sum() / len(faces)))
+    # Crease vertices: the ends of clean edges whose dihedral angle is above 15 degrees.
+    edge_faces = {}
+    for f, face in enumerate(faces):
+        for k in range(3):
+            edge_faces.setdefault(tuple(sorted((face[k], face[(k + 1) % 3]))), []).append(f)
+    crease = np.zeros(len(points), bool)
+    for (a, b), around in edge_faces.items():
+        if len(around) == 2 and np.dot(normals[around[0]], normals[around[1]]) < np.cos(
+                np.radians(15.0)):
+            crease[[a, b]] = True
+    touches = crease[faces].any(axis=1)
     random = np.random.default_rng(7)
     for level in levels:
         noisy = points + vertex_normals * (level * edge * random.standard_normal(len(points)))[:, None]
@@ -88,6 +129,21 @@ def main():
               "after %.4f (median), %d slivers turned over (error above 90)"
               % (level, error.mean(), error[sliver].mean(), error[~sliver].mean(),
                  np.median(altitudes(smoothed, faces)[sliver]) / edge, (error[sliver] > 90).sum()))
+        near = ~sliver & touches
+        print("  others touching a crease vertex: %d faces, error %.2f; not touching one: %d, %.2f"
+              % (near.sum(), error[near].mean(), (~sliver & ~touches).sum(),
+                 error[~sliver & ~touches].mean()))
+        off = np.zeros(len(points), bool)
+        for v in np.flatnonzero(crease):
+            for f in point_faces[v]:
+                if not sliver[f] and abs(np.dot(normals[f], smoothed[v] - points[faces[f][0]])) > \
+                        0.3 * edge:
+                    off[v] = True
+        around = off[faces].any(axis=1)
+        print("  %d of %d crease vertices left more than 0.3 edge off a plane of theirs; the %d "
+              "faces around them: error %.1f, %.2f degrees of the mean over all faces"
+              % (off.sum(), crease.sum(), around.sum(), error[around].mean(),
+                 error[around].sum() / len(faces)))
 
 
 if __name__ == "__main__":
