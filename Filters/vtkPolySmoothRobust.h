@@ -27,8 +27,9 @@
  *       cluster when more than ClusterAngle away, the one furthest from both a third; each face
  *       then joins its nearest centre, and a second or third cluster of fewer than
  *       MinimumClusterFaces faces is dropped with its faces). With one cluster the vertex
- *       moves along its median normal onto the polynomial, exactly as in the paper. With two or three, one eroded polynomial is fitted per cluster, each with its
- *       cluster's mean normal as frame axis, and the vertex moves to the least-squares
+ *       moves along its median normal onto the polynomial, exactly as in the paper. With two
+ *       or three, one eroded polynomial is fitted per cluster, each with its cluster's mean
+ *       normal as frame axis, and the vertex moves to the least-squares
  *       intersection of their tangent planes at the foot points: the x minimising
  *       sum_c (n_c . (x - p_c))^2 + lambda |x - x_i|^2, lambda = 0.01, so it slides along no
  *       direction the planes do not fix. When that is further than MaximumSurfaceMove mean

@@ -256,8 +256,9 @@ public:
    * constructor's values); ROBUST has order 2, 20 iterations, EndWidth 3, 10 AlignmentPasses,
    * AlignAlongMedianNormal off and those five on. Every other knob has the same default in both
    * (ErosionAngle 5, StartWidth 6, 20 then 5 filtering passes, spatial sigma 1, range sigma 0.5,
-   * ClusterAngle 60, MinimumClusterFaces 2, MaximumSurfaceMove 2, widening up to 20 degrees below 2 points a
-   * coefficient, AlignmentRangeSigma 0.3, AutomaticParameters off, ResidualTolerance 0).
+   * ClusterAngle 60, MinimumClusterFaces 2, MaximumSurfaceMove 2, widening up to 20 degrees
+   * below 2 points a coefficient, AlignmentRangeSigma 0.3, AutomaticParameters off,
+   * ResidualTolerance 0).
    * Changing the preset moves each of the ten knobs that still holds the old preset's value to
    * the new preset's value and leaves the knobs set to something else alone, so the result does
    * not depend on whether a knob was set before or after the preset (ParaView pushes
