@@ -6,12 +6,14 @@
 //
 //   PolySmoothBenchmark [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]
 //                       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N]
-//                       [--schedule | --machine | --after-idle]
+//                       [--warm-up SECONDS] [--schedule | --machine | --after-idle]
 //
 // Sweep (default): one iteration per order and constant width, at each thread count. The time
 // of an iteration is that of a one-iteration run minus that of a zero-iteration run (the fixed
 // cost: copy, topology, input checks, output), reported on its own with the topology alone
-// (polysmooth::MeshTopology::Build: faces, adjacency, 1-rings).
+// (polysmooth::MeshTopology::Build: faces, adjacency, 1-rings). Before each thread count's
+// timed runs in a round the filter runs untimed once, or again and again for --warm-up SECONDS
+// (default 0: once).
 // --schedule: the paper's full schedule (order 3, widths 6 down to 2, 10 iterations, erosion
 // 5 degrees unless --erosion says otherwise) at one thread count, one markdown row.
 // --machine: what two threads can gain on this machine at all, from two kernels that touch no
@@ -532,6 +534,7 @@ struct Options
   std::vector<int> Widths{ 1, 2, 3, 4, 5, 6 };
   double Erosion = -1.0; // sweep: 180, schedule: 5
   int Repeat = 1;
+  double WarmUp = 0.0; // seconds of untimed runs before a sweep's timed ones (at least one run)
   bool Schedule = false;
   bool Machine = false;
   bool AfterIdle = false;
@@ -579,12 +582,16 @@ bool Parse(int argc, char* argv[], Options& options)
     {
       options.Erosion = std::atof(argv[++k]);
     }
+    else if (arg == "--warm-up" && hasValue)
+    {
+      options.WarmUp = std::max(0.0, std::atof(argv[++k]));
+    }
     else
     {
       std::fprintf(stderr,
         "usage: %s [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]\n"
         "       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N]\n"
-        "       [--schedule | --machine | --after-idle]\n",
+        "       [--warm-up SECONDS] [--schedule | --machine | --after-idle]\n",
         argv[0]);
       return false;
     }
@@ -624,16 +631,23 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
     {
       vtkSMPTools::Initialize(threads);
       PerThreads& r = results[threads];
-      // The references first, then an untimed run of the smoothing filter, and only then the
-      // timed zero-iteration run and the cases. vtkSmoothPolyDataFilter runs on one thread, and
-      // on this virtual machine a run that follows a spell of one idle core is slower by a few
-      // milliseconds whatever it does (a 0.2 s spin of the main thread does the same): measured
-      // right after it, a one-iteration run would carry that into the iteration's time, which
-      // is a difference of two runs that must start alike.
+      // The references first, then an untimed run of the smoothing filter (or untimed runs
+      // for --warm-up seconds), and only then the timed zero-iteration run and the cases.
+      // vtkSmoothPolyDataFilter runs on one thread (and so does every run of the one-thread
+      // pass before the two-thread one), and on this virtual machine a run that follows a
+      // spell of one idle core is slower whatever it does (a 0.2 s spin of the main thread
+      // does the same): by 5 to 9 ms on the 100k panel, the run after it by 1 to 3 ms
+      // (--after-idle). Measured right after such a spell, a one-iteration run would carry it
+      // into the iteration's time, which is a difference of two runs that must start alike.
       keep(r.Topology, RunTopology(mesh));
       keep(r.Sinc, RunWindowedSinc(mesh));
       keep(r.Laplacian, RunLaplacian(mesh));
-      RunPolySmooth(mesh, 3, 1, 1, 1, options.Erosion);
+      const auto warmUp = std::chrono::steady_clock::now();
+      do
+      {
+        RunPolySmooth(mesh, 3, 1, 1, 1, options.Erosion);
+      } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - warmUp).count() <
+        options.WarmUp);
       keep(r.Setup, RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion).Seconds);
       for (int order : options.Orders)
       {

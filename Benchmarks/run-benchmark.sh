@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs PolySmoothBenchmark and prints the results as markdown (the README's benchmark section).
 #
-#   Benchmarks/run-benchmark.sh [--quick] [--repeat N] [BUILD_DIR]
+#   Benchmarks/run-benchmark.sh [--quick] [--repeat N] [--warm-up SECONDS] [BUILD_DIR]
 #
 # BUILD_DIR is the CMake build tree holding bin/PolySmoothBenchmark (default: ./build). The full
 # run takes about five minutes on two cores: the sweep (orders 2-4, widths 1-6, 1 and 2 threads)
@@ -10,16 +10,20 @@
 # a minute): the sweep on the 100k panel at order 3, widths 3 and 6, and the schedule with 2
 # threads. Every figure is the fastest of --repeat N runs (default 3; the full run then takes
 # about three times as long): on a shared machine other processes only ever add time.
+# --warm-up S: the sweep's untimed runs before each thread count's timed ones last S seconds
+# (default 0: one run; see PolySmoothBenchmark).
 set -euo pipefail
 
 quick=0
 repeat=3
+warmup=0
 build=build
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
     --repeat) repeat="$2"; shift ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    --warm-up) warmup="$2"; shift ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) build="$1" ;;
   esac
   shift
@@ -38,7 +42,7 @@ start=$(date +%s)
 echo "Measured $(date -u +%Y-%m-%d) on ${model}, ${cores} cores ($(lscpu | sed -n 's/^Thread(s) per core: *//p') thread(s) per core), load average before the run: $(cut -d' ' -f1-3 /proc/loadavg)."
 echo
 
-run() { "$bench" --repeat "$repeat" "$@" 2>/dev/null; }
+run() { "$bench" --repeat "$repeat" --warm-up "$warmup" "$@" 2>/dev/null; }
 
 # What two threads can gain here at all (virtual cores may be hyperthreads of one physical
 # core): before the sweeps and again after them, since a shared host changes under the run.
