@@ -5,7 +5,8 @@
 // surfaces (both code paths) and leaving open ones alone; the presets move only the knobs still
 // at their values; AutomaticParameters' noise estimate follows the noise and ResidualTolerance
 // stops early; a second cluster of one face (a normal gone astray by a crease) does not make a
-// crease of a vertex of a flat side, while a crease vertex keeps both its surfaces;
+// crease of a vertex of a flat side, while a crease vertex keeps both its surfaces, and
+// MinimumClusterFaces reaches the filter's result;
 // Sequential and 2 STDThread threads give the same bits; the input is never modified.
 #include "PolySmoothTestUtilities.h"
 #include "vtkPolySmoothNormals.h"
@@ -290,7 +291,7 @@ void TestCube(Checker& check)
   auto cube = MakeCube(n);
   const double edge = MeanEdgeLength(cube);
   // Noise along the clean angle-weighted normals: (sign of the coordinates at +-1), normalised.
-  auto noisy = AddNoise(cube, 0.3 * edge, 7, [](const double* x) {
+  auto normal = [](const double* x) {
     std::array<double, 3> d = { 0.0, 0.0, 0.0 };
     for (int c = 0; c < 3; ++c)
     {
@@ -298,7 +299,8 @@ void TestCube(Checker& check)
     }
     vtkMath::Normalize(d.data());
     return d;
-  });
+  };
+  auto noisy = AddNoise(cube, 0.3 * edge, 7, normal);
   // Faces with a vertex on a sharp edge: two coordinates at +-1.
   auto onEdge = [](const double* x) {
     int count = 0;
@@ -310,6 +312,20 @@ void TestCube(Checker& check)
   };
   auto robust = Smooth(noisy, true);
   auto paper = Smooth(noisy, false);
+  // The knob reaches the multi-surface update: at 0.4 noise one face for a further cluster
+  // changes the result (at 0.3 no vertex of this regular mesh has such a cluster).
+  auto noisier = AddNoise(cube, 0.4 * edge, 7, normal);
+  auto twoFaces = Smooth(noisier, true);
+  auto oneFace = Smooth(noisier, true, [](vtkPolynomialSmoothingFilter* f) {
+    f->SetMinimumClusterFaces(1);
+  });
+  const double twoError = MeanNormalError(twoFaces, cube, onEdge);
+  const double oneError = MeanNormalError(oneFace, cube, onEdge);
+  check.Info(Format("cube at 0.4 noise: normal error at the edges %.2f (MinimumClusterFaces 2), "
+                    "%.2f (1)",
+    twoError, oneError));
+  check.Expect(
+    !BitIdentical(oneFace, twoFaces), "cube at 0.4: MinimumClusterFaces 1 and 2 differ");
   const double before = MeanNormalError(noisy, cube, onEdge);
   const double robustError = MeanNormalError(robust, cube, onEdge);
   const double paperError = MeanNormalError(paper, cube, onEdge);
@@ -672,6 +688,11 @@ void TestPresets(Checker& check)
         !f->GetAlignAlongMedianNormal() && f->GetPreserveVolume() == (f == before.GetPointer()),
       "knobs set before or after the preset keep their values, the others take the preset's");
   }
+  check.Expect(filter->GetMinimumClusterFaces() == 2 && filter->GetClusterAngle() == 60.0,
+    "MinimumClusterFaces 2 and ClusterAngle 60 by default");
+  filter->SetMinimumClusterFaces(0);
+  check.Expect(filter->GetMinimumClusterFaces() == 1, "SetMinimumClusterFaces clamps to 1");
+  filter->SetMinimumClusterFaces(2);
   filter->SetPreset(7);
   check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::ROBUST, "SetPreset clamps");
   filter->SetPreset(-3);
