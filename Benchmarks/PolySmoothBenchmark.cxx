@@ -283,6 +283,12 @@ double CPUSeconds()
     1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
+// Wall seconds since @p start.
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // Wall and CPU seconds of one call.
 struct Timing
 {
@@ -296,8 +302,8 @@ Timing Time(F&& run)
   const double cpu = CPUSeconds();
   const auto start = std::chrono::steady_clock::now();
   run();
-  const auto stop = std::chrono::steady_clock::now();
-  return { std::chrono::duration<double>(stop - start).count(), CPUSeconds() - cpu };
+  const double wall = SecondsSince(start);
+  return { wall, CPUSeconds() - cpu };
 }
 
 struct SmoothRun
@@ -646,8 +652,7 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
       do
       {
         RunPolySmooth(mesh, 3, 1, 1, 1, options.Erosion);
-      } while (std::chrono::duration<double>(std::chrono::steady_clock::now() - warmUp).count() <
-        options.WarmUp);
+      } while (SecondsSince(warmUp) < options.WarmUp);
       keep(r.Setup, RunPolySmooth(mesh, 3, 1, 1, 0, options.Erosion).Seconds);
       for (int order : options.Orders)
       {
@@ -765,7 +770,7 @@ void Spin(double seconds)
 {
   const auto start = std::chrono::steady_clock::now();
   volatile double x = 1.0;
-  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds)
+  while (SecondsSince(start) < seconds)
   {
     for (int k = 0; k < 1000; ++k)
     {

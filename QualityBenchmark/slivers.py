@@ -65,8 +65,12 @@ def main():
     points, faces = read_off(sys.argv[1])
     levels = [float(a) for a in sys.argv[2:]] or [0.1, 0.4]
     normals, _ = face_normals(points, faces)
-    edges = np.unique(np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]],
-                                              faces[:, [2, 0]]]), axis=1), axis=0)
+    # The faces of each edge (a sorted pair of point ids), in face order.
+    edge_faces = {}
+    for f, face in enumerate(faces):
+        for k in range(3):
+            edge_faces.setdefault(tuple(sorted((face[k], face[(k + 1) % 3]))), []).append(f)
+    edges = np.array(sorted(edge_faces))
     edge = np.linalg.norm(points[edges[:, 0]] - points[edges[:, 1]], axis=1).mean()
     # Angle-weighted vertex normals of the clean mesh: the directions of the noise.
     vertex_normals = np.zeros_like(points)
@@ -105,10 +109,6 @@ def main():
           "the slivers alone would add %.2f degrees to the mean over all faces"
           % (guess.mean(), np.median(guess), (guess > 90).sum(), guess.sum() / len(faces)))
     # Crease vertices: the ends of clean edges whose dihedral angle is above 15 degrees.
-    edge_faces = {}
-    for f, face in enumerate(faces):
-        for k in range(3):
-            edge_faces.setdefault(tuple(sorted((face[k], face[(k + 1) % 3]))), []).append(f)
     crease = np.zeros(len(points), bool)
     for (a, b), around in edge_faces.items():
         if len(around) == 2 and np.dot(normals[around[0]], normals[around[1]]) < np.cos(
