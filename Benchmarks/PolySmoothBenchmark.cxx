@@ -8,12 +8,17 @@
 //                       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N]
 //                       [--warm-up SECONDS] [--schedule | --machine | --after-idle]
 //
-// Sweep (default): one iteration per order and constant width, at each thread count. The time
-// of an iteration is that of a one-iteration run minus that of a zero-iteration run (the fixed
-// cost: copy, topology, input checks, output), reported on its own with the topology alone
-// (polysmooth::MeshTopology::Build: faces, adjacency, 1-rings). Before each thread count's
-// timed runs in a round the filter runs untimed once, or again and again for --warm-up SECONDS
-// (default 0: once).
+// Sweep (default): one iteration per order and constant width, at each thread count. The time of an
+// iteration is that of the second iteration of a two-iteration run, from the filter's progress
+// event at the end of the first iteration to the one at the end of the second. The difference of
+// two whole runs (a one-iteration run minus a zero-iteration run, up to 6aacc06) carried the noise
+// of both: its two-thread speed-ups in the README's runs 5 to 11 went from 1.43 to 2.64, far above
+// the 2 x that two threads can give. The fixed cost of a run (zero iterations: copy, topology,
+// input checks, output) is reported on its own with the topology alone
+// (polysmooth::MeshTopology::Build: faces, adjacency, 1-rings), and so is the first iteration of an
+// order-3, width-3 run, which also first touches the iteration's working arrays. Before each thread
+// count's timed runs in a round the filter runs untimed once, or again and again for --warm-up
+// SECONDS (default 0: once).
 // --schedule: the paper's full schedule (order 3, widths 6 down to 2, 10 iterations, erosion
 // 5 degrees unless --erosion says otherwise) at one thread count, one markdown row.
 // --machine: what two threads can gain on this machine at all, from two kernels that touch no
@@ -35,7 +40,9 @@
 #include "vtkPolynomialSmoothingFilter.h"
 #include "vtkSyntheticPanelSource.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -310,8 +317,42 @@ struct SmoothRun
 {
   double Seconds = 0.0;
   double CPU = 0.0;
+  // The fastest of the iterations after the first, from the filter's progress events (one at
+  // the end of each iteration); 0 for fewer than two iterations.
+  double LaterIteration = 0.0;
   double MeanNeighborhood = 0.0; // points per fit, over the fitted vertices
   vtkIdType Unmoved = 0;
+};
+
+// The ends of a run's iterations: the filter reports progress (k + 1) / N at the end of
+// iteration k of N. Other progress events (the executive's 0 before the request) are skipped.
+struct IterationClock
+{
+  std::chrono::steady_clock::time_point Start;
+  size_t Iterations = 0;
+  std::vector<double> Ends; // seconds from Start
+
+  static void Observe(vtkObject*, unsigned long, void* client, void* callData)
+  {
+    auto* clock = static_cast<IterationClock*>(client);
+    const double amount = *static_cast<const double*>(callData);
+    const size_t k = clock->Ends.size();
+    if (k < clock->Iterations &&
+      amount >= (static_cast<double>(k) + 1.0) / static_cast<double>(clock->Iterations) - 1e-9)
+    {
+      clock->Ends.push_back(SecondsSince(clock->Start));
+    }
+  }
+  double FastestLater() const
+  {
+    double fastest = 0.0;
+    for (size_t k = 1; k < this->Ends.size(); ++k)
+    {
+      const double seconds = this->Ends[k] - this->Ends[k - 1];
+      fastest = k == 1 ? seconds : std::min(fastest, seconds);
+    }
+    return fastest;
+  }
 };
 
 double Seconds(const SmoothRun& run)
@@ -334,10 +375,18 @@ SmoothRun RunPolySmooth(
   filter->SetEndWidth(endWidth);
   filter->SetNumberOfIterations(iterations);
   filter->SetErosionAngle(erosion);
+  IterationClock clock;
+  clock.Iterations = static_cast<size_t>(std::max(0, iterations));
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(IterationClock::Observe);
+  progress->SetClientData(&clock);
+  filter->AddObserver(vtkCommand::ProgressEvent, progress);
   SmoothRun run;
+  clock.Start = std::chrono::steady_clock::now();
   const Timing timing = Time([&] { filter->Update(); });
   run.Seconds = timing.Wall;
   run.CPU = timing.CPU;
+  run.LaterIteration = clock.FastestLater();
   run.Unmoved = filter->GetNumberOfUnmovedVertices();
   if (vtkDataArray* size = filter->GetOutput()->GetPointData()->GetArray("NeighborhoodSize"))
   {
@@ -623,7 +672,8 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
     double Laplacian = 0.0;
     double Wall = 0.0; // of the sweep's runs, for "busy"
     double CPU = 0.0;
-    std::map<std::pair<int, int>, SmoothRun> Runs;
+    std::map<std::pair<int, int>, SmoothRun> Runs; // the one with the fastest later iteration
+    std::map<std::pair<int, int>, double> Whole;   // the fastest two-iteration run
   };
   std::map<int, PerThreads> results;
   // Rounds of every case at every thread count, the fastest of each kept: a slow spell of the
@@ -641,10 +691,7 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
       // for --warm-up seconds), and only then the timed zero-iteration run and the cases.
       // vtkSmoothPolyDataFilter runs on one thread (and so does every run of the one-thread
       // pass before the two-thread one), and on this virtual machine a run that follows a
-      // spell of one idle core is slower whatever it does (a 0.2 s spin of the main thread
-      // does the same): by 5 to 9 ms on the 100k panel, the run after it by 1 to 3 ms
-      // (--after-idle). Measured right after such a spell, a one-iteration run would carry it
-      // into the iteration's time, which is a difference of two runs that must start alike.
+      // spell of one idle core is slower whatever it does (--after-idle).
       keep(r.Topology, RunTopology(mesh));
       keep(r.Sinc, RunWindowedSinc(mesh));
       keep(r.Laplacian, RunLaplacian(mesh));
@@ -658,37 +705,41 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
       {
         for (int width : options.Widths)
         {
-          const SmoothRun run = RunPolySmooth(mesh, order, width, width, 1, options.Erosion);
+          const SmoothRun run = RunPolySmooth(mesh, order, width, width, 2, options.Erosion);
           auto found = r.Runs.find({ order, width });
-          if (found == r.Runs.end() || run.Seconds < found->second.Seconds)
+          if (found == r.Runs.end() || run.LaterIteration < found->second.LaterIteration)
           {
             r.Runs[{ order, width }] = run;
           }
+          keep(r.Whole[{ order, width }], run.Seconds);
         }
       }
     }
   }
-  // Iterations: the fastest one-iteration run minus the fastest zero-iteration run.
   for (auto& entry : results)
   {
     PerThreads& r = entry.second;
-    for (auto& run : r.Runs)
+    for (const auto& run : r.Runs)
     {
       r.Wall += run.second.Seconds;
       r.CPU += run.second.CPU;
-      run.second.Seconds -= r.Setup;
     }
   }
   const bool speedUp = results.count(1) && results.size() > 1;
   const int most = options.Threads.back();
+  auto iteration = [&](int threads, int order, int width) {
+    return results[threads].Runs.at({ order, width }).LaterIteration;
+  };
 
   std::printf("### %s: %lld points, %lld triangles (%s)\n\n", choice.Name,
     static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(mesh->GetNumberOfPolys()), choice.Description);
-  std::printf("One iteration at a constant width, erosion %g degrees, every run the fastest of "
-              "%d rounds. time: seconds of the iteration (a one-iteration run minus a zero-iteration "
-              "run); rate: million vertex-updates per second per core; x sinc: the iteration "
-              "over one iteration of vtkWindowedSincPolyDataFilter at the same thread count.\n\n",
+  std::printf("One iteration at a constant width, erosion %g degrees, the fastest of %d rounds. "
+              "time: seconds of the second iteration of a two-iteration run, from the "
+              "filter's progress event at the end of the first to the one at the end of the "
+              "second; rate: million vertex-updates per second per core; x sinc: the iteration "
+              "over one iteration of vtkWindowedSincPolyDataFilter at the same thread "
+              "count.\n\n",
     options.Erosion, options.Repeat);
   std::printf("| order | width | points/fit |");
   for (int threads : options.Threads)
@@ -709,15 +760,13 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
       std::printf("| %d | %d | %.1f |", order, width, first.MeanNeighborhood);
       for (int threads : options.Threads)
       {
-        const PerThreads& r = results[threads];
-        const SmoothRun& run = r.Runs.at({ order, width });
-        std::printf(" %.3f | %.3f | %.1f |", run.Seconds, n / run.Seconds / threads / 1e6,
-          run.Seconds / (r.Sinc / 20.0));
+        const double seconds = iteration(threads, order, width);
+        std::printf(" %.3f | %.3f | %.1f |", seconds, n / seconds / threads / 1e6,
+          seconds / (results[threads].Sinc / 20.0));
       }
       if (speedUp)
       {
-        std::printf(" %.2f |", results[1].Runs.at({ order, width }).Seconds /
-            results[most].Runs.at({ order, width }).Seconds);
+        std::printf(" %.2f |", iteration(1, order, width) / iteration(most, order, width));
       }
       std::printf("\n");
     }
@@ -725,15 +774,18 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
   std::printf("\n");
   for (int threads : options.Threads)
   {
-    const PerThreads& r = results[threads];
+    PerThreads& r = results[threads];
     std::printf("- %dT: fixed cost of a run (zero iterations) %.3f s, of which topology %.3f s",
       threads, r.Setup, r.Topology);
     const auto reference = r.Runs.find({ 3, 3 });
     if (reference != r.Runs.end())
     {
-      std::printf(" (%.0f%% and %.0f%% of an order-3 width-3 iteration)",
-        100.0 * r.Setup / reference->second.Seconds,
-        100.0 * r.Topology / reference->second.Seconds);
+      // A two-iteration run is the fixed cost, the first iteration and the second.
+      const double later = reference->second.LaterIteration;
+      std::printf(" (%.0f%% and %.0f%% of an order-3 width-3 iteration); order 3, width 3: "
+                  "first iteration of a run %.3f s (the two-iteration run minus the "
+                  "zero-iteration run and the second iteration)",
+        100.0 * r.Setup / later, 100.0 * r.Topology / later, r.Whole[{ 3, 3 }] - r.Setup - later);
     }
     std::printf("; vtkWindowedSincPolyDataFilter, 20 iterations, pass band 0.1: %.3f s "
                 "(%.2f M updates/s/core); vtkSmoothPolyDataFilter, 20 iterations: %.3f s "
