@@ -9,3 +9,13 @@ target_link_libraries(PolySmoothBenchmark PRIVATE
 target_include_directories(PolySmoothBenchmark PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
 set_target_properties(PolySmoothBenchmark PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+# Not a timing test: one sweep row on the 100k panel must be well formed (CheckSweepOutput.cmake).
+if (BUILD_TESTING)
+  add_test(NAME PolySmooth::Benchmark::SweepOutput
+    COMMAND "${CMAKE_COMMAND}" "-DBENCHMARK=$<TARGET_FILE:PolySmoothBenchmark>"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckSweepOutput.cmake")
+  set_tests_properties(PolySmooth::Benchmark::SweepOutput PROPERTIES
+    ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread"
+    TIMEOUT 120)
+endif ()
