@@ -4,12 +4,12 @@
 #   Benchmarks/run-benchmark.sh [--quick] [--repeat N] [--warm-up SECONDS] [BUILD_DIR]
 #
 # BUILD_DIR is the CMake build tree holding bin/PolySmoothBenchmark (default: ./build). The full
-# run takes about five minutes on two cores: the sweep (orders 2-4, widths 1-6, 1 and 2 threads)
-# on the 100k and 1M panels and the 1M sphere, then the paper's full schedule on the 1M panel
-# once per thread count, each in its own process so that its peak RSS is its own. --quick (about
-# a minute): the sweep on the 100k panel at order 3, widths 3 and 6, and the schedule with 2
-# threads. Every figure is the fastest of --repeat N runs (default 3; the full run then takes
-# about three times as long): on a shared machine other processes only ever add time.
+# run: the sweep (orders 2-4, widths 1-6, 1 and 2 threads) on the 100k and 1M panels and the 1M
+# sphere, then the paper's full schedule on the 1M panel once per thread count, each in its own
+# process so that its peak RSS is its own; about 21 minutes on two cores at --repeat 5. --quick:
+# the sweep on the 100k panel at order 3, widths 3 and 6, and the schedule with 2 threads. Every
+# figure is the fastest of --repeat N runs (default 3; the time grows with N): on a shared
+# machine other processes only ever add time.
 # --warm-up S: the sweep's untimed runs before each thread count's timed ones last S seconds
 # (default 0: one run; see PolySmoothBenchmark).
 set -euo pipefail
