@@ -328,9 +328,8 @@ struct SmoothRun
 // iteration k of N. Other progress events (the executive's 0 before the request) are skipped.
 struct IterationClock
 {
-  std::chrono::steady_clock::time_point Start;
   size_t Iterations = 0;
-  std::vector<double> Ends; // seconds from Start
+  std::vector<std::chrono::steady_clock::time_point> Ends;
 
   static void Observe(vtkObject*, unsigned long, void* client, void* callData)
   {
@@ -340,7 +339,7 @@ struct IterationClock
     if (k < clock->Iterations &&
       amount >= (static_cast<double>(k) + 1.0) / static_cast<double>(clock->Iterations) - 1e-9)
     {
-      clock->Ends.push_back(SecondsSince(clock->Start));
+      clock->Ends.push_back(std::chrono::steady_clock::now());
     }
   }
   double FastestLater() const
@@ -348,7 +347,8 @@ struct IterationClock
     double fastest = 0.0;
     for (size_t k = 1; k < this->Ends.size(); ++k)
     {
-      const double seconds = this->Ends[k] - this->Ends[k - 1];
+      const double seconds =
+        std::chrono::duration<double>(this->Ends[k] - this->Ends[k - 1]).count();
       fastest = k == 1 ? seconds : std::min(fastest, seconds);
     }
     return fastest;
@@ -382,7 +382,6 @@ SmoothRun RunPolySmooth(
   progress->SetClientData(&clock);
   filter->AddObserver(vtkCommand::ProgressEvent, progress);
   SmoothRun run;
-  clock.Start = std::chrono::steady_clock::now();
   const Timing timing = Time([&] { filter->Update(); });
   run.Seconds = timing.Wall;
   run.CPU = timing.CPU;
@@ -776,7 +775,7 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
   std::printf("\n");
   for (int threads : options.Threads)
   {
-    PerThreads& r = results[threads];
+    const PerThreads& r = results[threads];
     std::printf("- %dT: fixed cost of a run (zero iterations) %.3f s, of which topology %.3f s",
       threads, r.Setup, r.Topology);
     const auto reference = r.Runs.find({ 3, 3 });
@@ -787,7 +786,7 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
       std::printf(" (%.0f%% and %.0f%% of an order-3 width-3 iteration); order 3, width 3: "
                   "first iteration of a run %.3f s (the two-iteration run minus the "
                   "zero-iteration run and the second iteration)",
-        100.0 * r.Setup / later, 100.0 * r.Topology / later, r.Whole[{ 3, 3 }] - r.Setup - later);
+        100.0 * r.Setup / later, 100.0 * r.Topology / later, r.Whole.at({ 3, 3 }) - r.Setup - later);
     }
     std::printf("; vtkWindowedSincPolyDataFilter, 20 iterations, pass band 0.1: %.3f s "
                 "(%.2f M updates/s/core); vtkSmoothPolyDataFilter, 20 iterations: %.3f s "

@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
     --quick) quick=1 ;;
     --repeat) repeat="$2"; shift ;;
     --warm-up) warmup="$2"; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0"; exit 0 ;;
     *) build="$1" ;;
   esac
   shift
