@@ -6,7 +6,8 @@
 //
 //   PolySmoothBenchmark [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]
 //                       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N]
-//                       [--warm-up SECONDS] [--schedule | --machine | --after-idle]
+//                       [--min-time SECONDS] [--warm-up SECONDS]
+//                       [--schedule | --machine | --after-idle]
 //
 // Sweep (default): one iteration per order and constant width, at each thread count. The time of an
 // iteration is that of the second iteration of a two-iteration run, from the filter's progress
@@ -34,7 +35,9 @@
 // Every figure is the wall time of a run, the shortest of --repeat N (default 1): the sweep
 // makes N rounds of all its cases at all thread counts, the schedule N runs in a row. On a
 // shared machine other processes only ever add time, so the shortest run is the closest to
-// the cost of the code itself. "busy" is the CPU time over the wall time
+// the cost of the code itself. --min-time SECONDS (default 0): the sweep goes on making rounds
+// after the N-th until its rounds have taken that long, so that a small mesh, whose rounds are
+// short, gets more of them and a slow spell of the host can pass within its sweep. "busy" is the CPU time over the wall time
 // and thread count of the runs kept: well below 100% means other processes had the cores.
 #include "vtkPolySmoothTopology.h" // private to the module: timed on its own
 #include "vtkPolynomialSmoothingFilter.h"
@@ -590,7 +593,8 @@ struct Options
   std::vector<int> Widths{ 1, 2, 3, 4, 5, 6 };
   double Erosion = -1.0; // sweep: 180, schedule: 5
   int Repeat = 1;
-  double WarmUp = 0.0; // seconds of untimed runs before a sweep's timed ones (at least one run)
+  double MinTime = 0.0; // seconds the sweep's rounds take at least (at least Repeat rounds)
+  double WarmUp = 0.0;  // seconds of untimed runs before a sweep's timed ones (at least one run)
   bool Schedule = false;
   bool Machine = false;
   bool AfterIdle = false;
@@ -638,6 +642,10 @@ bool Parse(int argc, char* argv[], Options& options)
     {
       options.Erosion = std::atof(argv[++k]);
     }
+    else if (arg == "--min-time" && hasValue)
+    {
+      options.MinTime = std::max(0.0, std::atof(argv[++k]));
+    }
     else if (arg == "--warm-up" && hasValue)
     {
       options.WarmUp = std::max(0.0, std::atof(argv[++k]));
@@ -647,7 +655,8 @@ bool Parse(int argc, char* argv[], Options& options)
       std::fprintf(stderr,
         "usage: %s [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]\n"
         "       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N]\n"
-        "       [--warm-up SECONDS] [--schedule | --machine | --after-idle]\n",
+        "       [--min-time SECONDS] [--warm-up SECONDS]\n"
+        "       [--schedule | --machine | --after-idle]\n",
         argv[0]);
       return false;
     }
@@ -678,11 +687,14 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
   };
   std::map<int, PerThreads> results;
   // Rounds of every case at every thread count, the fastest of each kept: a slow spell of the
-  // machine then spoils one round of each case, not every run of one case.
+  // machine then spoils one round of each case, not every run of one case. At least Repeat
+  // rounds, and more until they have taken MinTime seconds.
   auto keep = [](double& best, double seconds) {
     best = best > 0.0 ? std::min(best, seconds) : seconds;
   };
-  for (int round = 0; round < options.Repeat; ++round)
+  const auto sweepStart = std::chrono::steady_clock::now();
+  int rounds = 0;
+  for (; rounds < options.Repeat || SecondsSince(sweepStart) < options.MinTime; ++rounds)
   {
     for (int threads : options.Threads)
     {
@@ -717,6 +729,7 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
       }
     }
   }
+  const double sweepSeconds = SecondsSince(sweepStart);
   for (auto& entry : results)
   {
     PerThreads& r = entry.second;
@@ -735,13 +748,14 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
   std::printf("### %s: %lld points, %lld triangles (%s)\n\n", choice.Name,
     static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(mesh->GetNumberOfPolys()), choice.Description);
-  std::printf("One iteration at a constant width, erosion %g degrees, the fastest of %d rounds. "
+  std::printf("One iteration at a constant width, erosion %g degrees, the fastest of %d rounds "
+              "(%.0f s). "
               "time: seconds of the second iteration of a two-iteration run, from the "
               "filter's progress event at the end of the first to the one at the end of the "
               "second; rate: million vertex-updates per second per core; x sinc: the iteration "
               "over one iteration of vtkWindowedSincPolyDataFilter at the same thread "
               "count.\n\n",
-    options.Erosion, options.Repeat);
+    options.Erosion, rounds, sweepSeconds);
   std::printf("| order | width | points/fit |");
   for (int threads : options.Threads)
   {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs PolySmoothBenchmark and prints the results as markdown (the README's benchmark section).
 #
-#   Benchmarks/run-benchmark.sh [--quick] [--repeat N] [--warm-up SECONDS] [BUILD_DIR]
+#   Benchmarks/run-benchmark.sh [--quick] [--repeat N] [--min-time SECONDS] [--warm-up SECONDS]
+#                               [BUILD_DIR]
 #
 # BUILD_DIR is the CMake build tree holding bin/PolySmoothBenchmark (default: ./build). The full
 # run: the sweep (orders 2-4, widths 1-6, 1 and 2 threads) on the 100k and 1M panels and the 1M
@@ -10,6 +11,10 @@
 # the sweep on the 100k panel at order 3, widths 3 and 6, and the schedule with 2 threads. Every
 # figure is the fastest of --repeat N runs (default 3; the time grows with N): on a shared
 # machine other processes only ever add time.
+# --min-time S: each sweep goes on making rounds after the N-th until its rounds have taken S
+# seconds (default 180, 0 with --quick): the 100k panel's rounds take about 12 s, so it gets about
+# 15 of them, and a spell of a busy host can pass within its sweep; a 1M mesh's 5 rounds take
+# longer than that already.
 # --warm-up S: the sweep's untimed runs before each thread count's timed ones last S seconds
 # (default 0: one run; see PolySmoothBenchmark).
 set -euo pipefail
@@ -17,17 +22,22 @@ set -euo pipefail
 quick=0
 repeat=3
 warmup=0
+mintime=
 build=build
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
     --repeat) repeat="$2"; shift ;;
     --warm-up) warmup="$2"; shift ;;
+    --min-time) mintime="$2"; shift ;;
     -h|--help) awk 'NR > 1 && !/^#/ { exit } NR > 1' "$0"; exit 0 ;;
     *) build="$1" ;;
   esac
   shift
 done
+if [ -z "$mintime" ]; then
+  if [ "$quick" = 1 ]; then mintime=0; else mintime=180; fi
+fi
 bench="$build/bin/PolySmoothBenchmark"
 if [ ! -x "$bench" ]; then
   echo "error: $bench not found; build the project first (cmake --build $build)" >&2
@@ -42,7 +52,7 @@ start=$(date +%s)
 echo "Measured $(date -u +%Y-%m-%d) on ${model}, ${cores} cores ($(lscpu | sed -n 's/^Thread(s) per core: *//p') thread(s) per core), load average before the run: $(cut -d' ' -f1-3 /proc/loadavg)."
 echo
 
-run() { "$bench" --repeat "$repeat" --warm-up "$warmup" "$@" 2>/dev/null; }
+run() { "$bench" --repeat "$repeat" --min-time "$mintime" --warm-up "$warmup" "$@" 2>/dev/null; }
 
 # What two threads can gain here at all (virtual cores may be hyperthreads of one physical
 # core): before the sweeps and again after them, since a shared host changes under the run.
