@@ -7,7 +7,7 @@
 # BUILD_DIR is the CMake build tree holding bin/PolySmoothBenchmark (default: ./build). The full
 # run: the sweep (orders 2-4, widths 1-6, 1 and 2 threads) on the 100k and 1M panels and the 1M
 # sphere, then the paper's full schedule on the 1M panel once per thread count, each in its own
-# process so that its peak RSS is its own; about 21 minutes on two cores at --repeat 5. --quick:
+# process so that its peak RSS is its own; about 23 minutes on two cores at --repeat 5. --quick:
 # the sweep on the 100k panel at order 3, widths 3 and 6, and the schedule with 2 threads. Every
 # figure is the fastest of --repeat N runs (default 3; the time grows with N): on a shared
 # machine other processes only ever add time.
