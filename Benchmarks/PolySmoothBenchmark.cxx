@@ -37,8 +37,9 @@
 // shared machine other processes only ever add time, so the shortest run is the closest to
 // the cost of the code itself. --min-time SECONDS (default 0): the sweep goes on making rounds
 // after the N-th until its rounds have taken that long, so that a small mesh, whose rounds are
-// short, gets more of them and a slow spell of the host can pass within its sweep. "busy" is the CPU time over the wall time
-// and thread count of the runs kept: well below 100% means other processes had the cores.
+// short, gets more of them and a slow spell of the host can pass within its sweep. "busy" is the
+// CPU time over the wall time and thread count of the runs kept: well below 100% means other
+// processes had the cores.
 #include "vtkPolySmoothTopology.h" // private to the module: timed on its own
 #include "vtkPolynomialSmoothingFilter.h"
 #include "vtkSyntheticPanelSource.h"
