@@ -801,7 +801,8 @@ void Sweep(vtkPolyData* mesh, const MeshChoice& choice, const Options& options)
       std::printf(" (%.0f%% and %.0f%% of an order-3 width-3 iteration); order 3, width 3: "
                   "first iteration of a run %.3f s (the two-iteration run minus the "
                   "zero-iteration run and the second iteration)",
-        100.0 * r.Setup / later, 100.0 * r.Topology / later, r.Whole.at({ 3, 3 }) - r.Setup - later);
+        100.0 * r.Setup / later, 100.0 * r.Topology / later,
+        r.Whole.at({ 3, 3 }) - r.Setup - later);
     }
     std::printf("; vtkWindowedSincPolyDataFilter, 20 iterations, pass band 0.1: %.3f s "
                 "(%.2f M updates/s/core); vtkSmoothPolyDataFilter, 20 iterations: %.3f s "

@@ -13,7 +13,7 @@
 # machine other processes only ever add time.
 # --min-time S: each sweep goes on making rounds after the N-th until its rounds have taken S
 # seconds (default 180, 0 with --quick; the schedule ignores it): the 100k panel's rounds take
-# about 11 s, so it gets 17 to 19 of them, and a spell of a busy host can pass within its sweep;
+# 10 to 11 s, so it gets 17 to 19 of them, and a spell of a busy host can pass within its sweep;
 # a 1M mesh's 5 rounds take longer than that already.
 # --warm-up S: the sweep's untimed runs before each thread count's timed ones last S seconds
 # (default 0: one run; see PolySmoothBenchmark).
