@@ -1014,6 +1014,11 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     robustIteration.PrepareAlignment(topology, current.data(), normalFilter);
     for (int pass = 0; pass < this->AlignmentPasses; ++pass)
     {
+      // An abort seen by the iteration loop's check has set AbortExecute; collective, as there.
+      if (distributed.Anywhere(this->GetAbortExecute() != 0))
+      {
+        break;
+      }
       robustIteration.Align(
         topology, current.data(), next.data(), movable.data(), this->AlignAlongMedianNormal);
       distributed.UpdateGhosts(next.data(), 3);
