@@ -93,8 +93,8 @@ std::string Format(double value, int digits = 4)
   return text.str();
 }
 
-// The progress line, once per iteration (vtkPolynomialSmoothingFilter reports progress at
-// the end of each).
+// The progress bar, once per iteration (vtkPolynomialSmoothingFilter reports progress at the
+// end of each), drawn once the run has taken a second: short runs print nothing more.
 struct ProgressState
 {
   vtkPolynomialSmoothingFilter* Filter;
@@ -106,27 +106,33 @@ void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
 {
   const auto* state = static_cast<ProgressState*>(clientData);
   const int total = state->Filter->GetNumberOfIterations();
-  if (!callData || total <= 0)
+  const double elapsed = SecondsSince(state->Start);
+  if (!callData || total <= 0 || elapsed < 1.0)
   {
     return;
   }
   const double progress = *static_cast<double*>(callData);
   const int done = std::max(0, std::min(total, static_cast<int>(std::lround(progress * total))));
-  const double elapsed = SecondsSince(state->Start);
   const int barWidth = 20;
   const int filled = done * barWidth / total;
+  // Most important first: a narrow terminal cuts the line's end.
   std::ostringstream line;
-  line << "smoothing [" << std::string(filled, '#') << std::string(barWidth - filled, '.') << "] "
-       << done << '/' << total << " iterations";
+  line << '[' << std::string(filled, '#') << std::string(barWidth - filled, '.') << "] iteration "
+       << done << '/' << total << ' ' << std::setw(3) << done * 100 / total << "%, " << std::fixed
+       << std::setprecision(1) << elapsed << " s elapsed";
+  if (done > 0)
+  {
+    line << ", " << elapsed * (total - done) / done << " s left";
+  }
   if (done < total)
   {
     line << ", width " << state->Filter->GetWidthOfIteration(done);
   }
-  if (done > 0 && elapsed > 0.0)
+  if (done > 0)
   {
-    line << ", " << std::setprecision(3) << done * state->Points / elapsed << " vertices/s";
+    line << ", " << std::defaultfloat << std::setprecision(3) << done * state->Points / elapsed
+         << " vertices/s";
   }
-  line << ", " << std::fixed << std::setprecision(1) << elapsed << " s";
   Console::Get().Progress(line.str());
 }
 
