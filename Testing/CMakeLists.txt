@@ -80,3 +80,11 @@ add_test(NAME "PolySmooth::CLI::Install"
     "-DWORK=${POLYSMOOTH_TEST_OUTPUT_DIR}/CLI/Install" "-DPYTHONS=${_polysmooth_install_pythons}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestInstall.cmake")
 set_tests_properties("PolySmooth::CLI::Install" PROPERTIES TIMEOUT 180)
+
+# The documentation against the code (Testing/Docs): docs/parameters.md against the filters'
+# headers, the wrapped filters and the plugin's proxies.
+add_test(NAME "PolySmooth::Docs::Parameters"
+  COMMAND "${POLYSMOOTH_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Docs/check_parameters.py"
+    --source "${PROJECT_SOURCE_DIR}")
+set_tests_properties("PolySmooth::Docs::Parameters" PROPERTIES
+  ENVIRONMENT "${_polysmooth_cli_environment}")
