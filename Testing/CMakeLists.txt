@@ -82,9 +82,20 @@ add_test(NAME "PolySmooth::CLI::Install"
 set_tests_properties("PolySmooth::CLI::Install" PROPERTIES TIMEOUT 180)
 
 # The documentation against the code (Testing/Docs): docs/parameters.md against the filters'
-# headers, the wrapped filters and the plugin's proxies.
+# headers, the wrapped filters and the plugin's proxies; every block of README.md and docs/
+# marked runnable against this build (the blocks use the plugin), every link and image.
 add_test(NAME "PolySmooth::Docs::Parameters"
   COMMAND "${POLYSMOOTH_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Docs/check_parameters.py"
     --source "${PROJECT_SOURCE_DIR}")
 set_tests_properties("PolySmooth::Docs::Parameters" PROPERTIES
   ENVIRONMENT "${_polysmooth_cli_environment}")
+if (POLYSMOOTH_HAS_PARAVIEW)
+  add_test(NAME "PolySmooth::Docs::Runnable"
+    COMMAND ${_polysmooth_display} "${POLYSMOOTH_TEST_PYTHON}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Docs/check_docs.py"
+      --source "${PROJECT_SOURCE_DIR}" --build "${CMAKE_BINARY_DIR}"
+      --python "${POLYSMOOTH_TEST_PYTHON}")
+  set_tests_properties("PolySmooth::Docs::Runnable" PROPERTIES
+    ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread"
+    TIMEOUT 600)
+endif ()
