@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <string>
@@ -250,6 +251,41 @@ inline vtkSmartPointer<vtkPolyData> AddNoise(vtkPolyData* mesh, double sigma, st
     points->SetPoint(p, x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]);
   }
   return vtkSmartPointer<vtkPolyData>(noisy.GetPointer());
+}
+
+/// The same number of points, at the same coordinates to the bit.
+inline bool BitIdentical(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
+  {
+    return false;
+  }
+  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
+  {
+    double x[3], y[3];
+    a->GetPoint(p, x);
+    b->GetPoint(p, y);
+    if (std::memcmp(x, y, sizeof(x)) != 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Every point but @p skip has finite coordinates.
+inline bool AllFinite(vtkPolyData* mesh, vtkIdType skip = -1)
+{
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    mesh->GetPoint(p, x);
+    if (p != skip && !(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2])))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 /// Largest distance between corresponding points of two meshes.

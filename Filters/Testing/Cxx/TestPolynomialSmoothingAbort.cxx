@@ -39,39 +39,6 @@ void AbortOnProgress(vtkObject* caller, unsigned long, void* clientData, void* c
   }
 }
 
-bool SamePoints(vtkPolyData* a, vtkPolyData* b)
-{
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
-  {
-    return false;
-  }
-  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
-  {
-    double x[3], y[3];
-    a->GetPoint(p, x);
-    b->GetPoint(p, y);
-    if (x[0] != y[0] || x[1] != y[1] || x[2] != y[2])
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
-bool FinitePoints(vtkPolyData* mesh)
-{
-  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    mesh->GetPoint(p, x);
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 void CheckAbort(Checker& check, vtkPolyData* input, int preset, int iterations, int abortAfter)
 {
   const std::string name = std::string(preset == vtkPolynomialSmoothingFilter::ROBUST ? "Robust"
@@ -108,8 +75,8 @@ void CheckAbort(Checker& check, vtkPolyData* input, int preset, int iterations, 
   check.Expect(output->GetNumberOfPoints() == input->GetNumberOfPoints() &&
       output->GetNumberOfPolys() == input->GetNumberOfPolys(),
     name + ": the output keeps the input's points and polygons");
-  check.Expect(FinitePoints(output), name + ": finite output points");
-  check.Expect(SamePoints(output, reference->GetOutput()),
+  check.Expect(AllFinite(output), name + ": finite output points");
+  check.Expect(BitIdentical(output, reference->GetOutput()),
     name + ": the output is that of a run of " + std::to_string(abortAfter) +
       " iterations without alignment");
   check.Expect(MaxPointDistance(output, input) > 0.0, name + ": the points moved");

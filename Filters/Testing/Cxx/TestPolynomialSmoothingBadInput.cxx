@@ -60,20 +60,6 @@ bool Contains(const std::string& text, const char* what)
   return text.find(what) != std::string::npos;
 }
 
-bool AllFinite(vtkPolyData* mesh, vtkIdType skip = -1)
-{
-  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    mesh->GetPoint(p, x);
-    if (p != skip && !(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2])))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 vtkSmartPointer<vtkPolyData> NoisyPlane(int n, std::uint64_t seed)
 {
   const double h = 1.0 / (n - 1);

@@ -22,7 +22,6 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
-#include <cstring>
 
 using namespace polysmooth_test;
 
@@ -264,25 +263,6 @@ double SignedVolume(vtkPolyData* mesh)
     volume += vtkMath::Dot(a, bc) / 6.0;
   }
   return volume;
-}
-
-bool BitIdentical(vtkPolyData* a, vtkPolyData* b)
-{
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints())
-  {
-    return false;
-  }
-  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
-  {
-    double x[3], y[3];
-    a->GetPoint(p, x);
-    b->GetPoint(p, y);
-    if (std::memcmp(x, y, sizeof(x)) != 0)
-    {
-      return false;
-    }
-  }
-  return true;
 }
 
 void TestCube(Checker& check)
