@@ -9,7 +9,8 @@
 
 From the repository root, after a build (pvpython or pvbatch work as well as /usr/bin/python3):
 
-    PYTHONPATH=build/lib/python3/dist-packages xvfb-run -a /usr/bin/python3 docs/make-images.py [BUILD]
+    PYTHONPATH=build/lib/python3/dist-packages \
+        xvfb-run -a /usr/bin/python3 docs/make-images.py [BUILD]
 
 BUILD defaults to build/. The PNGs get a palette of 64 colours when PIL is there (a third of
 the size, no visible difference).

@@ -4,7 +4,8 @@ Filters > PolySmooth > Polynomial Smoothing, Apply, colour by FitResidual), stop
 given event, and the X screen is captured once the window has settled. From the repository
 root, after a build against ParaView:
 
-    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" /usr/bin/python3 docs/paraview-screenshots.py [BUILD]
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
+        /usr/bin/python3 docs/paraview-screenshots.py [BUILD]
 
 BUILD defaults to build/. Needs PIL with XCB (Debian's python3-pil) to read the screen. Writes
 docs/images/paraview-plugins.png and docs/images/paraview-smoothing.png.
