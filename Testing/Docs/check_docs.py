@@ -104,17 +104,13 @@ def check_links(path, source, fail):
     return count
 
 
-def find_program(name):
-    return shutil.which(name)
-
-
 def run_block(path, line, language, runner, code, args, fail):
     where = "%s:%d" % (os.path.relpath(path, args.source), line)
     if language in ("sh", "bash", "shell"):
         command = ["bash", "-e", "-o", "pipefail", "block.sh"]
         script = "block.sh"
     elif language == "python":
-        program = args.python if runner == "default" else find_program(runner)
+        program = args.python if runner == "default" else shutil.which(runner)
         if not program:
             fail(where + ": no %s to run this block with" % runner)
             return

@@ -200,7 +200,7 @@ def parse_default(cell, range_cell):
 
 # --- the proxies -------------------------------------------------------------------------------
 def read_proxies(source):
-    """{class: [(property element, default preset label or None)]}."""
+    """{class: [the elements of its properties that set a parameter]}."""
     proxies = {}
     folder = os.path.join(source, "Plugin", "PolySmooth")
     for entry in sorted(os.listdir(folder)):
@@ -263,6 +263,7 @@ def check(source):
             check_range(fail, name, parameter, documented, live_class())
             for column in default_columns:
                 if column not in row:
+                    fail("%s.%s: no %s cell" % (name, parameter.name, column))
                     continue
                 try:
                     value = parse_default(row[column], documented)
@@ -307,8 +308,8 @@ def check_range(fail, name, parameter, documented, live):
         return
     if parameter.range is not None:
         low, high = parameter.range
-        if not (same(live.__getattribute__("Get%sMinValue" % parameter.name)(), low) and
-                same(live.__getattribute__("Get%sMaxValue" % parameter.name)(), high)):
+        if not (same(getattr(live, "Get%sMinValue" % parameter.name)(), low) and
+                same(getattr(live, "Get%sMaxValue" % parameter.name)(), high)):
             fail("%s: the header was misread (range %s to %s)" % (where, low, high))
         if documented[0] == "range":
             if not (same(documented[1], low) and same(documented[2], high)):
@@ -338,8 +339,7 @@ def check_proxy(fail, name, parameters, table, properties, presets):
         documented = parse_range(row["range"])
         defaults = [number(v) for v in element.get("default_values", "").split()]
         if column not in row:
-            fail("%s: the proxy's default preset %s has no column in parameters.md"
-                 % (where, preset))
+            fail("%s: parameters.md has no %s cell (the proxy's default)" % (where, column))
         else:
             value = parse_default(row[column], documented)
             if not same(defaults if len(defaults) > 1 else defaults[0], value):
