@@ -83,13 +83,13 @@ const std::vector<OptionSpec>& Specs()
         o.Output = v;
         return !v.empty();
       } },
-    { { "--preset" }, "paper|robust",
-      "paper's method (default) or robust for strong noise (order 2, width 6:3, 20 it.)",
-      "paper or robust",
+    { { "--preset" }, "auto|paper|robust",
+      "auto (default: every setting from the input), the paper's method, or robust",
+      "auto, paper or robust",
       [](const std::string& v, Options& o)
       {
-        o.Preset = v == "robust" ? 1 : 0;
-        return v == "paper" || v == "robust";
+        o.Preset = v == "robust" ? 1 : v == "auto" ? 2 : 0;
+        return v == "paper" || v == "robust" || v == "auto";
       } },
     { { "--order" }, "M", "total order of the fitted polynomial, 1-6 (default 3)",
       "an integer from 1 to 6",
@@ -326,11 +326,33 @@ bool ParseCommandLine(int argc, char* argv[], Options& options, std::string& err
       return false;
     }
   }
+  auto isGiven = [&](const char* name)
+  { return std::find(given.begin(), given.end(), FindSpec(name)) != given.end(); };
+  // The settings Auto chooses itself: given without --preset they select the paper preset (a
+  // command line written for the paper's method keeps its meaning); with --preset auto they
+  // contradict it.
+  for (const char* knob : { "--order", "--width", "--angle", "--iterations", "--boundary",
+         "--tolerance", "--gauss-seidel" })
+  {
+    if (!isGiven(knob))
+    {
+      continue;
+    }
+    if (!isGiven("--preset"))
+    {
+      options.Preset = 0;
+    }
+    else if (options.Preset == 2)
+    {
+      error = std::string(knob) +
+        " is a setting of the paper and robust presets; the auto preset chooses it from the "
+        "input (use --preset paper or --preset robust to set it)";
+      return false;
+    }
+  }
   if (options.Preset == 1)
   {
     // The robust preset's values (vtkPolynomialSmoothingFilter::SetPreset) where not given.
-    auto isGiven = [&](const char* name)
-    { return std::find(given.begin(), given.end(), FindSpec(name)) != given.end(); };
     if (!isGiven("--order"))
     {
       options.Order = 2;
@@ -400,6 +422,11 @@ std::string HelpText()
 std::string DescribeSmoothing(const Options& o)
 {
   std::ostringstream text;
+  if (o.Preset == 2)
+  {
+    text << "auto preset (every setting from the input)";
+    return text.str();
+  }
   text << (o.Preset == 1 ? "robust" : "paper") << " preset, order " << o.Order << ", width ";
   if (o.StartWidth == o.EndWidth)
   {

@@ -21,7 +21,7 @@ struct Options
 
   // Smoothing (vtkPolynomialSmoothingFilter). With --preset robust, the order, end width and
   // iterations not given on the command line take the robust preset's values.
-  int Preset = 0; // vtkPolynomialSmoothingFilter::PAPER
+  int Preset = 2; // vtkPolynomialSmoothingFilter::AUTO
   int Order = 3;
   int StartWidth = 6;
   int EndWidth = 2;

@@ -7,6 +7,7 @@ set(classes
 
 # One idea each, shared by every filter of the module (not installed).
 set(private_classes
+  vtkPolySmoothAuto
   vtkPolySmoothDistributed
   vtkPolySmoothLocalFit
   vtkPolySmoothNormals

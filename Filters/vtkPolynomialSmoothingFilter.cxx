@@ -1,11 +1,13 @@
 #include "vtkPolynomialSmoothingFilter.h"
 
+#include "vtkPolySmoothAuto.h"
 #include "vtkPolySmoothDistributed.h"
 #include "vtkPolySmoothLocalFit.h"
 #include "vtkPolySmoothNormals.h"
 #include "vtkPolySmoothRobust.h"
 #include "vtkPolySmoothTopology.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -38,6 +40,9 @@ vtkStandardNewMacro(vtkPolynomialSmoothingFilter);
 namespace
 {
 using polysmooth::MeshTopology;
+
+// Fits to the input's positions in the Auto preset's smooth branch.
+constexpr int AutoIterations = 4;
 
 // Per-vertex outcome bits.
 enum VertexOutcome : unsigned char
@@ -623,7 +628,7 @@ vtkPolynomialSmoothingFilter::vtkPolynomialSmoothingFilter()
 void vtkPolynomialSmoothingFilter::SetPreset(int preset)
 {
   const int from = this->Preset;
-  const int to = std::min(std::max(preset, static_cast<int>(PAPER)), static_cast<int>(ROBUST));
+  const int to = std::min(std::max(preset, static_cast<int>(PAPER)), static_cast<int>(AUTO));
   if (to == from)
   {
     return;
@@ -631,6 +636,7 @@ void vtkPolynomialSmoothingFilter::SetPreset(int preset)
   // Only the knobs still at the old preset's value follow: the result does not depend on the
   // order in which the preset and the other knobs are set (ParaView pushes properties in its
   // own order, and a state file holds only the changed ones).
+  // Auto chooses its settings itself: the knobs keep the paper's values under it.
   auto follow = [&](auto& knob, int paper, int robust) {
     if (knob == (from == ROBUST ? robust : paper))
     {
@@ -720,6 +726,11 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
 
   this->NumberOfIterationsRun = 0;
   this->NumberOfUnmovedVertices = 0;
+  this->ResidualCorrelation = 0.0;
+  this->SmoothBranchCorrelation = 0.0;
+  this->SharpBranchCorrelation = 0.0;
+  this->AutoBranch = NO_BRANCH;
+  this->EstimatedNoiseLevel = 0.0;
 
   // The convergence table always has its columns, even when nothing runs.
   const char* columnNames[] = { "Iteration", "Width", "MeanDisplacement", "MaxDisplacement",
@@ -781,7 +792,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
 
   std::vector<unsigned char> movable(static_cast<size_t>(numPoints), 0);
-  const bool boundarySmoothing = this->BoundarySmoothing;
+  const bool autoPreset = this->Preset == AUTO;
+  const bool boundarySmoothing = this->BoundarySmoothing || autoPreset;
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType p = begin; p < end; ++p)
     {
@@ -812,12 +824,12 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   vtkIdType covered = 0;
   vtkSMPThreadLocal<polysmooth::VertexFitter> fitters;
   double inputVolume = 0.0;
-  const bool closed =
-    this->PreserveVolume && distributed.ClosedVolume(topology, original.data(), inputVolume);
+  const bool closed = (this->PreserveVolume || autoPreset) &&
+    distributed.ClosedVolume(topology, original.data(), inputVolume);
 
   // The robust mode: its own iteration (filtered normals, face-based connected erosion,
   // multi-surface update), Jacobi only.
-  const bool robust = this->UsesRobustMode();
+  const bool robust = !autoPreset && this->UsesRobustMode();
   polysmooth::RobustIteration robustIteration;
   polysmooth::RobustSettings robustSettings;
   polysmooth::NormalFilterSettings normalFilter;
@@ -866,8 +878,22 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     }
   }
   double previousResidual = -1.0;
+  polysmooth::AutoIteration autoIteration;
+  polysmooth::AutoSettings autoSettings;
+  polysmooth::NormalFilterSettings autoFilter;
+  std::vector<polysmooth::AutoOutcome> autoOutcomes;
+  // Auto: AutoIterations fits to the input's positions, then one to the current positions.
+  const int iterations = autoPreset ? AutoIterations + 1 : this->NumberOfIterations;
+  if (autoPreset)
+  {
+    autoIteration.Initialize(topology);
+    autoSettings.MeanEdgeLength = meanEdge;
+    autoFilter.SpatialSigma = 1.0;
+    autoFilter.RangeSigma = 0.4;
+    autoFilter.MeanEdgeLength = meanEdge;
+  }
 
-  for (int iteration = 0; iteration < this->NumberOfIterations; ++iteration)
+  for (int iteration = 0; iteration < iterations; ++iteration)
   {
 #if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 3, 0)
     const bool abort = this->CheckAbort();
@@ -884,7 +910,45 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       this->GetWidthOfIteration(iteration), erosionAngle };
 
     vtkIdType degenerate = 0;
-    if (robust)
+    if (autoPreset)
+    {
+      autoFilter.Passes = iteration == 0 ? 10 : 3;
+      if (iteration == AutoIterations)
+      {
+        // A last, narrow fit to the current positions: neighbouring fits of the input differ a
+        // little, and thin faces turn by that difference.
+        autoSettings.FitToInput = false;
+        autoSettings.Width = 2;
+        autoSettings.WeightSigma = 0.0;
+        autoSettings.Tangential = 0.0;
+      }
+      degenerate = autoIteration.Run(topology, original.data(), current.data(), next.data(),
+        movable.data(), autoFilter, autoSettings, autoOutcomes);
+      for (size_t p = 0; p < autoOutcomes.size(); ++p)
+      {
+        residual[p] = autoOutcomes[p].Residual;
+        neighborhoodSize[p] = autoOutcomes[p].NumberOfPoints;
+        failed[p] = movable[p] && !autoOutcomes[p].Fitted ? NotFitted : 0;
+      }
+      if (iteration == 0)
+      {
+        // The noise level: the median fit residual, which bounds the later moves.
+        std::vector<double> residuals(autoOutcomes.size(), std::numeric_limits<double>::quiet_NaN());
+        for (size_t p = 0; p < autoOutcomes.size(); ++p)
+        {
+          if (autoOutcomes[p].Fitted)
+          {
+            residuals[p] = autoOutcomes[p].Residual;
+          }
+        }
+        vtkIdType count = 0;
+        double mean, rms, largest, median;
+        distributed.Statistics(residuals, 50, count, mean, rms, largest, median);
+        this->EstimatedNoiseLevel = count > 0 && meanEdge > 0.0 ? median / meanEdge : 0.0;
+        autoSettings.MaximumMove = std::max(2.0, 6.0 * this->EstimatedNoiseLevel);
+      }
+    }
+    else if (robust)
     {
       robustSettings.Fit = settings;
       normalFilter.Passes = !this->NormalFiltering ? 0
@@ -893,6 +957,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       degenerate = robustIteration.Run(topology, current.data(), next.data(), movable.data(),
         normalFilter, robustSettings, outcomes);
       StoreOutcomes(outcomes, movable, residual, neighborhoodSize, failed);
+
     }
     else
     {
@@ -983,13 +1048,16 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     ++this->NumberOfIterationsRun;
 
     const double row[] = { static_cast<double>(iteration + 1),
-      static_cast<double>(settings.Width), counted ? sumDisplacement / counted : 0.0,
+      static_cast<double>(autoPreset ? autoSettings.Width : settings.Width),
+      counted ? sumDisplacement / counted : 0.0,
       maxDisplacement, counted ? sumMove / counted : 0.0, maxMove, static_cast<double>(unmoved) };
     for (size_t c = 0; c < columns.size(); ++c)
     {
       columns[c]->InsertNextValue(row[c]);
     }
-    this->UpdateProgress(static_cast<double>(iteration + 1) / this->NumberOfIterations);
+    // Auto: the smooth branch is the first half of the run, the sharp branch the second.
+    this->UpdateProgress(
+      (autoPreset ? 0.5 : 1.0) * static_cast<double>(iteration + 1) / iterations);
 
     if (this->ConvergenceTolerance > 0.0 && maxMove < this->ConvergenceTolerance * meanEdge)
     {
@@ -1051,6 +1119,65 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   distributed.UpdateGhosts(residual.data(), 1);
   distributed.UpdateGhosts(neighborhoodSize.data(), 1);
   WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize);
+  {
+    // The whiteness of the residual along the normals: its lag-one correlation.
+    std::vector<double> residuals;
+    polysmooth::NormalResiduals(topology, original.data(), current.data(), residuals);
+    const auto owned = [&](vtkIdType p) { return distributed.IsOwned(p); };
+    double sums[4];
+    double first[2] = { 0.0, 0.0 }; // sum and count, for the mean
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      if (std::isfinite(residuals[p]) && owned(p))
+      {
+        first[0] += residuals[p];
+        first[1] += 1.0;
+      }
+    }
+    distributed.Sum(first, 2);
+    polysmooth::ResidualCorrelationSums(
+      topology, residuals, first[1] > 0.0 ? first[0] / first[1] : 0.0, owned, sums);
+    distributed.Sum(sums, 4);
+    this->ResidualCorrelation = sums[0] > 0.0 && sums[1] > 0.0 && sums[3] > 0.0
+      ? (sums[2] / sums[3]) / (sums[0] / sums[1])
+      : 0.0;
+  }
+  const bool aborted = distributed.Anywhere(this->GetAbortExecute() != 0);
+  if (autoPreset && this->NumberOfIterationsRun > 0 && !aborted)
+  {
+    // The sharp branch, the Robust preset: kept when its residual is the whiter of the two.
+    this->AutoBranch = SMOOTH_BRANCH;
+    this->SmoothBranchCorrelation = this->ResidualCorrelation;
+    vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(inputVector);
+    this->SharpBranchCorrelation = sharp->GetResidualCorrelation();
+    if (std::abs(this->SharpBranchCorrelation) < std::abs(this->SmoothBranchCorrelation))
+    {
+      output->ShallowCopy(sharp->GetOutput());
+      table->ShallowCopy(sharp->GetConvergenceTable());
+      this->NumberOfIterationsRun = sharp->GetNumberOfIterationsRun();
+      this->NumberOfUnmovedVertices = sharp->GetNumberOfUnmovedVertices();
+      this->ResidualCorrelation = this->SharpBranchCorrelation;
+      this->AutoBranch = SHARP_BRANCH;
+    }
+  }
+  if (autoPreset)
+  {
+    vtkNew<vtkDoubleArray> level;
+    level->SetName("EstimatedNoiseLevel");
+    level->InsertNextValue(this->EstimatedNoiseLevel);
+    output->GetFieldData()->AddArray(level);
+    vtkNew<vtkIntArray> branch;
+    branch->SetName("AutoBranch");
+    branch->InsertNextValue(this->AutoBranch);
+    output->GetFieldData()->AddArray(branch);
+    vtkNew<vtkDoubleArray> correlations;
+    correlations->SetName("ResidualCorrelation");
+    correlations->SetNumberOfComponents(2);
+    correlations->InsertNextTuple2(this->SmoothBranchCorrelation, this->SharpBranchCorrelation);
+    correlations->SetComponentName(0, "Smooth");
+    correlations->SetComponentName(1, "Sharp");
+    output->GetFieldData()->AddArray(correlations);
+  }
   if (robust && this->AutomaticParameters)
   {
     vtkNew<vtkDoubleArray> level;
@@ -1063,6 +1190,37 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     output->GetFieldData()->GetArray("MeanEdgeLength")->SetTuple1(0, meanEdge);
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolynomialSmoothingFilter> vtkPolynomialSmoothingFilter::RunSharpBranch(
+  vtkInformationVector** inputVector)
+{
+  // The Robust preset on the same input, boundary smoothed as in the smooth branch; its progress
+  // is the second half of this filter's, and an abort of this filter reaches it.
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  auto robust = vtkSmartPointer<vtkPolynomialSmoothingFilter>::New();
+  robust->SetPresetToRobust();
+  robust->SetBoundarySmoothing(true);
+  robust->SetOutputPointsPrecision(this->OutputPointsPrecision);
+  robust->SetGenerateDisplacement(this->GenerateDisplacement);
+  robust->SetGenerateFitResidual(this->GenerateFitResidual);
+  robust->SetGenerateNeighborhoodSize(this->GenerateNeighborhoodSize);
+  robust->SetInputData(input);
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(this);
+  progress->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
+    auto* outer = static_cast<vtkPolynomialSmoothingFilter*>(self);
+    auto* inner = static_cast<vtkPolynomialSmoothingFilter*>(caller);
+    outer->UpdateProgress(0.5 + 0.5 * inner->GetProgress());
+    if (outer->GetAbortExecute())
+    {
+      inner->SetAbortExecute(1);
+    }
+  });
+  robust->AddObserver(vtkCommand::ProgressEvent, progress);
+  robust->Update();
+  return robust;
 }
 
 //------------------------------------------------------------------------------

@@ -117,6 +117,7 @@
 
 #include "PolySmoothFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // for the sharp branch
 
 class vtkTable;
 
@@ -243,8 +244,9 @@ public:
   enum Presets
   {
     PAPER = 0, // the paper's method and settings: the defaults
-    ROBUST = 1 // filtered normals, face-based connected erosion, multi-surface update,
-               // alignment, volume restoration
+    ROBUST = 1, // filtered normals, face-based connected erosion, multi-surface update,
+                // alignment, volume restoration
+    AUTO = 2    // every setting chosen from the input
   };
 
   ///@{
@@ -268,6 +270,7 @@ public:
   vtkGetMacro(Preset, int);
   void SetPresetToPaper() { this->SetPreset(PAPER); }
   void SetPresetToRobust() { this->SetPreset(ROBUST); }
+  void SetPresetToAuto() { this->SetPreset(AUTO); }
   ///@}
 
   ///@{
@@ -436,6 +439,25 @@ public:
   vtkGetMacro(NumberOfUnmovedVertices, vtkIdType);
   ///@}
 
+  enum AutoBranches
+  {
+    NO_BRANCH = 0,     // the last execution did not run the Auto preset
+    SMOOTH_BRANCH = 1, // Auto's smooth branch: fits to the input's positions
+    SHARP_BRANCH = 2   // Auto's sharp branch: the Robust preset
+  };
+  ///@{
+  /**
+   * What the Auto preset chose in the last execution: the branch, and the lag-one correlation
+   * between neighbouring vertices of the residual (input - output along the output's vertex
+   * normals) of each branch; Auto keeps the branch whose residual is the whiter (nearer 0).
+   * GetResidualCorrelation() is that of the output, for every preset.
+   */
+  vtkGetMacro(AutoBranch, int);
+  vtkGetMacro(ResidualCorrelation, double);
+  vtkGetMacro(SmoothBranchCorrelation, double);
+  vtkGetMacro(SharpBranchCorrelation, double);
+  ///@}
+
 protected:
   vtkPolynomialSmoothingFilter();
   ~vtkPolynomialSmoothingFilter() override = default;
@@ -481,8 +503,14 @@ protected:
 
   int NumberOfIterationsRun = 0;
   vtkIdType NumberOfUnmovedVertices = 0;
+  double ResidualCorrelation = 0.0;
+  double SmoothBranchCorrelation = 0.0;
+  double SharpBranchCorrelation = 0.0;
+  int AutoBranch = 0;
 
 private:
+  vtkSmartPointer<vtkPolynomialSmoothingFilter> RunSharpBranch(vtkInformationVector** inputVector);
+
   vtkPolynomialSmoothingFilter(const vtkPolynomialSmoothingFilter&) = delete;
   void operator=(const vtkPolynomialSmoothingFilter&) = delete;
 };

@@ -47,13 +47,19 @@
                          command="SetPreset"
                          label="Preset"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="2">
         <EnumerationDomain name="enum">
+          <Entry value="2" text="Auto"/>
           <Entry value="0" text="Paper"/>
           <Entry value="1" text="Robust"/>
         </EnumerationDomain>
         <Documentation>
-          The method's preset. Paper (default): the paper's method and settings. Robust:
+          The method's preset. Auto (default here; the C++ class defaults to Paper): every
+          setting chosen from the input. It runs a smooth branch (fits to the input's positions
+          with Gaussian weights, boundary smoothed, tangential relaxation) and a sharp branch
+          (the Robust preset with boundary smoothing) and keeps the one whose residual is the
+          whiter; the order, widths, iterations, erosion angle and the robust properties below
+          are not used. Paper: the paper's method and settings. Robust:
           beyond the paper, for strong noise (normals tens of degrees off): bilateral
           normal filtering, face-based connected erosion with widening, the multi-surface
           update at creases and corners, and a final alignment of the faces to their

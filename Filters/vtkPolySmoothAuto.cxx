@@ -1,0 +1,428 @@
+#include "vtkPolySmoothAuto.h"
+
+#include "vtkPolySmoothLocalFit.h"
+#include "vtkPolySmoothNormals.h"
+
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <vtk_eigen.h>
+#include VTK_EIGEN(Dense)
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+namespace polysmooth
+{
+
+namespace
+{
+constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
+
+double Dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// Weighted least-squares fit of the complete polynomial of total order @p order to the points
+// (u, v, h) of @p local (tangential coordinates already divided by the radius). Returns false
+// when the normal equations are singular; @p height is h(0, 0), @p rms the weighted RMS residual.
+bool WeightedFit(int order, const std::vector<double>& local, const std::vector<double>& weights,
+  double& height, double& rms)
+{
+  const int n = static_cast<int>(weights.size());
+  const int m = NumberOfCoefficients(order);
+  if (n < m)
+  {
+    return false;
+  }
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic> ata =
+    Eigen::MatrixXd::Zero(m, m);
+  Eigen::VectorXd atb = Eigen::VectorXd::Zero(m);
+  double basis[MaximumCoefficients];
+  for (int k = 0; k < n; ++k)
+  {
+    const double u = local[3 * k], v = local[3 * k + 1], h = local[3 * k + 2];
+    int c = 0;
+    for (int d = 0; d <= order; ++d)
+    {
+      for (int q = 0; q <= d; ++q)
+      {
+        basis[c++] = std::pow(u, d - q) * std::pow(v, q);
+      }
+    }
+    const double w = weights[k];
+    for (int r = 0; r < m; ++r)
+    {
+      const double wr = w * basis[r];
+      atb[r] += wr * h;
+      for (int s = 0; s <= r; ++s)
+      {
+        ata(r, s) += wr * basis[s];
+      }
+    }
+  }
+  double largest = 0.0;
+  for (int r = 0; r < m; ++r)
+  {
+    for (int s = r + 1; s < m; ++s)
+    {
+      ata(r, s) = ata(s, r);
+    }
+    largest = std::max(largest, ata(r, r));
+  }
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(ata);
+  if (ldlt.info() != Eigen::Success || !(largest > 0.0))
+  {
+    return false;
+  }
+  const Eigen::VectorXd d = ldlt.vectorD();
+  if (d.minCoeff() <= 1e-10 * largest)
+  {
+    return false;
+  }
+  const Eigen::VectorXd coefficients = ldlt.solve(atb);
+  if (!coefficients.allFinite())
+  {
+    return false;
+  }
+  height = coefficients[0];
+  double sum = 0.0, sumWeights = 0.0;
+  for (int k = 0; k < n; ++k)
+  {
+    const double u = local[3 * k], v = local[3 * k + 1], h = local[3 * k + 2];
+    double value = 0.0;
+    int c = 0;
+    for (int dd = 0; dd <= order; ++dd)
+    {
+      for (int q = 0; q <= dd; ++q)
+      {
+        value += coefficients[c++] * std::pow(u, dd - q) * std::pow(v, q);
+      }
+    }
+    sum += weights[k] * (h - value) * (h - value);
+    sumWeights += weights[k];
+  }
+  rms = sumWeights > 0.0 ? std::sqrt(sum / sumWeights) : 0.0;
+  return true;
+}
+
+} // namespace
+
+void AutoVertexUpdater::Initialize(vtkIdType numberOfPoints)
+{
+  if (static_cast<vtkIdType>(this->Stamp.size()) != numberOfPoints)
+  {
+    this->Stamp.assign(static_cast<size_t>(numberOfPoints), 0);
+    this->CurrentStamp = 0;
+  }
+}
+
+void AutoVertexUpdater::Gather(const MeshTopology& topology, const double* faceNormals,
+  vtkIdType i, const double w[3], int rings, double cosine)
+{
+  if (++this->CurrentStamp == 0)
+  {
+    std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
+    this->CurrentStamp = 1;
+  }
+  this->Kept.assign(1, i);
+  this->Stamp[i] = this->CurrentStamp;
+  this->Front.assign(1, i);
+  for (int ring = 0; ring < rings && !this->Front.empty(); ++ring)
+  {
+    this->NextFront.clear();
+    for (const vtkIdType p : this->Front)
+    {
+      const vtkIdType* ids = topology.NeighborsBegin(p);
+      for (vtkIdType k = 0, nk = topology.NeighborCount(p); k < nk; ++k)
+      {
+        const vtkIdType j = ids[k];
+        if (this->Stamp[j] == this->CurrentStamp)
+        {
+          continue;
+        }
+        this->Stamp[j] = this->CurrentStamp;
+        // Face-based: j is kept when one of its faces is within the angle of w.
+        bool keep = false;
+        const vtkIdType* faces = topology.PointFacesBegin(j);
+        for (vtkIdType f = 0, nf = topology.PointFaceCount(j); f < nf && !keep; ++f)
+        {
+          const double* fn = faceNormals + 3 * faces[f];
+          keep = IsDefined(fn) && Dot(fn, w) >= cosine;
+        }
+        if (keep)
+        {
+          this->Kept.push_back(j);
+          this->NextFront.push_back(j); // connected erosion
+        }
+      }
+    }
+    this->Front.swap(this->NextFront);
+  }
+}
+
+AutoOutcome AutoVertexUpdater::Update(const MeshTopology& topology, const double* current,
+  const double* data, const double* faceNormals, const double* normal, vtkIdType i,
+  const AutoSettings& settings, double x[3])
+{
+  AutoOutcome outcome;
+  const double* xi = current + 3 * i;
+  std::copy(xi, xi + 3, x);
+  if (!IsDefined(normal))
+  {
+    return outcome;
+  }
+  LocalFrame frame;
+  if (!SetFrameAtVertex(topology, current, i, normal, frame))
+  {
+    return outcome;
+  }
+  // Faces facing away by more than 90 degrees are never kept.
+  const double cosine =
+    std::max(0.0, std::cos(std::min(settings.ErosionAngle, 90.0) * DegreesToRadians));
+  // Refused: one ring more, twice; then the full width without erosion (only the faces turned
+  // away by more than 90 degrees are left out), so that no vertex stays unfitted on a mesh
+  // whose normals are noisier than the erosion angle.
+  int width = std::max(1, settings.Width);
+  for (int attempt = 0; attempt < 4; ++attempt, ++width)
+  {
+    if (attempt == 3)
+    {
+      width = std::max(1, settings.Width);
+    }
+    this->Gather(topology, faceNormals, i, frame.W, width, attempt == 3 ? 0.0 : cosine);
+    const int n = static_cast<int>(this->Kept.size());
+    this->Local.resize(3 * static_cast<size_t>(n));
+    this->Weights.resize(static_cast<size_t>(n));
+    double radius2 = 0.0;
+    for (int k = 0; k < n; ++k)
+    {
+      double uvw[3];
+      frame.ToLocal(data + 3 * this->Kept[k], uvw);
+      std::copy(uvw, uvw + 3, this->Local.data() + 3 * k);
+      radius2 = std::max(radius2, uvw[0] * uvw[0] + uvw[1] * uvw[1]);
+    }
+    if (!(radius2 > 0.0))
+    {
+      continue;
+    }
+    const double radius = std::sqrt(radius2);
+    const double s = settings.WeightSigma * settings.MeanEdgeLength / radius;
+    for (int k = 0; k < n; ++k)
+    {
+      double* p = this->Local.data() + 3 * k;
+      p[0] /= radius;
+      p[1] /= radius;
+      const double r2 = p[0] * p[0] + p[1] * p[1];
+      this->Weights[k] = s > 0.0 ? std::exp(-r2 / (2.0 * s * s)) : 1.0;
+    }
+    for (int order = std::max(1, std::min(settings.Order, 3)); order >= 1; --order)
+    {
+      double height = 0.0, rms = 0.0;
+      if (WeightedFit(order, this->Local, this->Weights, height, rms) &&
+        std::abs(height) <= settings.MaximumMove * settings.MeanEdgeLength)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          x[a] = xi[a] + height * frame.W[a];
+        }
+        outcome.Fitted = true;
+        outcome.Residual = rms;
+        outcome.NumberOfPoints = n;
+        return outcome;
+      }
+    }
+  }
+  return outcome;
+}
+
+void NormalResiduals(const MeshTopology& topology, const double* input, const double* output,
+  std::vector<double>& residuals)
+{
+  std::vector<double> faceNormals, vertexNormals;
+  ComputeFaceNormals(topology, output, faceNormals);
+  ComputeVertexNormals(topology, output, faceNormals.data(), vertexNormals);
+  const vtkIdType numPoints = topology.GetNumberOfPoints();
+  residuals.assign(static_cast<size_t>(numPoints), std::numeric_limits<double>::quiet_NaN());
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    const double* n = vertexNormals.data() + 3 * i;
+    if (!topology.IsReferenced(i) || (topology.Flags(i) & NonFinite) || !IsDefined(n))
+    {
+      continue;
+    }
+    const double d[3] = { input[3 * i] - output[3 * i], input[3 * i + 1] - output[3 * i + 1],
+      input[3 * i + 2] - output[3 * i + 2] };
+    residuals[i] = Dot(d, n);
+  }
+}
+
+void ResidualCorrelationSums(const MeshTopology& topology, const std::vector<double>& residuals,
+  double mean, const std::function<bool(vtkIdType)>& owned, double sums[4])
+{
+  std::fill(sums, sums + 4, 0.0);
+  for (vtkIdType i = 0, numPoints = topology.GetNumberOfPoints(); i < numPoints; ++i)
+  {
+    const double ri = residuals[i] - mean;
+    if (!std::isfinite(ri) || !owned(i))
+    {
+      continue;
+    }
+    sums[0] += ri * ri;
+    sums[1] += 1.0;
+    const vtkIdType* ids = topology.NeighborsBegin(i);
+    for (vtkIdType k = 0, nk = topology.NeighborCount(i); k < nk; ++k)
+    {
+      const double rj = residuals[ids[k]] - mean;
+      if (std::isfinite(rj))
+      {
+        sums[2] += ri * rj;
+        sums[3] += 1.0;
+      }
+    }
+  }
+}
+
+void AutoIteration::Initialize(const MeshTopology& topology)
+{
+  this->Neighborhoods.Build(topology);
+}
+
+vtkIdType AutoIteration::FilteredNormals(
+  const MeshTopology& topology, const double* current, const NormalFilterSettings& filter)
+{
+  const vtkIdType degenerate = ComputeFaceNormals(topology, current, this->FaceNormals);
+  FilterFaceNormals(topology, this->Neighborhoods, current, filter, this->FaceNormals);
+  const size_t size = 3 * static_cast<size_t>(topology.GetNumberOfPoints());
+  this->VertexNormals.resize(size);
+  this->MedianNormals.resize(size);
+  ComputeVertexNormals(topology, current, this->FaceNormals.data(), this->VertexNormals.data(),
+    this->MedianNormals.data());
+  return degenerate;
+}
+
+vtkIdType AutoIteration::Run(const MeshTopology& topology, const double* input,
+  const double* current, double* next, const unsigned char* movable,
+  const NormalFilterSettings& filter, const AutoSettings& settings,
+  std::vector<AutoOutcome>& outcomes)
+{
+  const vtkIdType numPoints = topology.GetNumberOfPoints();
+  const vtkIdType degenerate = this->FilteredNormals(topology, current, filter);
+  outcomes.assign(static_cast<size_t>(numPoints), AutoOutcome());
+  const double* data = settings.FitToInput ? input : current;
+  const double* normals = this->VertexNormals.data();
+  vtkSMPThreadLocal<AutoVertexUpdater> updaters;
+  vtkSMPTools::For(0, numPoints, 1024, [&](vtkIdType begin, vtkIdType end) {
+    AutoVertexUpdater& updater = updaters.Local();
+    updater.Initialize(numPoints);
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double* x = next + 3 * i;
+      if (!movable[i])
+      {
+        std::copy(current + 3 * i, current + 3 * i + 3, x);
+        continue;
+      }
+      outcomes[i] = updater.Update(topology, current, data, this->FaceNormals.data(),
+        normals + 3 * i, i, settings, x);
+    }
+  });
+  if (settings.Tangential > 0.0)
+  {
+    // Tangential relaxation: each interior vertex towards the centroid of its 1-ring, within
+    // the tangent plane of its filtered normal. Undoes the tangential part of noise along a
+    // viewing direction, which folds faces that the moves along the normals cannot unfold.
+    this->Scratch.assign(next, next + 3 * numPoints);
+    const double* fitted = this->Scratch.data();
+    const double* vn = this->VertexNormals.data();
+    vtkSMPTools::For(0, numPoints, 1024, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const double* n = vn + 3 * i;
+        const vtkIdType count = topology.NeighborCount(i);
+        if (!movable[i] || topology.IsBoundary(i) || topology.IsNonManifold(i) ||
+          !IsDefined(n) || count == 0)
+        {
+          continue;
+        }
+        double d[3] = { 0.0, 0.0, 0.0 };
+        const vtkIdType* ids = topology.NeighborsBegin(i);
+        for (vtkIdType k = 0; k < count; ++k)
+        {
+          for (int a = 0; a < 3; ++a)
+          {
+            d[a] += fitted[3 * ids[k] + a];
+          }
+        }
+        const double* xi = fitted + 3 * i;
+        for (int a = 0; a < 3; ++a)
+        {
+          d[a] = d[a] / count - xi[a];
+        }
+        const double along = Dot(d, n);
+        for (int a = 0; a < 3; ++a)
+        {
+          next[3 * i + a] = xi[a] + settings.Tangential * (d[a] - along * n[a]);
+        }
+      }
+    });
+  }
+  return degenerate;
+}
+
+void AutoIteration::Align(const MeshTopology& topology, const double* current, double* next,
+  const unsigned char* movable) const
+{
+  const vtkIdType numPoints = topology.GetNumberOfPoints();
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const double* xi = current + 3 * i;
+      double* x = next + 3 * i;
+      std::copy(xi, xi + 3, x);
+      if (!movable[i])
+      {
+        continue;
+      }
+      double d[3] = { 0.0, 0.0, 0.0 };
+      int count = 0;
+      const vtkIdType* faces = topology.PointFacesBegin(i);
+      for (vtkIdType k = 0, nk = topology.PointFaceCount(i); k < nk; ++k)
+      {
+        const double* n = this->FaceNormals.data() + 3 * faces[k];
+        if (!IsDefined(n))
+        {
+          continue;
+        }
+        const vtkIdType* ids = topology.FaceBegin(faces[k]);
+        const vtkIdType size = topology.FaceSize(faces[k]);
+        double offset[3] = { -xi[0], -xi[1], -xi[2] };
+        for (vtkIdType v = 0; v < size; ++v)
+        {
+          for (int a = 0; a < 3; ++a)
+          {
+            offset[a] += current[3 * ids[v] + a] / size;
+          }
+        }
+        const double h = Dot(n, offset);
+        for (int a = 0; a < 3; ++a)
+        {
+          d[a] += h * n[a];
+        }
+        ++count;
+      }
+      if (count > 0)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          x[a] += d[a] / count;
+        }
+      }
+    }
+  });
+}
+
+} // namespace polysmooth

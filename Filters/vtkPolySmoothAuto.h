@@ -1,0 +1,121 @@
+/**
+ * @file   vtkPolySmoothAuto.h
+ * @brief  The Auto preset of vtkPolynomialSmoothingFilter (private): every setting chosen from
+ *         the input.
+ *
+ * The recipe stays the paper's: each vertex moves along a normal onto a bivariate polynomial
+ * least-squares fitted in a local frame to its eroded l-ring neighbourhood. What Auto changes:
+ *  - the fit is to the input's positions, not to the previous iteration's. Iterating a fit to its
+ *    own output repeats the smoothing: k iterations of width w act like one fit of a much wider
+ *    neighbourhood, so a curved surface keeps flattening wherever it is not a polynomial of the
+ *    fit's order (the drift of a wide fit on the bunny). With the input as data, the iteration only
+ *    refines the frames (normals) and the erosion, and converges to the projection of each vertex
+ *    onto its local polynomial of the input;
+ *  - frames and erosion come from bilaterally filtered face normals (as in the robust mode);
+ *  - weights: a Gaussian of the tangential distance, so the fit is local without a hard edge;
+ *  - boundary vertices are fitted too, and moved along the boundary's own smoothed curve.
+ */
+#ifndef vtkPolySmoothAuto_h
+#define vtkPolySmoothAuto_h
+
+#include "vtkPolySmoothRobust.h"
+#include "vtkPolySmoothTopology.h"
+
+#include <functional>
+#include <vector>
+
+namespace polysmooth
+{
+
+struct AutoSettings
+{
+  int Order = 2;
+  int Width = 5;              // rings gathered
+  double ErosionAngle = 45.0; // degrees, face-based, on the filtered face normals
+  double WeightSigma = 1.5;   // Gaussian weight of the tangential distance, mean edge lengths
+  bool FitToInput = true;
+  double Tangential = 0.5;    // tangential relaxation towards the 1-ring centroid, 0 to 1
+  double MeanEdgeLength = 1.0;
+  double MaximumMove = 2.0;   // mean edge lengths: a larger height is a bad fit
+};
+
+struct AutoOutcome
+{
+  bool Fitted = false;
+  double Residual = 0.0;
+  int NumberOfPoints = 0;
+};
+
+class AutoVertexUpdater
+{
+public:
+  void Initialize(vtkIdType numberOfPoints);
+
+  /**
+   * New position @p x of vertex @p i at @p current, fitted to @p data (the input's positions
+   * or @p current), with frame axis @p normal and erosion by the face normals @p faceNormals.
+   */
+  AutoOutcome Update(const MeshTopology& topology, const double* current, const double* data,
+    const double* faceNormals, const double* normal, vtkIdType i, const AutoSettings& settings,
+    double x[3]);
+
+private:
+  void Gather(const MeshTopology& topology, const double* faceNormals, vtkIdType i,
+    const double w[3], int rings, double cosine);
+
+  std::vector<unsigned int> Stamp;
+  unsigned int CurrentStamp = 0;
+  std::vector<vtkIdType> Front;
+  std::vector<vtkIdType> NextFront;
+  std::vector<vtkIdType> Kept;
+  std::vector<double> Local;
+  std::vector<double> Weights;
+};
+
+/**
+ * The residual of the smoothing at every point along the output's vertex normal,
+ * (input - output) . n (NaN at unreferenced and non-finite points and undefined normals).
+ */
+void NormalResiduals(const MeshTopology& topology, const double* input, const double* output,
+  std::vector<double>& residuals);
+
+/**
+ * Sums for the lag-one correlation of the residuals less @p mean over the points @p owned says
+ * are counted: sum r_i^2, their number, sum over their neighbours j of r_i r_j, its number.
+ * A denoising that removed the noise and nothing else leaves white residuals (correlation 0
+ * between neighbours); one that also removed a crease or left noise in as features leaves
+ * residuals correlated along them.
+ */
+void ResidualCorrelationSums(const MeshTopology& topology, const std::vector<double>& residuals,
+  double mean, const std::function<bool(vtkIdType)>& owned, double sums[4]);
+
+/// One Jacobi iteration of the Auto path.
+class AutoIteration
+{
+public:
+  void Initialize(const MeshTopology& topology);
+
+  vtkIdType Run(const MeshTopology& topology, const double* input, const double* current,
+    double* next, const unsigned char* movable, const NormalFilterSettings& filter,
+    const AutoSettings& settings, std::vector<AutoOutcome>& outcomes);
+
+  /// Filtered face normals of @p current and the vertex and median normals they give.
+  vtkIdType FilteredNormals(
+    const MeshTopology& topology, const double* current, const NormalFilterSettings& filter);
+
+  void Align(const MeshTopology& topology, const double* current, double* next,
+    const unsigned char* movable) const;
+
+  const std::vector<double>& GetFaceNormals() const { return this->FaceNormals; }
+
+private:
+  FaceNeighborhoods Neighborhoods;
+  std::vector<double> FaceNormals;
+  std::vector<double> VertexNormals;
+  std::vector<double> MedianNormals;
+  std::vector<double> Scratch;
+};
+
+} // namespace polysmooth
+
+#endif
