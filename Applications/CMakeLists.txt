@@ -34,6 +34,8 @@ add_executable(polysmooth
   DisplayCheck.cxx
   MeshIO.cxx
   MeshIO.h
+  OutputFile.cxx
+  OutputFile.h
   Report.cxx
   Report.h)
 list(TRANSFORM _polysmooth_cli_components PREPEND "VTK::" OUTPUT_VARIABLE _polysmooth_cli_targets)

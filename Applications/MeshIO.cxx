@@ -1,21 +1,21 @@
 #include "MeshIO.h"
 
 #include "Console.h"
+#include "OutputFile.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellTypes.h"
 #include "vtkDataSet.h"
 #include "vtkGenericDataObjectReader.h"
 #include "vtkGeometryFilter.h"
 #include "vtkOBJReader.h"
-#include "vtkOBJWriter.h"
 #include "vtkPLYReader.h"
-#include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataWriter.h"
 #include "vtkSTLReader.h"
-#include "vtkSTLWriter.h"
-#include "vtkWriter.h"
+#include "vtkTriangle.h"
+#include "vtkTriangleFilter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 
@@ -26,6 +26,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -328,48 +330,310 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& e
   return mesh;
 }
 
-bool WriteSurface(vtkPolyData* mesh, const std::string& path, bool ascii, std::string& error)
+namespace
 {
-  const MeshFormat format = FormatOfPath(path);
-  // The temporary name keeps the extension: vtkPLYWriter appends ".ply" to names without it.
-  const std::filesystem::path target(path);
-  const std::string partial = (target.parent_path() /
-    (target.stem().string() + ".polysmooth-part" + target.extension().string()))
-                                .string();
-  // vtkXMLWriter is no vtkWriter: keep the algorithm and how to make it write.
-  vtkSmartPointer<vtkAlgorithm> writer;
-  std::function<int()> write;
+
+// The shortest text that reads back as the same value of the points' type.
+template <typename T>
+void AppendNumber(std::string& text, T value)
+{
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  text.append(buffer, result.ptr);
+}
+
+void AppendNumber(std::string& text, vtkIdType value)
+{
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  text.append(buffer, result.ptr);
+}
+
+template <typename T>
+void AppendLittleEndian(std::string& bytes, T value)
+{
+  unsigned char raw[sizeof(T)];
+  std::memcpy(raw, &value, sizeof(T));
+  const std::uint16_t probe = 1;
+  unsigned char first = 0;
+  std::memcpy(&first, &probe, 1);
+  if (first != 1) // a big-endian host
+  {
+    std::reverse(raw, raw + sizeof(T));
+  }
+  bytes.append(reinterpret_cast<const char*>(raw), sizeof(T));
+}
+
+// The polygons, and the strips as triangles (every other one turned around to keep the
+// orientation), each as a list of point ids.
+void ForEachFace(vtkPolyData* mesh, const std::function<void(const vtkIdType*, vtkIdType)>& face)
+{
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  auto polys = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+  {
+    polys->GetCurrentCell(size, ids);
+    face(ids, size);
+  }
+  auto strips = vtk::TakeSmartPointer(mesh->GetStrips()->NewIterator());
+  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
+  {
+    strips->GetCurrentCell(size, ids);
+    for (vtkIdType i = 0; i + 2 < size; ++i)
+    {
+      const vtkIdType triangle[3] = { ids[i], ids[i + 1 + (i % 2)], ids[i + 2 - (i % 2)] };
+      face(triangle, 3);
+    }
+  }
+}
+
+// OBJ: "v x y z" with the digits that give back the points exactly (float or double), then
+// "f" lines (1-based) for the polygons and the triangles of the strips.
+void SerializeOBJ(vtkPolyData* mesh, std::string& text)
+{
+  text = "# polysmooth\n";
+  vtkPoints* points = mesh->GetPoints();
+  const bool single = points && points->GetDataType() == VTK_FLOAT;
+  const vtkIdType count = points ? points->GetNumberOfPoints() : 0;
+  text.reserve(
+    static_cast<size_t>(count) * 40 + static_cast<size_t>(mesh->GetNumberOfPolys()) * 24);
+  for (vtkIdType p = 0; p < count; ++p)
+  {
+    double xyz[3];
+    points->GetPoint(p, xyz);
+    text += 'v';
+    for (const double value : xyz)
+    {
+      text += ' ';
+      if (single)
+      {
+        AppendNumber(text, static_cast<float>(value));
+      }
+      else
+      {
+        AppendNumber(text, value);
+      }
+    }
+    text += '\n';
+  }
+  auto face = [&text](const vtkIdType* ids, vtkIdType size)
+  {
+    text += 'f';
+    for (vtkIdType i = 0; i < size; ++i)
+    {
+      text += ' ';
+      AppendNumber(text, static_cast<vtkIdType>(ids[i] + 1));
+    }
+    text += '\n';
+  };
+  ForEachFace(mesh, face);
+}
+
+// PLY: the points (float or double, as the mesh has them) and the faces, little-endian binary
+// or text. VTK 9.2's vtkPLYWriter writes nothing to its output string, and its face counts are
+// one byte: here they are an int when a face has more than 255 points.
+void SerializePLY(vtkPolyData* mesh, bool ascii, std::string& bytes)
+{
+  vtkPoints* points = mesh->GetPoints();
+  const bool single = !points || points->GetDataType() != VTK_DOUBLE;
+  const vtkIdType count = points ? points->GetNumberOfPoints() : 0;
+  vtkIdType faces = 0, largest = 0;
+  ForEachFace(mesh,
+    [&](const vtkIdType*, vtkIdType size)
+    {
+      ++faces;
+      largest = std::max(largest, size);
+    });
+  const bool wideCounts = largest > 255;
+  bytes = std::string("ply\nformat ") + (ascii ? "ascii" : "binary_little_endian") +
+    " 1.0\ncomment written by polysmooth\nelement vertex " + std::to_string(count) + "\n";
+  for (const char* axis : { "x", "y", "z" })
+  {
+    bytes += std::string("property ") + (single ? "float " : "double ") + axis + "\n";
+  }
+  bytes += "element face " + std::to_string(faces) + "\nproperty list " +
+    (wideCounts ? "int" : "uchar") + " int vertex_indices\nend_header\n";
+  bytes.reserve(bytes.size() + static_cast<size_t>(count) * (ascii ? 40 : 24) +
+    static_cast<size_t>(faces) * (ascii ? 24 : 13));
+  for (vtkIdType p = 0; p < count; ++p)
+  {
+    double xyz[3];
+    points->GetPoint(p, xyz);
+    for (int i = 0; i < 3; ++i)
+    {
+      if (ascii)
+      {
+        if (single)
+        {
+          AppendNumber(bytes, static_cast<float>(xyz[i]));
+        }
+        else
+        {
+          AppendNumber(bytes, xyz[i]);
+        }
+        bytes += i < 2 ? ' ' : '\n';
+      }
+      else if (single)
+      {
+        AppendLittleEndian(bytes, static_cast<float>(xyz[i]));
+      }
+      else
+      {
+        AppendLittleEndian(bytes, xyz[i]);
+      }
+    }
+  }
+  ForEachFace(mesh,
+    [&](const vtkIdType* ids, vtkIdType size)
+    {
+      if (ascii)
+      {
+        AppendNumber(bytes, size);
+        for (vtkIdType i = 0; i < size; ++i)
+        {
+          bytes += ' ';
+          AppendNumber(bytes, ids[i]);
+        }
+        bytes += '\n';
+        return;
+      }
+      if (wideCounts)
+      {
+        AppendLittleEndian(bytes, static_cast<std::int32_t>(size));
+      }
+      else
+      {
+        AppendLittleEndian(bytes, static_cast<std::uint8_t>(size));
+      }
+      for (vtkIdType i = 0; i < size; ++i)
+      {
+        AppendLittleEndian(bytes, static_cast<std::int32_t>(ids[i]));
+      }
+    });
+}
+
+// STL: the polygons and strips as triangles (vtkTriangleFilter), each with its unit normal.
+void SerializeSTL(vtkPolyData* mesh, bool ascii, std::string& bytes)
+{
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(mesh->GetPoints());
+  surface->SetPolys(mesh->GetPolys());
+  surface->SetStrips(mesh->GetStrips());
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(surface);
+  triangles->PassVertsOff();
+  triangles->PassLinesOff();
+  triangles->Update();
+  vtkPolyData* result = triangles->GetOutput();
+  vtkPoints* points = result->GetPoints();
+  const vtkIdType count = result->GetNumberOfPolys();
+  if (ascii)
+  {
+    bytes = "solid polysmooth\n";
+  }
+  else
+  {
+    std::string header = "polysmooth binary STL";
+    header.resize(80, ' ');
+    bytes = header;
+    AppendLittleEndian(bytes, static_cast<std::uint32_t>(count));
+    bytes.reserve(84 + static_cast<size_t>(count) * 50);
+  }
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  auto cells = vtk::TakeSmartPointer(result->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    cells->GetCurrentCell(size, ids);
+    if (size != 3)
+    {
+      continue;
+    }
+    double corners[3][3];
+    for (int c = 0; c < 3; ++c)
+    {
+      points->GetPoint(ids[c], corners[c]);
+    }
+    double normal[3];
+    vtkTriangle::ComputeNormal(corners[0], corners[1], corners[2], normal);
+    if (ascii)
+    {
+      bytes += " facet normal";
+      for (const double value : normal)
+      {
+        bytes += ' ';
+        AppendNumber(bytes, static_cast<float>(value));
+      }
+      bytes += "\n  outer loop\n";
+      for (const auto& corner : corners)
+      {
+        bytes += "   vertex";
+        for (const double value : corner)
+        {
+          bytes += ' ';
+          AppendNumber(bytes, static_cast<float>(value));
+        }
+        bytes += '\n';
+      }
+      bytes += "  endloop\n endfacet\n";
+    }
+    else
+    {
+      for (const double value : normal)
+      {
+        AppendLittleEndian(bytes, static_cast<float>(value));
+      }
+      for (const auto& corner : corners)
+      {
+        for (const double value : corner)
+        {
+          AppendLittleEndian(bytes, static_cast<float>(value));
+        }
+      }
+      AppendLittleEndian(bytes, static_cast<std::uint16_t>(0));
+    }
+  }
+  if (ascii)
+  {
+    bytes += "endsolid polysmooth\n";
+  }
+}
+
+// Runs a VTK writer that writes to a string, turning its messages into @p error.
+bool RunWriter(const std::function<int()>& write, vtkAlgorithm* writer, std::string& error)
+{
+  Console::Get().BeginCapture();
+  const int written = write();
+  const std::string messages = Console::Get().EndCapture();
+  if (!written || writer->GetErrorCode() != 0 || !messages.empty())
+  {
+    error = messages.empty() ? std::string("the writer failed") : messages;
+    return false;
+  }
+  return true;
+}
+
+}
+
+bool SerializeSurface(
+  vtkPolyData* mesh, MeshFormat format, bool ascii, std::string& bytes, std::string& error)
+{
+  bytes.clear();
   switch (format)
   {
     case MeshFormat::PLY:
-    {
-      auto ply = vtkSmartPointer<vtkPLYWriter>::New();
-      ply->SetFileType(ascii ? VTK_ASCII : VTK_BINARY);
-      ply->SetFileName(partial.c_str());
-      writer = ply;
-      write = [ply]() { return ply->Write(); };
+      SerializePLY(mesh, ascii, bytes);
       break;
-    }
     case MeshFormat::STL:
-    {
-      auto stl = vtkSmartPointer<vtkSTLWriter>::New();
-      stl->SetFileType(ascii ? VTK_ASCII : VTK_BINARY);
-      stl->SetFileName(partial.c_str());
-      writer = stl;
-      write = [stl]() { return stl->Write(); };
+      SerializeSTL(mesh, ascii, bytes);
       break;
-    }
     case MeshFormat::OBJ:
-    {
-      auto obj = vtkSmartPointer<vtkOBJWriter>::New();
-      obj->SetFileName(partial.c_str());
-      writer = obj;
-      write = [obj]() { return obj->Write(); };
+      SerializeOBJ(mesh, bytes);
       break;
-    }
     case MeshFormat::VTP:
     {
-      auto vtp = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+      vtkNew<vtkXMLPolyDataWriter> vtp;
       // Inline rather than appended data: other VTK 9.1/9.2 programs (Debian 12's ParaView
       // among them) cannot read appended data through an expat that defers reparsing (2.6,
       // and Debian 12's security update of 2.5) unless they preload PolySmoothExpatFix.
@@ -381,46 +645,62 @@ bool WriteSurface(vtkPolyData* mesh, const std::string& path, bool ascii, std::s
       {
         vtp->SetDataModeToBinary();
       }
-      vtp->SetFileName(partial.c_str());
-      writer = vtp;
-      write = [vtp]() { return vtp->Write(); };
+      vtp->WriteToOutputStringOn();
+      vtp->SetInputData(mesh);
+      if (!RunWriter([&vtp]() { return vtp->Write(); }, vtp, error))
+      {
+        return false;
+      }
+      bytes = vtp->GetOutputString();
       break;
     }
     case MeshFormat::LegacyVTK:
     {
-      auto legacy = vtkSmartPointer<vtkPolyDataWriter>::New();
+      vtkNew<vtkPolyDataWriter> legacy;
       legacy->SetFileType(ascii ? VTK_ASCII : VTK_BINARY);
       legacy->SetFileVersion(vtkPolyDataWriter::VTK_LEGACY_READER_VERSION_4_2); // any VTK reads it
-      legacy->SetFileName(partial.c_str());
-      writer = legacy;
-      write = [legacy]() { return legacy->Write(); };
+      legacy->WriteToOutputStringOn();
+      legacy->SetInputData(mesh);
+      if (!RunWriter([&legacy]() { return legacy->Write(); }, legacy, error))
+      {
+        return false;
+      }
+      bytes.assign(legacy->GetOutputString(), static_cast<size_t>(legacy->GetOutputStringLength()));
       break;
     }
     default:
-      error = Quote(path) + " has an unknown extension: polysmooth writes " +
-        std::string(KnownExtensions()) + " files";
+      error = std::string("unknown format: polysmooth writes ") + KnownExtensions() + " files";
       return false;
   }
-  writer->SetInputDataObject(mesh);
-  Console::Get().BeginCapture();
-  const int written = write();
-  const std::string messages = Console::Get().EndCapture();
-  std::error_code code;
-  if (!written || writer->GetErrorCode() != 0 || !messages.empty())
+  if (bytes.empty())
   {
-    std::filesystem::remove(partial, code);
-    error = "cannot write " + Quote(path) + ": " +
-      (messages.empty() ? std::string("the writer failed") : messages);
-    return false;
-  }
-  std::filesystem::rename(partial, path, code);
-  if (code)
-  {
-    error = "cannot write " + Quote(path) + ": " + code.message();
-    std::filesystem::remove(partial, code);
+    error = "the writer produced nothing";
     return false;
   }
   return true;
+}
+
+bool WriteSurface(
+  vtkPolyData* mesh, OutputFile& file, const std::string& path, bool ascii, std::string& error)
+{
+  std::string bytes;
+  if (!SerializeSurface(mesh, FormatOfPath(path), ascii, bytes, error))
+  {
+    file.Discard();
+    error = "cannot write " + Quote(path) + ": " + error;
+    return false;
+  }
+  if (!file.IsOpen() && !file.Open(path, error))
+  {
+    return false;
+  }
+  return file.Write(bytes, error) && file.Commit(error);
+}
+
+bool WriteSurface(vtkPolyData* mesh, const std::string& path, bool ascii, std::string& error)
+{
+  OutputFile file;
+  return WriteSurface(mesh, file, path, ascii, error);
 }
 
 }

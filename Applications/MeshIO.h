@@ -11,6 +11,8 @@ class vtkPolyData;
 namespace polysmooth_cli
 {
 
+class OutputFile;
+
 enum class MeshFormat
 {
   Unknown,
@@ -48,10 +50,21 @@ bool ReadsAppendedXML();
 std::string XMLReadingNote();
 
 /**
- * Writes @p mesh to @p path in the format of its extension (binary unless @p ascii; OBJ is
- * text always). The file is written under a temporary name beside @p path and renamed, so
- * a failed write leaves no partial file. Returns false with a one-line @p error.
+ * The bytes of @p mesh in @p format (binary unless @p ascii; OBJ is text always), made in
+ * memory: VTK's PLY, VTP and legacy writers to a string (they do not report failed writes to
+ * files, and the VTP writer crashes on a full disk), STL and OBJ by polysmooth itself.
  */
+bool SerializeSurface(
+  vtkPolyData* mesh, MeshFormat format, bool ascii, std::string& bytes, std::string& error);
+
+/**
+ * Writes @p mesh to @p path in the format of its extension through @p file (opened on @p path
+ * already, or opened here): the bytes are made in memory, written with every write checked,
+ * synced and renamed onto @p path only when complete. On failure nothing is left behind and
+ * an existing @p path is unchanged. Returns false with a one-line @p error.
+ */
+bool WriteSurface(
+  vtkPolyData* mesh, OutputFile& file, const std::string& path, bool ascii, std::string& error);
 bool WriteSurface(vtkPolyData* mesh, const std::string& path, bool ascii, std::string& error);
 
 }

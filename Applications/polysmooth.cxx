@@ -3,6 +3,7 @@
 #include "CommandLine.h"
 #include "Console.h"
 #include "MeshIO.h"
+#include "OutputFile.h"
 #include "Report.h"
 
 #include "vtkCallbackCommand.h"
@@ -23,6 +24,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 #ifndef POLYSMOOTH_VERSION
@@ -345,6 +347,34 @@ bool Report(const Options& options, const Plan& plan, vtkPolyData* input, vtkPol
   return true;
 }
 
+// polysmooth-output/ of the sample run: made before smoothing (the output's temporary file goes
+// there), removed again if the run fails while it is still empty.
+class SampleFolder
+{
+public:
+  ~SampleFolder()
+  {
+    std::error_code code;
+    if (!this->Folder.empty() && !this->Kept && fs::is_empty(this->Folder, code))
+    {
+      fs::remove(this->Folder, code);
+    }
+  }
+  void Make(const fs::path& folder)
+  {
+    std::error_code code;
+    if (!fs::exists(folder, code) && fs::create_directories(folder, code))
+    {
+      this->Folder = folder;
+    }
+  }
+  void Keep() { this->Kept = true; }
+
+private:
+  fs::path Folder;
+  bool Kept = false;
+};
+
 int Run(int argc, char* argv[])
 {
   Console& console = Console::Get();
@@ -365,6 +395,20 @@ int Run(int argc, char* argv[])
   console.SetQuiet(options.Quiet);
   Plan plan;
   if (!MakePlan(options, plan, error))
+  {
+    console.Error(error);
+    return Failure;
+  }
+
+  // The output's temporary file now, before anything is read or smoothed: it proves that the
+  // folder is writable, and it is removed on every failure (and on SIGINT or SIGTERM).
+  SampleFolder sampleFolder;
+  if (plan.MakeSampleFolder)
+  {
+    sampleFolder.Make(fs::path(plan.Output).parent_path());
+  }
+  polysmooth_cli::OutputFile outputFile;
+  if (!outputFile.Open(plan.Output, error))
   {
     console.Error(error);
     return Failure;
@@ -405,16 +449,13 @@ int Run(int argc, char* argv[])
     console.Print(ConvergenceText(convergence));
   }
 
-  std::error_code code;
-  if (plan.MakeSampleFolder)
-  {
-    fs::create_directories(fs::path(plan.Output).parent_path(), code);
-  }
-  if (!polysmooth_cli::WriteSurface(smoother->GetOutput(), plan.Output, options.ASCII, error))
+  if (!polysmooth_cli::WriteSurface(
+        smoother->GetOutput(), outputFile, plan.Output, options.ASCII, error))
   {
     console.Error(error);
     return Failure;
   }
+  sampleFolder.Keep();
   console.Print(Summary(smoother, seconds, plan));
 
   if (!plan.ReportFolder.empty() &&
@@ -436,5 +477,26 @@ int main(int argc, char* argv[])
   // VTK's messages reach the user once, through the console (not also through vtkLogger).
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   Console::Get().InstallVTKOutputWindow();
-  return Run(argc, argv);
+  polysmooth_cli::InstallTemporaryFileCleanup();
+  // Whatever goes wrong, one line and exit status 1; the temporary file is gone by then (its
+  // owner's destructor ran during unwinding).
+  try
+  {
+    return Run(argc, argv);
+  }
+  catch (const std::bad_alloc&)
+  {
+    Console::Get().Error("out of memory (the mesh is too large for this machine, or a file "
+                         "declares more data than it holds); nothing was written");
+  }
+  catch (const std::exception& exception)
+  {
+    Console::Get().Error(std::string("unexpected failure: ") + exception.what() +
+      "; nothing was written");
+  }
+  catch (...)
+  {
+    Console::Get().Error("unexpected failure; nothing was written");
+  }
+  return Failure;
 }

@@ -94,7 +94,7 @@ def main():
             if check.expect(code == 0 and os.path.isfile(path),
                             "writing %s failed (%d): %s" % (name, code, err)):
                 compare(check, name, read_mesh(path), reference, exact=not text)
-            check.expect(not [f for f in os.listdir(args.work) if "polysmooth-part" in f],
+            check.expect(not [f for f in os.listdir(args.work) if ".polysmooth-" in f],
                          "a temporary file was left behind after writing " + name)
 
     # Every input format: the sample converted, smoothed into VTP.

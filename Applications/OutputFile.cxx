@@ -1,0 +1,253 @@
+#include "OutputFile.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace polysmooth_cli
+{
+namespace
+{
+
+// The temporary files the signal handler removes. A slot's path is written while its flag is
+// 0 and read by the handler only while it is 1, so the handler never sees a half-written path.
+constexpr int SlotCount = 4;
+constexpr size_t SlotPathSize = PATH_MAX + 64;
+volatile sig_atomic_t SlotUsed[SlotCount] = {};
+char SlotPath[SlotCount][SlotPathSize];
+
+int Register(const std::string& path)
+{
+  if (path.size() + 1 > SlotPathSize)
+  {
+    return -1;
+  }
+  for (int slot = 0; slot < SlotCount; ++slot)
+  {
+    if (!SlotUsed[slot])
+    {
+      std::memcpy(SlotPath[slot], path.c_str(), path.size() + 1);
+      SlotUsed[slot] = 1;
+      return slot;
+    }
+  }
+  return -1;
+}
+
+void Unregister(int slot)
+{
+  if (slot >= 0 && slot < SlotCount)
+  {
+    SlotUsed[slot] = 0;
+  }
+}
+
+// Async-signal-safe: unlink, then the default action of the signal (SA_RESETHAND restored it;
+// the signal is blocked in the handler, so it is delivered on return).
+void OnSignal(int signalNumber)
+{
+  const int savedErrno = errno;
+  for (int slot = 0; slot < SlotCount; ++slot)
+  {
+    if (SlotUsed[slot])
+    {
+      unlink(SlotPath[slot]);
+    }
+  }
+  errno = savedErrno;
+  raise(signalNumber);
+}
+
+std::string Quote(const std::string& path)
+{
+  return "'" + path + "'";
+}
+
+std::string ErrnoText(int number)
+{
+  return number == ENOSPC ? std::string("no space left on the device")
+                          : std::string(std::strerror(number));
+}
+
+mode_t CurrentUmask()
+{
+  const mode_t mask = umask(0);
+  umask(mask);
+  return mask;
+}
+
+}
+
+void InstallTemporaryFileCleanup()
+{
+  struct sigaction action;
+  std::memset(&action, 0, sizeof(action));
+  action.sa_handler = OnSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  for (const int signalNumber :
+    { SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
+  {
+    struct sigaction previous;
+    // A signal ignored by the parent (nohup, a shell's background job) stays ignored.
+    if (sigaction(signalNumber, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN)
+    {
+      continue;
+    }
+    sigaction(signalNumber, &action, nullptr);
+  }
+}
+
+OutputFile::~OutputFile()
+{
+  this->Discard();
+}
+
+bool OutputFile::Open(const std::string& target, std::string& error)
+{
+  namespace fs = std::filesystem;
+  this->Discard();
+  this->Target = target;
+  const fs::path path(target);
+  const fs::path folder = path.parent_path();
+  // A hidden name that mkstemp completes with 6 random characters and creates with O_EXCL.
+  std::string pattern =
+    (folder / ("." + path.filename().string() + ".polysmooth-XXXXXX")).string();
+  if (path.filename().string().size() > 200)
+  {
+    pattern = (folder / ".polysmooth-XXXXXX").string();
+  }
+  std::string buffer = pattern;
+  // The signal handler must know the name before the file exists: block the signals meanwhile.
+  sigset_t all, previous;
+  sigfillset(&all);
+  sigprocmask(SIG_BLOCK, &all, &previous);
+  const int descriptor = mkostemp(&buffer[0], O_CLOEXEC);
+  const int savedErrno = errno;
+  if (descriptor >= 0)
+  {
+    this->Descriptor = descriptor;
+    this->Temporary = buffer;
+    this->Slot = Register(buffer);
+  }
+  sigprocmask(SIG_SETMASK, &previous, nullptr);
+  if (descriptor < 0)
+  {
+    const std::string shown = folder.empty() ? std::string(".") : folder.string();
+    error = "cannot write " + Quote(target) + ": cannot create a file in the folder " +
+      Quote(shown) + ": " + ErrnoText(savedErrno);
+    return false;
+  }
+  if (this->Slot < 0)
+  {
+    this->Discard();
+    error = "cannot write " + Quote(target) + ": its path is too long";
+    return false;
+  }
+  return true;
+}
+
+bool OutputFile::Write(const char* data, size_t size, std::string& error)
+{
+  if (this->Descriptor < 0)
+  {
+    error = "cannot write " + Quote(this->Target) + ": the file is not open";
+    return false;
+  }
+  while (size > 0)
+  {
+    const size_t chunk = std::min<size_t>(size, size_t(1) << 26);
+    const ssize_t written = ::write(this->Descriptor, data, chunk);
+    if (written < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (written <= 0)
+    {
+      const int number = written < 0 ? errno : ENOSPC;
+      this->Discard();
+      error = "cannot write " + Quote(this->Target) + ": " + ErrnoText(number) +
+        " (nothing was changed)";
+      return false;
+    }
+    data += written;
+    size -= static_cast<size_t>(written);
+  }
+  return true;
+}
+
+bool OutputFile::Commit(std::string& error)
+{
+  if (this->Descriptor < 0)
+  {
+    error = "cannot write " + Quote(this->Target) + ": the file is not open";
+    return false;
+  }
+  auto fail = [&](const char* step, int number)
+  {
+    this->Discard();
+    error = "cannot write " + Quote(this->Target) + ": " + step + ErrnoText(number) +
+      " (nothing was changed)";
+    return false;
+  };
+  struct stat old;
+  const mode_t mode = stat(this->Target.c_str(), &old) == 0 && S_ISREG(old.st_mode)
+    ? (old.st_mode & 07777)
+    : (0666 & ~CurrentUmask());
+  if (fchmod(this->Descriptor, mode) != 0)
+  {
+    return fail("", errno);
+  }
+  if (fsync(this->Descriptor) != 0)
+  {
+    return fail("", errno);
+  }
+  const int descriptor = this->Descriptor;
+  this->Descriptor = -1;
+  if (close(descriptor) != 0)
+  {
+    return fail("", errno);
+  }
+  if (rename(this->Temporary.c_str(), this->Target.c_str()) != 0)
+  {
+    return fail("", errno);
+  }
+  Unregister(this->Slot);
+  this->Slot = -1;
+  this->Temporary.clear();
+  // The rename itself reaches the disk with the folder's fsync (failure here changes nothing
+  // for the reader: the new file is complete either way).
+  const std::string folder = std::filesystem::path(this->Target).parent_path().string();
+  const int directory = open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY);
+  if (directory >= 0)
+  {
+    fsync(directory);
+    close(directory);
+  }
+  return true;
+}
+
+void OutputFile::Discard()
+{
+  if (this->Descriptor >= 0)
+  {
+    close(this->Descriptor);
+    this->Descriptor = -1;
+  }
+  if (!this->Temporary.empty())
+  {
+    unlink(this->Temporary.c_str());
+    this->Temporary.clear();
+  }
+  Unregister(this->Slot);
+  this->Slot = -1;
+}
+
+}

@@ -1,0 +1,62 @@
+// Writing a file so that it is always either the old file or the complete new one, for the
+// `polysmooth` command.
+#ifndef polysmooth_cli_OutputFile_h
+#define polysmooth_cli_OutputFile_h
+
+#include <string>
+
+namespace polysmooth_cli
+{
+
+/**
+ * Removes registered temporary files when the process gets SIGINT, SIGTERM, SIGHUP or SIGQUIT,
+ * or crashes (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT), then dies of the same signal. Call
+ * once, early in main.
+ */
+void InstallTemporaryFileCleanup();
+
+/**
+ * A new file written under a temporary name beside its target and renamed onto the target only
+ * when complete. Open() creates the temporary file with mkstemp (O_EXCL: no existing file, the
+ * user's or the input, can be hit), so it also proves that the target folder is writable;
+ * Write() and Commit() check every write, the fsync and the close; Commit() renames last, so
+ * a kill at any moment (even SIGKILL) leaves the old target intact. Until Commit() succeeds,
+ * the temporary file is removed on destruction, on failure, and on the signals above.
+ */
+class OutputFile
+{
+public:
+  OutputFile() = default;
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  /// Creates the temporary file for @p target. False with a one-line @p error.
+  bool Open(const std::string& target, std::string& error);
+  bool IsOpen() const { return this->Descriptor >= 0; }
+  const std::string& GetTemporaryPath() const { return this->Temporary; }
+
+  /// Writes all of @p data (restarting short and interrupted writes).
+  bool Write(const char* data, size_t size, std::string& error);
+  bool Write(const std::string& data, std::string& error)
+  {
+    return this->Write(data.data(), data.size(), error);
+  }
+
+  /// Sets the mode (the old target's, else 0666 minus the umask), fsyncs, closes, renames onto
+  /// the target and fsyncs the folder. On failure the temporary file is removed.
+  bool Commit(std::string& error);
+
+  /// Removes the temporary file (nothing once committed).
+  void Discard();
+
+private:
+  std::string Target;
+  std::string Temporary;
+  int Descriptor = -1;
+  int Slot = -1;
+};
+
+}
+
+#endif

@@ -1,0 +1,211 @@
+"""The command never destroys a file it was not asked to write and never leaves a partial one:
+user files named like a temporary file survive, upper-case extensions work, an unwritable output
+folder is refused before anything is read or smoothed, SIGTERM and SIGINT during a run remove
+the temporary file and leave the old output (or the input, with --overwrite-input) as it was,
+and after SIGKILL the old output is intact. (A full disk: TestFullDisk.py.)"""
+import hashlib
+import os
+import shutil
+import signal
+import subprocess
+import time
+
+from polysmooth_cli_testing import Checker, arguments, read_mesh, run
+
+QUICK = ["--iterations", "1", "--width", "2", "--no-report", "-q"]
+
+
+def digest(path):
+    with open(path, "rb") as stream:
+        return hashlib.sha1(stream.read()).hexdigest()
+
+
+def listing(folder):
+    return sorted(os.listdir(folder))
+
+
+def temporaries(folder):
+    return [name for name in os.listdir(folder) if ".polysmooth-" in name]
+
+
+def collisions(check, args, panel):
+    """Files named as the command's temporary files were (NAME.polysmooth-part.EXT) survive."""
+    folder = os.path.join(args.work, "collide")
+    os.makedirs(folder)
+    user = os.path.join(folder, "out.polysmooth-part.vtp")
+    with open(user, "w") as stream:
+        stream.write("the user's own file\n")
+    shutil.copy(panel, os.path.join(folder, "panel.vtp"))
+    code, out, err = run(args.polysmooth, ["panel.vtp", "-o", "out.vtp"] + QUICK, folder)
+    check.expect(code == 0, "-o out.vtp beside out.polysmooth-part.vtp failed (%d): %s"
+                 % (code, err))
+    with open(user) as stream:
+        check.expect(stream.read() == "the user's own file\n",
+                     "out.polysmooth-part.vtp, a user's file, was overwritten")
+    # An input named like the old temporary file of its output.
+    shutil.copy(panel, os.path.join(folder, "scan.polysmooth-part.vtp"))
+    before = digest(os.path.join(folder, "scan.polysmooth-part.vtp"))
+    code, out, err = run(args.polysmooth, ["scan.polysmooth-part.vtp", "-o", "scan.vtp"] + QUICK,
+                         folder)
+    check.expect(code == 0, "smoothing scan.polysmooth-part.vtp into scan.vtp failed (%d): %s"
+                 % (code, err))
+    check.expect(digest(os.path.join(folder, "scan.polysmooth-part.vtp")) == before,
+                 "the input scan.polysmooth-part.vtp was changed by writing scan.vtp")
+    # The default output name, with a user file named like its old temporary file.
+    user = os.path.join(folder, "panel_smoothed.polysmooth-part.vtp")
+    with open(user, "w") as stream:
+        stream.write("mine\n")
+    code, out, err = run(args.polysmooth, ["panel.vtp"] + QUICK, folder)
+    check.expect(code == 0, "panel.vtp with its default output failed (%d): %s" % (code, err))
+    with open(user) as stream:
+        check.expect(stream.read() == "mine\n",
+                     "panel_smoothed.polysmooth-part.vtp was overwritten")
+    expected = sorted(["out.polysmooth-part.vtp", "panel.vtp", "out.vtp",
+                       "scan.polysmooth-part.vtp", "scan.vtp",
+                       "panel_smoothed.polysmooth-part.vtp", "panel_smoothed.vtp"])
+    check.expect(listing(folder) == expected,
+                 "files after the collision runs: %s" % listing(folder))
+    for name in ("out.vtp", "scan.vtp", "panel_smoothed.vtp"):
+        check.expect(read_mesh(os.path.join(folder, name)).GetNumberOfPoints() == 50052,
+                     name + " is not the smoothed panel")
+
+
+def upper_case(check, args, panel):
+    folder = os.path.join(args.work, "upper")
+    os.makedirs(folder)
+    shutil.copy(panel, os.path.join(folder, "PANEL.VTP"))
+    for extension in ("PLY", "STL", "OBJ", "VTK", "VTP", "Ply"):
+        name = "OUT." + extension
+        code, out, err = run(args.polysmooth, ["PANEL.VTP", "-o", name] + QUICK, folder)
+        if check.expect(code == 0 and os.path.isfile(os.path.join(folder, name)),
+                        "-o %s failed (%d): %s" % (name, code, err)):
+            check.expect(read_mesh(os.path.join(folder, name)).GetNumberOfPolys() == 99202,
+                         name + " does not hold the panel's triangles")
+        # And read back as input, upper case too.
+        code, out, err = run(args.polysmooth, [name, "-o", "back_%s.vtp" % extension] + QUICK,
+                             folder)
+        check.expect(code == 0, "reading %s failed (%d): %s" % (name, code, err))
+    check.expect(not temporaries(folder), "temporary files left: %s" % temporaries(folder))
+    names = set(listing(folder))
+    check.expect(names == {"PANEL.VTP"} | {"OUT." + e for e in ("PLY", "STL", "OBJ", "VTK", "VTP",
+                                                                "Ply")}
+                 | {"back_%s.vtp" % e for e in ("PLY", "STL", "OBJ", "VTK", "VTP", "Ply")},
+                 "unexpected files: %s" % sorted(names))
+
+
+def read_only_folder(args):
+    """A folder the command cannot write to, and how to undo it: a read-only tmpfs when root can
+    mount one, a mode-0555 folder for other users, /proc (where no one creates files) else."""
+    folder = os.path.join(args.work, "read-only")
+    os.makedirs(folder)
+    if os.geteuid() != 0:
+        os.chmod(folder, 0o555)
+        return folder, lambda: os.chmod(folder, 0o755)
+    if subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", folder],
+                      capture_output=True).returncode == 0:
+        return folder, lambda: subprocess.run(["umount", folder])
+    return "/proc", lambda: None
+
+
+def unwritable(check, args, panel):
+    folder, undo = read_only_folder(args)
+    try:
+        output = os.path.join(folder, "out.vtp")
+        start = time.time()
+        # Not quiet: the lines printed after reading the input must not appear.
+        code, out, err = run(args.polysmooth, [panel, "-o", output, "--iterations", "30",
+                                               "--no-report"], args.work)
+        check.expect(code == 1 and "cannot write" in err and "cannot create a file" in err,
+                     "an unwritable folder (%s) was not refused (%d): %r" % (folder, code, err))
+        check.expect(out == "", "the command read or smoothed before refusing: %r" % out)
+        check.expect(time.time() - start < 20, "refusing took %.1f s" % (time.time() - start))
+        check.expect(len(err.strip().splitlines()) == 1, "not one line: %r" % err)
+    finally:
+        undo()
+
+
+def wait_for_temporary(folder, process, seconds=60):
+    end = time.time() + seconds
+    while time.time() < end and process.poll() is None:
+        if temporaries(folder):
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def signals(check, args, panel):
+    """SIGTERM, SIGINT: the temporary file goes and the old file stays; SIGKILL: the old file
+    stays (the temporary file cannot be removed by a killed process)."""
+    folder = os.path.join(args.work, "signals")
+    os.makedirs(folder)
+    shutil.copy(panel, os.path.join(folder, "panel.vtp"))
+    old = os.path.join(folder, "out.vtp")
+    with open(old, "w") as stream:
+        stream.write("the old output\n")
+    slow = ["--iterations", "40", "--no-report", "-q"]
+    for number, cases in ((signal.SIGTERM, (["-o", "out.vtp"], ["-o", "panel.vtp",
+                                                                 "--overwrite-input"])),
+                          (signal.SIGINT, (["-o", "out.vtp"],)),
+                          (signal.SIGKILL, (["-o", "out.vtp"], ["-o", "panel.vtp",
+                                                                 "--overwrite-input"]))):
+        for case in cases:
+            label = "%s with %s" % (signal.Signals(number).name, " ".join(case))
+            target = os.path.join(folder, case[1])
+            before = digest(target)
+            process = subprocess.Popen([args.polysmooth, "panel.vtp"] + case + slow, cwd=folder,
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+            found = wait_for_temporary(folder, process)
+            check.expect(found, label + ": no temporary file appeared while the command ran")
+            time.sleep(0.5)
+            process.send_signal(number)
+            try:
+                process.communicate(timeout=60)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.communicate()
+                check.expect(False, label + ": the command did not stop")
+            check.expect(process.returncode == -number,
+                         "%s: exit status %s, expected death by the signal"
+                         % (label, process.returncode))
+            check.expect(digest(target) == before, label + ": " + case[1] + " was changed")
+            left = temporaries(folder)
+            if number == signal.SIGKILL:
+                for name in left:
+                    os.remove(os.path.join(folder, name))
+            else:
+                check.expect(not left, "%s: temporary files left: %s" % (label, left))
+    check.expect(listing(folder) == ["out.vtp", "panel.vtp"], "files: %s" % listing(folder))
+
+
+def overwrite_input(check, args, panel):
+    """--overwrite-input goes through the same temporary file; the input's mode is kept."""
+    folder = os.path.join(args.work, "overwrite")
+    os.makedirs(folder)
+    path = os.path.join(folder, "panel.vtp")
+    shutil.copy(panel, path)
+    os.chmod(path, 0o640)
+    before = digest(path)
+    code, out, err = run(args.polysmooth, ["panel.vtp", "--overwrite-input", "-o", "panel.vtp"]
+                         + QUICK, folder)
+    check.expect(code == 0 and digest(path) != before,
+                 "--overwrite-input did not replace the input (%d): %s" % (code, err))
+    check.expect(os.stat(path).st_mode & 0o777 == 0o640,
+                 "the input's mode changed to %o" % (os.stat(path).st_mode & 0o777))
+    check.expect(listing(folder) == ["panel.vtp"], "files: %s" % listing(folder))
+    check.expect(read_mesh(path).GetNumberOfPoints() == 50052, "the replaced input is unreadable")
+
+
+def main():
+    args = arguments()
+    check = Checker("PolySmooth::CLI::DataSafety")
+    panel = os.path.join(args.sample_dir, "panel_noisy.vtp")
+    collisions(check, args, panel)
+    upper_case(check, args, panel)
+    unwritable(check, args, panel)
+    signals(check, args, panel)
+    overwrite_input(check, args, panel)
+    check.finish()
+
+
+if __name__ == "__main__":
+    main()
