@@ -34,6 +34,8 @@ add_executable(polysmooth
   DisplayCheck.cxx
   MeshIO.cxx
   MeshIO.h
+  MeshReaders.cxx
+  MeshReaders.h
   OutputFile.cxx
   OutputFile.h
   Report.cxx

@@ -28,7 +28,37 @@ std::string CleanVTKMessage(const std::string& message)
   text = std::regex_replace(text, object, "", std::regex_constants::format_first_only);
   const auto last = text.find_last_not_of(" \t\r\n");
   const auto first = text.find_first_not_of(" \t\r\n");
-  return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+  text = first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+  // VTK quotes what it could not parse: a binary file's bytes must not reach the terminal.
+  for (char& c : text)
+  {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7f)
+    {
+      c = u == '\n' || u == '\t' ? ' ' : '?';
+    }
+  }
+  const std::string::size_type longest = 300;
+  if (text.size() > longest)
+  {
+    text = text.substr(0, longest) + "...";
+  }
+  return text;
+}
+
+// One line: no control characters (a newline in a message would split it).
+std::string OneLine(const std::string& message)
+{
+  std::string text = message;
+  for (char& c : text)
+  {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+    {
+      c = u == '\n' || u == '\t' ? ' ' : '?';
+    }
+  }
+  return text;
 }
 
 class ConsoleOutputWindow : public vtkOutputWindow
@@ -97,7 +127,7 @@ void Console::Error(const std::string& text)
 {
   this->EndProgress();
   std::cout.flush();
-  std::cerr << "polysmooth: error: " << text << std::endl;
+  std::cerr << "polysmooth: error: " << OneLine(text) << std::endl;
 }
 
 void Console::Warning(const std::string& text)
@@ -108,7 +138,7 @@ void Console::Warning(const std::string& text)
   }
   this->EndProgress();
   std::cout.flush();
-  std::cerr << "polysmooth: warning: " << text << std::endl;
+  std::cerr << "polysmooth: warning: " << OneLine(text) << std::endl;
 }
 
 void Console::Print(const std::string& text)
@@ -145,11 +175,12 @@ void Console::EndProgress()
   this->ProgressShown = false;
 }
 
-void Console::BeginCapture()
+void Console::BeginCapture(bool warnings)
 {
   if (this->Capturing++ == 0)
   {
     this->Captured.clear();
+    this->CapturingWarnings = warnings;
   }
 }
 
@@ -188,6 +219,15 @@ void Console::VTKError(const std::string& text)
 
 void Console::VTKWarning(const std::string& text)
 {
+  if (this->Capturing > 0 && this->CapturingWarnings)
+  {
+    if (!text.empty() &&
+      std::find(this->Captured.begin(), this->Captured.end(), text) == this->Captured.end())
+    {
+      this->Captured.push_back(text);
+    }
+    return;
+  }
   if (this->Muted == 0)
   {
     this->Warning(text);

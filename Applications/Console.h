@@ -36,10 +36,11 @@ public:
 
   ///@{
   /**
-   * While capturing, VTK errors are collected instead of printed, so that the caller can
-   * report them with what it was doing ("cannot read FILE: ...").
+   * While capturing, VTK errors (and its warnings too, with @p warnings) are collected instead
+   * of printed, so that the caller can report them with what it was doing ("cannot read
+   * FILE: ...").
    */
-  void BeginCapture();
+  void BeginCapture(bool warnings = false);
   std::string EndCapture();
   ///@}
 
@@ -62,6 +63,7 @@ private:
   bool Quiet = false;
   bool ProgressShown = false;
   int Capturing = 0;
+  bool CapturingWarnings = false;
   int Muted = 0;
   std::vector<std::string> Captured;
 };

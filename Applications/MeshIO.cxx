@@ -1,6 +1,7 @@
 #include "MeshIO.h"
 
 #include "Console.h"
+#include "MeshReaders.h"
 #include "OutputFile.h"
 
 #include "vtkCellArray.h"
@@ -9,11 +10,8 @@
 #include "vtkDataSet.h"
 #include "vtkGenericDataObjectReader.h"
 #include "vtkGeometryFilter.h"
-#include "vtkOBJReader.h"
-#include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataWriter.h"
-#include "vtkSTLReader.h"
 #include "vtkTriangle.h"
 #include "vtkTriangleFilter.h"
 #include "vtkXMLPolyDataReader.h"
@@ -95,10 +93,11 @@ bool CheckReadableFile(const std::string& path, std::string& error)
   return true;
 }
 
-// Runs a reader, turning the errors VTK reports into @p error.
+// Runs a reader, turning the errors VTK reports into @p error; its warnings too, as they mean
+// lost data (fewer values than declared, say).
 bool RunReader(vtkAlgorithm* reader, const std::string& path, MeshFormat format, std::string& error)
 {
-  Console::Get().BeginCapture();
+  Console::Get().BeginCapture(true);
   reader->Update();
   const std::string messages = Console::Get().EndCapture();
   if (!messages.empty() || reader->GetErrorCode() != 0)
@@ -232,49 +231,31 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& e
     return nullptr;
   }
 
+  const std::string cannot = "cannot read " + Quote(path) + " as " + FormatName(format) + ": ";
   vtkSmartPointer<vtkPolyData> mesh;
+  std::string problem;
   switch (format)
   {
     case MeshFormat::PLY:
-    {
-      vtkNew<vtkPLYReader> reader;
-      if (!reader->CanReadFile(path.c_str()))
-      {
-        error = "cannot read " + Quote(path) + " as PLY: it does not start with a PLY header";
-        return nullptr;
-      }
-      reader->SetFileName(path.c_str());
-      if (!RunReader(reader, path, format, error))
-      {
-        return nullptr;
-      }
-      mesh = reader->GetOutput();
-      break;
-    }
     case MeshFormat::STL:
-    {
-      vtkNew<vtkSTLReader> reader; // merges the corners of the triangles into shared points
-      reader->SetFileName(path.c_str());
-      if (!RunReader(reader, path, format, error))
-      {
-        return nullptr;
-      }
-      mesh = reader->GetOutput();
-      break;
-    }
     case MeshFormat::OBJ:
-    {
-      vtkNew<vtkOBJReader> reader;
-      reader->SetFileName(path.c_str());
-      if (!RunReader(reader, path, format, error))
+      // polysmooth's own readers: VTK 9.2's crash or allocate without bound on bad files.
+      mesh = format == MeshFormat::PLY ? ReadPLYFile(path, problem)
+        : format == MeshFormat::STL    ? ReadSTLFile(path, problem)
+                                       : ReadOBJFile(path, problem);
+      if (!mesh)
       {
+        error = cannot + problem;
         return nullptr;
       }
-      mesh = reader->GetOutput();
       break;
-    }
     case MeshFormat::VTP:
     {
+      if (!PrecheckVTP(path, problem))
+      {
+        error = cannot + problem;
+        return nullptr;
+      }
       vtkNew<vtkXMLPolyDataReader> reader;
       reader->SetFileName(path.c_str());
       if (!RunReader(reader, path, format, error))
@@ -282,10 +263,20 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& e
         return nullptr;
       }
       mesh = reader->GetOutput();
+      if (!ValidateDataSet(mesh, problem))
+      {
+        error = cannot + problem;
+        return nullptr;
+      }
       break;
     }
     case MeshFormat::LegacyVTK:
     {
+      if (!PrecheckLegacyVTK(path, problem))
+      {
+        error = cannot + problem;
+        return nullptr;
+      }
       vtkNew<vtkGenericDataObjectReader> reader;
       reader->SetFileName(path.c_str());
       reader->ReadAllScalarsOn();
@@ -300,11 +291,17 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path, std::string& e
         return nullptr;
       }
       vtkDataObject* data = reader->GetOutput();
+      auto* dataSet = vtkDataSet::SafeDownCast(data);
+      if (dataSet && !ValidateDataSet(dataSet, problem))
+      {
+        error = cannot + problem;
+        return nullptr;
+      }
       if (auto* polyData = vtkPolyData::SafeDownCast(data))
       {
         mesh = polyData;
       }
-      else if (auto* dataSet = vtkDataSet::SafeDownCast(data))
+      else if (dataSet)
       {
         mesh = SurfaceOfDataSet(dataSet, path, error);
         if (!mesh)

@@ -1,0 +1,1820 @@
+#include "MeshReaders.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellType.h"
+#include "vtkCellTypes.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace polysmooth_cli
+{
+namespace
+{
+
+// ---------------------------------------------------------------------------------------------
+// Common
+
+// At most @p length characters of @p text for a message, with anything not printable shown as
+// '?' (a file's bytes never reach the terminal raw).
+std::string Shown(std::string_view text, size_t length = 40)
+{
+  std::string shown;
+  for (const char c : text.substr(0, length))
+  {
+    const auto u = static_cast<unsigned char>(c);
+    shown += (u >= 0x20 && u < 0x7f) ? c : '?';
+  }
+  if (text.size() > length)
+  {
+    shown += "...";
+  }
+  return shown;
+}
+
+std::string Count(std::uint64_t value, const char* what)
+{
+  return std::to_string(value) + " " + what;
+}
+
+bool ReadBytes(const std::string& path, std::string& bytes, std::string& error)
+{
+  const int descriptor = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (descriptor < 0)
+  {
+    error = std::string("cannot open it: ") + std::strerror(errno);
+    return false;
+  }
+  struct stat status;
+  if (fstat(descriptor, &status) != 0 || !S_ISREG(status.st_mode))
+  {
+    close(descriptor);
+    error = "it is not a regular file";
+    return false;
+  }
+  bytes.clear();
+  bytes.reserve(static_cast<size_t>(status.st_size));
+  char buffer[1 << 16];
+  while (true)
+  {
+    const ssize_t got = read(descriptor, buffer, sizeof(buffer));
+    if (got < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (got < 0)
+    {
+      error = std::string("cannot read it: ") + std::strerror(errno);
+      close(descriptor);
+      return false;
+    }
+    if (got == 0)
+    {
+      break;
+    }
+    bytes.append(buffer, static_cast<size_t>(got));
+  }
+  close(descriptor);
+  return true;
+}
+
+bool IsSpace(char c)
+{
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// Whitespace-separated tokens of a text, with the line they start on.
+class Tokens
+{
+public:
+  Tokens(const char* data, size_t size, size_t position = 0)
+    : Data(data)
+    , Size(size)
+    , Position(position)
+  {
+  }
+
+  bool Next(std::string_view& token)
+  {
+    while (this->Position < this->Size && IsSpace(this->Data[this->Position]))
+    {
+      this->Position++;
+    }
+    if (this->Position >= this->Size)
+    {
+      return false;
+    }
+    const size_t start = this->Position;
+    while (this->Position < this->Size && !IsSpace(this->Data[this->Position]))
+    {
+      this->Position++;
+    }
+    token = std::string_view(this->Data + start, this->Position - start);
+    return true;
+  }
+
+  /// The rest of the current line (for names after "solid"), without the newline.
+  std::string_view RestOfLine()
+  {
+    const size_t start = this->Position;
+    while (this->Position < this->Size && this->Data[this->Position] != '\n')
+    {
+      this->Position++;
+    }
+    return std::string_view(this->Data + start, this->Position - start);
+  }
+
+  size_t Remaining() const { return this->Size - std::min(this->Position, this->Size); }
+
+private:
+  const char* Data;
+  size_t Size;
+  size_t Position;
+};
+
+bool ParseDouble(std::string_view token, double& value)
+{
+  if (!token.empty() && token[0] == '+')
+  {
+    token.remove_prefix(1);
+  }
+  const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (result.ec == std::errc::result_out_of_range)
+  {
+    value = std::numeric_limits<double>::infinity(); // reported as not finite
+    return result.ptr == token.data() + token.size();
+  }
+  return result.ec == std::errc() && result.ptr == token.data() + token.size();
+}
+
+bool ParseInteger(std::string_view token, std::int64_t& value)
+{
+  if (!token.empty() && token[0] == '+')
+  {
+    token.remove_prefix(1);
+  }
+  const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
+  return result.ec == std::errc() && result.ptr == token.data() + token.size();
+}
+
+// A count in a header: a whole number from 0 to 2^62.
+bool ParseCount(std::string_view token, std::uint64_t& value)
+{
+  std::int64_t parsed = 0;
+  if (!ParseInteger(token, parsed) || parsed < 0 || parsed > (std::int64_t(1) << 62))
+  {
+    return false;
+  }
+  value = static_cast<std::uint64_t>(parsed);
+  return true;
+}
+
+std::string LowerCase(std::string_view text)
+{
+  std::string lower(text);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return lower;
+}
+
+// The polydata from points and polygons whose ids are known to be in range.
+vtkSmartPointer<vtkPolyData> MakePolyData(vtkPoints* points,
+  const std::vector<vtkIdType>& offsets, const std::vector<vtkIdType>& connectivity)
+{
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  vtkNew<vtkIdTypeArray> offsetArray;
+  offsetArray->SetNumberOfValues(static_cast<vtkIdType>(offsets.size()));
+  std::copy(offsets.begin(), offsets.end(), offsetArray->GetPointer(0));
+  vtkNew<vtkIdTypeArray> connectivityArray;
+  connectivityArray->SetNumberOfValues(static_cast<vtkIdType>(connectivity.size()));
+  std::copy(connectivity.begin(), connectivity.end(), connectivityArray->GetPointer(0));
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsetArray, connectivityArray);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+// ---------------------------------------------------------------------------------------------
+// PLY
+
+enum class PlyType
+{
+  Invalid,
+  Int8,
+  UInt8,
+  Int16,
+  UInt16,
+  Int32,
+  UInt32,
+  Float32,
+  Float64
+};
+
+PlyType PlyTypeOf(std::string_view name)
+{
+  static const std::pair<const char*, PlyType> names[] = { { "char", PlyType::Int8 },
+    { "int8", PlyType::Int8 }, { "uchar", PlyType::UInt8 }, { "uint8", PlyType::UInt8 },
+    { "short", PlyType::Int16 }, { "int16", PlyType::Int16 }, { "ushort", PlyType::UInt16 },
+    { "uint16", PlyType::UInt16 }, { "int", PlyType::Int32 }, { "int32", PlyType::Int32 },
+    { "uint", PlyType::UInt32 }, { "uint32", PlyType::UInt32 }, { "float", PlyType::Float32 },
+    { "float32", PlyType::Float32 }, { "double", PlyType::Float64 },
+    { "float64", PlyType::Float64 } };
+  for (const auto& entry : names)
+  {
+    if (name == entry.first)
+    {
+      return entry.second;
+    }
+  }
+  return PlyType::Invalid;
+}
+
+size_t PlySize(PlyType type)
+{
+  switch (type)
+  {
+    case PlyType::Int8:
+    case PlyType::UInt8:
+      return 1;
+    case PlyType::Int16:
+    case PlyType::UInt16:
+      return 2;
+    case PlyType::Int32:
+    case PlyType::UInt32:
+    case PlyType::Float32:
+      return 4;
+    case PlyType::Float64:
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+bool IsPlyInteger(PlyType type)
+{
+  return type != PlyType::Float32 && type != PlyType::Float64;
+}
+
+struct PlyProperty
+{
+  std::string Name;
+  bool IsList = false;
+  PlyType CountType = PlyType::Invalid;
+  PlyType Type = PlyType::Invalid;
+};
+
+struct PlyElement
+{
+  std::string Name;
+  std::uint64_t Count = 0;
+  std::vector<PlyProperty> Properties;
+};
+
+enum class PlyFormat
+{
+  ASCII,
+  LittleEndian,
+  BigEndian
+};
+
+// Reads one value of a PLY type, from binary data or a text token, as a double (exact for
+// every PLY integer type).
+class PlyValues
+{
+public:
+  PlyValues(const std::string& bytes, size_t start, PlyFormat format)
+    : Bytes(bytes)
+    , Position(start)
+    , Format(format)
+    , Text(bytes.data(), bytes.size(), start)
+  {
+    const std::uint16_t probe = 1;
+    unsigned char first = 0;
+    std::memcpy(&first, &probe, 1);
+    const bool hostLittle = first == 1;
+    this->Swap = format != PlyFormat::ASCII && (format == PlyFormat::LittleEndian) != hostLittle;
+  }
+
+  size_t Remaining() const
+  {
+    return this->Format == PlyFormat::ASCII ? this->Text.Remaining()
+                                            : this->Bytes.size() - this->Position;
+  }
+
+  // False at the end of the data; false with @p bad set for a token that is no such number.
+  bool Read(PlyType type, double& value, bool& bad)
+  {
+    bad = false;
+    if (this->Format == PlyFormat::ASCII)
+    {
+      std::string_view token;
+      if (!this->Text.Next(token))
+      {
+        return false;
+      }
+      if (IsPlyInteger(type))
+      {
+        std::int64_t integer = 0;
+        if (!ParseInteger(token, integer))
+        {
+          bad = true;
+          this->BadToken = std::string(token);
+          return false;
+        }
+        value = static_cast<double>(integer);
+        return true;
+      }
+      if (!ParseDouble(token, value))
+      {
+        bad = true;
+        this->BadToken = std::string(token);
+        return false;
+      }
+      return true;
+    }
+    const size_t size = PlySize(type);
+    if (this->Bytes.size() - this->Position < size)
+    {
+      return false;
+    }
+    unsigned char raw[8];
+    std::memcpy(raw, this->Bytes.data() + this->Position, size);
+    this->Position += size;
+    if (this->Swap)
+    {
+      std::reverse(raw, raw + size);
+    }
+    switch (type)
+    {
+      case PlyType::Int8:
+        value = static_cast<std::int8_t>(raw[0]);
+        break;
+      case PlyType::UInt8:
+        value = raw[0];
+        break;
+      case PlyType::Int16:
+        value = Get<std::int16_t>(raw);
+        break;
+      case PlyType::UInt16:
+        value = Get<std::uint16_t>(raw);
+        break;
+      case PlyType::Int32:
+        value = Get<std::int32_t>(raw);
+        break;
+      case PlyType::UInt32:
+        value = Get<std::uint32_t>(raw);
+        break;
+      case PlyType::Float32:
+        value = Get<float>(raw);
+        break;
+      default:
+        value = Get<double>(raw);
+        break;
+    }
+    return true;
+  }
+
+  std::string BadToken;
+
+private:
+  template <typename T>
+  static T Get(const unsigned char* raw)
+  {
+    T value;
+    std::memcpy(&value, raw, sizeof(T));
+    return value;
+  }
+
+  const std::string& Bytes;
+  size_t Position;
+  PlyFormat Format;
+  Tokens Text;
+  bool Swap = false;
+};
+
+bool ParsePlyHeader(const std::string& bytes, PlyFormat& format, std::vector<PlyElement>& elements,
+  size_t& dataStart, std::string& error)
+{
+  if (bytes.compare(0, 4, "ply\n") != 0 && bytes.compare(0, 5, "ply\r\n") != 0)
+  {
+    error = "not a PLY file: it does not start with a 'ply' line";
+    return false;
+  }
+  bool hasFormat = false;
+  size_t position = 0;
+  int lineNumber = 0;
+  while (true)
+  {
+    const size_t end = bytes.find('\n', position);
+    if (end == std::string::npos)
+    {
+      error = "bad PLY header: it has no end_header line";
+      return false;
+    }
+    std::string_view line(bytes.data() + position, end - position);
+    position = end + 1;
+    ++lineNumber;
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.remove_suffix(1);
+    }
+    for (const char c : line)
+    {
+      const auto u = static_cast<unsigned char>(c);
+      if ((u < 0x20 && c != '\t') || u == 0x7f)
+      {
+        error = "bad PLY header: line " + std::to_string(lineNumber) +
+          " holds binary bytes (no end_header before the data?)";
+        return false;
+      }
+    }
+    if (lineNumber == 1)
+    {
+      continue; // "ply"
+    }
+    Tokens tokens(line.data(), line.size());
+    std::vector<std::string_view> words;
+    std::string_view word;
+    while (tokens.Next(word))
+    {
+      words.push_back(word);
+    }
+    if (words.empty())
+    {
+      continue;
+    }
+    const std::string where = "bad PLY header line " + std::to_string(lineNumber) + " '" +
+      Shown(line) + "': ";
+    if (words[0] == "comment" || words[0] == "obj_info")
+    {
+      continue;
+    }
+    if (words[0] == "end_header")
+    {
+      break;
+    }
+    if (words[0] == "format")
+    {
+      if (words.size() != 3 || hasFormat)
+      {
+        error = where + "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'";
+        return false;
+      }
+      if (words[1] == "ascii")
+      {
+        format = PlyFormat::ASCII;
+      }
+      else if (words[1] == "binary_little_endian")
+      {
+        format = PlyFormat::LittleEndian;
+      }
+      else if (words[1] == "binary_big_endian")
+      {
+        format = PlyFormat::BigEndian;
+      }
+      else
+      {
+        error = where + "unknown format";
+        return false;
+      }
+      hasFormat = true;
+      continue;
+    }
+    if (words[0] == "element")
+    {
+      PlyElement element;
+      if (words.size() != 3 || !ParseCount(words[2], element.Count))
+      {
+        error = where + "expected 'element NAME COUNT' with a whole COUNT from 0 to 2^62";
+        return false;
+      }
+      element.Name = std::string(words[1]);
+      for (const auto& other : elements)
+      {
+        if (other.Name == element.Name)
+        {
+          error = where + "a second element '" + element.Name + "'";
+          return false;
+        }
+      }
+      elements.push_back(element);
+      continue;
+    }
+    if (words[0] == "property")
+    {
+      if (elements.empty())
+      {
+        error = where + "a property before any element";
+        return false;
+      }
+      PlyProperty property;
+      if (words.size() == 5 && words[1] == "list")
+      {
+        property.IsList = true;
+        property.CountType = PlyTypeOf(words[2]);
+        property.Type = PlyTypeOf(words[3]);
+        property.Name = std::string(words[4]);
+        if (property.CountType == PlyType::Invalid || property.Type == PlyType::Invalid ||
+          !IsPlyInteger(property.CountType))
+        {
+          error = where + "unknown type, or a list count that is not an integer type";
+          return false;
+        }
+      }
+      else if (words.size() == 3 && words[1] != "list")
+      {
+        property.Type = PlyTypeOf(words[1]);
+        property.Name = std::string(words[2]);
+        if (property.Type == PlyType::Invalid)
+        {
+          error = where + "unknown type '" + Shown(words[1]) + "'";
+          return false;
+        }
+      }
+      else
+      {
+        error = where + "expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'";
+        return false;
+      }
+      elements.back().Properties.push_back(property);
+      continue;
+    }
+    error = where + "unknown keyword";
+    return false;
+  }
+  if (!hasFormat)
+  {
+    error = "bad PLY header: it has no format line";
+    return false;
+  }
+  dataStart = position;
+  return true;
+}
+
+}
+
+vtkSmartPointer<vtkPolyData> ReadPLYFile(const std::string& path, std::string& error)
+{
+  std::string bytes;
+  if (!ReadBytes(path, bytes, error))
+  {
+    return nullptr;
+  }
+  PlyFormat format = PlyFormat::ASCII;
+  std::vector<PlyElement> elements;
+  size_t dataStart = 0;
+  if (!ParsePlyHeader(bytes, format, elements, dataStart, error))
+  {
+    return nullptr;
+  }
+
+  // Which element and properties hold the points and the faces.
+  const PlyElement* vertexElement = nullptr;
+  const PlyElement* faceElement = nullptr;
+  int xyz[3] = { -1, -1, -1 };
+  int indices = -1;
+  bool doublePoints = false;
+  for (const auto& element : elements)
+  {
+    if (element.Name == "vertex")
+    {
+      vertexElement = &element;
+      for (size_t p = 0; p < element.Properties.size(); ++p)
+      {
+        const auto& property = element.Properties[p];
+        const int axis = property.Name == "x" ? 0
+          : property.Name == "y"              ? 1
+          : property.Name == "z"              ? 2
+                                              : -1;
+        if (axis >= 0 && !property.IsList && xyz[axis] < 0)
+        {
+          xyz[axis] = static_cast<int>(p);
+          doublePoints = doublePoints || property.Type == PlyType::Float64 ||
+            property.Type == PlyType::Int32 || property.Type == PlyType::UInt32;
+        }
+      }
+    }
+    else if (element.Name == "face")
+    {
+      faceElement = &element;
+      for (size_t p = 0; p < element.Properties.size(); ++p)
+      {
+        const auto& property = element.Properties[p];
+        if (property.IsList &&
+          (property.Name == "vertex_indices" || property.Name == "vertex_index") && indices < 0)
+        {
+          indices = static_cast<int>(p);
+        }
+      }
+    }
+  }
+  if (!vertexElement)
+  {
+    error = "bad PLY header: it declares no vertex element";
+    return nullptr;
+  }
+  if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)
+  {
+    error = "bad PLY header: the vertex element has no x, y and z properties";
+    return nullptr;
+  }
+  if (faceElement && faceElement->Count > 0 && indices < 0)
+  {
+    error = "bad PLY header: the face element has no vertex_indices (or vertex_index) list";
+    return nullptr;
+  }
+
+  // Every element's items need some bytes: the counts against what follows the header, before
+  // anything is allocated.
+  const size_t available = bytes.size() - dataStart;
+  long double needed = 0.0L;
+  for (const auto& element : elements)
+  {
+    size_t perItem = 0;
+    for (const auto& property : element.Properties)
+    {
+      perItem += format == PlyFormat::ASCII ? 2
+                                            : PlySize(property.IsList ? property.CountType
+                                                                      : property.Type);
+    }
+    needed += static_cast<long double>(element.Count) * perItem;
+  }
+  if (needed > static_cast<long double>(available) + 1.0L)
+  {
+    std::string declared;
+    for (const auto& element : elements)
+    {
+      declared += (declared.empty() ? "" : ", ") + std::string("element ") + Shown(element.Name) +
+        " " + std::to_string(element.Count);
+    }
+    error = "truncated, or counts beyond the data: the header declares " + declared +
+      ", which need at least " + std::to_string(static_cast<std::uint64_t>(needed)) +
+      " bytes, but " + std::to_string(available) + " follow the header";
+    return nullptr;
+  }
+
+  const vtkIdType pointCount = static_cast<vtkIdType>(vertexElement->Count);
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataType(doublePoints ? VTK_DOUBLE : VTK_FLOAT);
+  points->SetNumberOfPoints(pointCount);
+  std::vector<vtkIdType> offsets(1, 0);
+  std::vector<vtkIdType> connectivity;
+  if (faceElement)
+  {
+    offsets.reserve(static_cast<size_t>(faceElement->Count) + 1);
+    connectivity.reserve(static_cast<size_t>(faceElement->Count) * 3);
+  }
+
+  PlyValues values(bytes, dataStart, format);
+  for (const auto& element : elements)
+  {
+    const bool isVertex = &element == vertexElement;
+    const bool isFace = &element == faceElement;
+    for (std::uint64_t item = 0; item < element.Count; ++item)
+    {
+      double point[3] = { 0.0, 0.0, 0.0 };
+      for (size_t p = 0; p < element.Properties.size(); ++p)
+      {
+        const auto& property = element.Properties[p];
+        auto where = [&]()
+        {
+          return Shown(element.Name) + " " + std::to_string(item) + " of " +
+            std::to_string(element.Count) + ", property " + Shown(property.Name);
+        };
+        double value = 0.0;
+        bool bad = false;
+        if (!values.Read(property.IsList ? property.CountType : property.Type, value, bad))
+        {
+          error = bad ? "bad number '" + Shown(values.BadToken) + "' in " + where()
+                      : "truncated: the data ends in " + where();
+          return nullptr;
+        }
+        if (!property.IsList)
+        {
+          if (isVertex && (static_cast<int>(p) == xyz[0] || static_cast<int>(p) == xyz[1] ||
+                            static_cast<int>(p) == xyz[2]))
+          {
+            if (!std::isfinite(value))
+            {
+              error = "vertex " + std::to_string(item) + " has a coordinate that is not finite";
+              return nullptr;
+            }
+            point[static_cast<int>(p) == xyz[0] ? 0 : static_cast<int>(p) == xyz[1] ? 1 : 2] =
+              value;
+          }
+          continue;
+        }
+        const bool isIndices = isFace && static_cast<int>(p) == indices;
+        if (value < 0.0)
+        {
+          error = "the list of " + where() + " has a negative length (" +
+            std::to_string(static_cast<long long>(value)) + ")";
+          return nullptr;
+        }
+        const auto length = static_cast<std::uint64_t>(value);
+        const size_t perValue = format == PlyFormat::ASCII ? 2 : PlySize(property.Type);
+        if (static_cast<long double>(length) * perValue >
+          static_cast<long double>(values.Remaining()) + 1.0L)
+        {
+          error = "truncated: the list of " + where() + " has " + std::to_string(length) +
+            " values, more than the rest of the file holds";
+          return nullptr;
+        }
+        if (isIndices && length < 3)
+        {
+          error = "face " + std::to_string(item) + " has " + std::to_string(length) +
+            " vertices; a face needs at least 3";
+          return nullptr;
+        }
+        for (std::uint64_t i = 0; i < length; ++i)
+        {
+          if (!values.Read(property.Type, value, bad))
+          {
+            error = bad ? "bad number '" + Shown(values.BadToken) + "' in " + where()
+                        : "truncated: the data ends in " + where();
+            return nullptr;
+          }
+          if (isIndices)
+          {
+            if (!(value >= 0.0 && value < static_cast<double>(pointCount)) ||
+              value != std::floor(value))
+            {
+              std::string shown = std::to_string(value);
+              if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < 9e18)
+              {
+                shown = std::to_string(static_cast<long long>(value));
+              }
+              error = "face " + std::to_string(item) + " refers to vertex " + shown +
+                ", but there are " + std::to_string(pointCount) + " vertices";
+              return nullptr;
+            }
+            connectivity.push_back(static_cast<vtkIdType>(value));
+          }
+        }
+        if (isIndices)
+        {
+          offsets.push_back(static_cast<vtkIdType>(connectivity.size()));
+        }
+      }
+      if (isVertex)
+      {
+        points->SetPoint(static_cast<vtkIdType>(item), point);
+      }
+    }
+  }
+  return MakePolyData(points, offsets, connectivity);
+}
+
+// ---------------------------------------------------------------------------------------------
+// STL
+
+namespace
+{
+
+// Merges the triangles' corners into shared points (exactly equal coordinates, as VTK's STL
+// reader does), numbered in the order they first appear.
+class PointMerger
+{
+public:
+  explicit PointMerger(size_t expected)
+  {
+    this->Ids.reserve(expected);
+    this->Points->SetDataType(VTK_FLOAT);
+    this->Points->Allocate(static_cast<vtkIdType>(expected));
+  }
+
+  vtkIdType Insert(const float xyz[3])
+  {
+    Key key;
+    for (int i = 0; i < 3; ++i)
+    {
+      const float value = xyz[i] == 0.0f ? 0.0f : xyz[i]; // -0 and +0 are one point
+      std::memcpy(&key.Bits[i], &value, sizeof(float));
+    }
+    const auto found = this->Ids.find(key);
+    if (found != this->Ids.end())
+    {
+      return found->second;
+    }
+    const vtkIdType id = this->Points->InsertNextPoint(xyz[0], xyz[1], xyz[2]);
+    this->Ids.emplace(key, id);
+    return id;
+  }
+
+  vtkPoints* GetPoints() { return this->Points; }
+
+private:
+  struct Key
+  {
+    std::uint32_t Bits[3];
+    bool operator==(const Key& other) const
+    {
+      return this->Bits[0] == other.Bits[0] && this->Bits[1] == other.Bits[1] &&
+        this->Bits[2] == other.Bits[2];
+    }
+  };
+  struct Hash
+  {
+    size_t operator()(const Key& key) const
+    {
+      std::uint64_t h = 1469598103934665603ull;
+      for (const auto bits : key.Bits)
+      {
+        h = (h ^ bits) * 1099511628211ull;
+      }
+      return static_cast<size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_map<Key, vtkIdType, Hash> Ids;
+  vtkNew<vtkPoints> Points;
+};
+
+// Adds a triangle unless two of its corners merged into one point (as VTK's reader).
+void AddTriangle(PointMerger& merger, const float corners[3][3], std::vector<vtkIdType>& offsets,
+  std::vector<vtkIdType>& connectivity)
+{
+  vtkIdType ids[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    ids[c] = merger.Insert(corners[c]);
+  }
+  if (ids[0] != ids[1] && ids[1] != ids[2] && ids[0] != ids[2])
+  {
+    connectivity.insert(connectivity.end(), ids, ids + 3);
+    offsets.push_back(static_cast<vtkIdType>(connectivity.size()));
+  }
+}
+
+bool ReadASCIISTL(const std::string& bytes, PointMerger& merger, std::vector<vtkIdType>& offsets,
+  std::vector<vtkIdType>& connectivity, std::string& error)
+{
+  Tokens tokens(bytes.data(), bytes.size());
+  std::string_view token;
+  std::uint64_t facet = 0;
+  auto expect = [&](const char* word)
+  {
+    if (!tokens.Next(token))
+    {
+      error = "truncated: the file ends in facet " + std::to_string(facet) + " where '" + word +
+        "' was expected";
+      return false;
+    }
+    if (LowerCase(token) != word)
+    {
+      error = "facet " + std::to_string(facet) + ": '" + Shown(token) + "' where '" + word +
+        "' was expected";
+      return false;
+    }
+    return true;
+  };
+  auto number = [&](float& value)
+  {
+    double parsed = 0.0;
+    if (!tokens.Next(token))
+    {
+      error = "truncated: the file ends in facet " + std::to_string(facet);
+      return false;
+    }
+    if (!ParseDouble(token, parsed))
+    {
+      error = "facet " + std::to_string(facet) + ": '" + Shown(token) + "' is not a number";
+      return false;
+    }
+    value = static_cast<float>(parsed);
+    if (!std::isfinite(value))
+    {
+      error = "facet " + std::to_string(facet) + " has a coordinate that is not finite";
+      return false;
+    }
+    return true;
+  };
+  bool inSolid = false;
+  while (tokens.Next(token))
+  {
+    const std::string word = LowerCase(token);
+    if (word == "solid")
+    {
+      tokens.RestOfLine();
+      inSolid = true;
+      continue;
+    }
+    if (word == "endsolid")
+    {
+      tokens.RestOfLine();
+      inSolid = false;
+      continue;
+    }
+    if (word != "facet" || !inSolid)
+    {
+      error = "'" + Shown(token) + "' where 'facet' or 'endsolid' was expected (after " +
+        Count(facet, "facets") + ")";
+      return false;
+    }
+    float corners[3][3];
+    if (!expect("normal"))
+    {
+      return false;
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      double ignored = 0.0;
+      if (!tokens.Next(token))
+      {
+        error = "truncated: the file ends in facet " + std::to_string(facet);
+        return false;
+      }
+      if (!ParseDouble(token, ignored))
+      {
+        error = "facet " + std::to_string(facet) + ": bad normal '" + Shown(token) + "'";
+        return false;
+      }
+    }
+    if (!expect("outer") || !expect("loop"))
+    {
+      return false;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      if (!expect("vertex") || !number(corners[c][0]) || !number(corners[c][1]) ||
+        !number(corners[c][2]))
+      {
+        if (error.find("where 'vertex'") != std::string::npos && c < 3)
+        {
+          error = "facet " + std::to_string(facet) + " has " + std::to_string(c) +
+            " vertices; a facet needs 3";
+        }
+        return false;
+      }
+    }
+    if (!tokens.Next(token) || LowerCase(token) != "endloop")
+    {
+      error = "facet " + std::to_string(facet) +
+        (LowerCase(token) == "vertex" ? " has more than 3 vertices; a facet has 3"
+                                      : ": truncated or malformed, 'endloop' expected");
+      return false;
+    }
+    if (!expect("endfacet"))
+    {
+      return false;
+    }
+    AddTriangle(merger, corners, offsets, connectivity);
+    ++facet;
+  }
+  if (facet == 0)
+  {
+    error = "truncated or empty: the ASCII STL has no facets";
+    return false;
+  }
+  return true;
+}
+
+}
+
+vtkSmartPointer<vtkPolyData> ReadSTLFile(const std::string& path, std::string& error)
+{
+  std::string bytes;
+  if (!ReadBytes(path, bytes, error))
+  {
+    return nullptr;
+  }
+  std::vector<vtkIdType> offsets(1, 0);
+  std::vector<vtkIdType> connectivity;
+  std::uint64_t declared = 0;
+  bool binary = false;
+  if (bytes.size() >= 84)
+  {
+    std::uint32_t count = 0;
+    for (int i = 3; i >= 0; --i)
+    {
+      count = (count << 8) | static_cast<unsigned char>(bytes[80 + i]);
+    }
+    declared = count;
+    binary = bytes.size() == 84 + 50 * declared;
+  }
+  size_t start = 0;
+  while (start < bytes.size() && IsSpace(bytes[start]))
+  {
+    ++start;
+  }
+  const bool text = LowerCase(std::string_view(bytes).substr(start, 5)) == "solid";
+  if (!binary && text)
+  {
+    PointMerger merger(bytes.size() / 200);
+    if (!ReadASCIISTL(bytes, merger, offsets, connectivity, error))
+    {
+      return nullptr;
+    }
+    return MakePolyData(merger.GetPoints(), offsets, connectivity);
+  }
+  if (!binary)
+  {
+    if (bytes.size() < 84)
+    {
+      error = "not an STL file: it does not start with 'solid' (ASCII STL) and is shorter than "
+              "the 84 bytes of a binary STL header";
+    }
+    else
+    {
+      error = std::string(bytes.size() < 84 + 50 * declared ? "truncated" : "not a valid STL") +
+        ": the binary STL header declares " + Count(declared, "triangles") + ", which take " +
+        std::to_string(84 + 50 * declared) + " bytes, but the file has " +
+        std::to_string(bytes.size()) + " (and it does not start with 'solid' as ASCII STL does)";
+    }
+    return nullptr;
+  }
+  PointMerger merger(static_cast<size_t>(declared) / 2);
+  offsets.reserve(static_cast<size_t>(declared) + 1);
+  connectivity.reserve(static_cast<size_t>(declared) * 3);
+  const std::uint16_t probe = 1;
+  unsigned char first = 0;
+  std::memcpy(&first, &probe, 1);
+  const bool swap = first != 1;
+  for (std::uint64_t t = 0; t < declared; ++t)
+  {
+    const char* record = bytes.data() + 84 + 50 * t;
+    float corners[3][3];
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        unsigned char raw[4];
+        std::memcpy(raw, record + 12 + 12 * c + 4 * i, 4);
+        if (swap)
+        {
+          std::reverse(raw, raw + 4);
+        }
+        std::memcpy(&corners[c][i], raw, 4);
+        if (!std::isfinite(corners[c][i]))
+        {
+          error = "triangle " + std::to_string(t) + " has a coordinate that is not finite";
+          return nullptr;
+        }
+      }
+    }
+    AddTriangle(merger, corners, offsets, connectivity);
+  }
+  return MakePolyData(merger.GetPoints(), offsets, connectivity);
+}
+
+// ---------------------------------------------------------------------------------------------
+// OBJ
+
+vtkSmartPointer<vtkPolyData> ReadOBJFile(const std::string& path, std::string& error)
+{
+  std::string bytes;
+  if (!ReadBytes(path, bytes, error))
+  {
+    return nullptr;
+  }
+  std::vector<float> coordinates;
+  std::vector<vtkIdType> offsets(1, 0);
+  std::vector<vtkIdType> connectivity;
+  std::vector<std::pair<std::uint64_t, std::int64_t>> forward; // line, id of later vertices
+  size_t position = 0;
+  std::uint64_t lineNumber = 0;
+  while (position < bytes.size())
+  {
+    size_t end = bytes.find('\n', position);
+    if (end == std::string::npos)
+    {
+      end = bytes.size();
+    }
+    std::string_view line(bytes.data() + position, end - position);
+    position = end + 1;
+    ++lineNumber;
+    for (const char c : line)
+    {
+      const auto u = static_cast<unsigned char>(c);
+      if ((u < 0x20 && !IsSpace(c)) || u == 0x7f)
+      {
+        error = "not an OBJ text file: line " + std::to_string(lineNumber) + " holds binary bytes";
+        return nullptr;
+      }
+    }
+    Tokens tokens(line.data(), line.size());
+    std::string_view keyword;
+    if (!tokens.Next(keyword))
+    {
+      continue;
+    }
+    auto where = [&]()
+    { return "line " + std::to_string(lineNumber) + " '" + Shown(line) + "': "; };
+    if (keyword == "v")
+    {
+      std::string_view token;
+      for (int i = 0; i < 3; ++i)
+      {
+        double value = 0.0;
+        if (!tokens.Next(token) || !ParseDouble(token, value))
+        {
+          error = where() + "a vertex needs three numbers";
+          return nullptr;
+        }
+        const auto single = static_cast<float>(value);
+        if (!std::isfinite(single))
+        {
+          error = where() + "a coordinate that is not finite";
+          return nullptr;
+        }
+        coordinates.push_back(single);
+      }
+    }
+    else if (keyword == "f")
+    {
+      const auto defined = static_cast<std::int64_t>(coordinates.size() / 3);
+      std::string_view token;
+      size_t corners = 0;
+      while (tokens.Next(token))
+      {
+        const std::string_view index = token.substr(0, token.find('/'));
+        std::int64_t value = 0;
+        if (!ParseInteger(index, value) || value == 0)
+        {
+          error = where() + "'" + Shown(token) + "' is not a vertex number (1, 2, ... or -1, ...)";
+          return nullptr;
+        }
+        const std::int64_t id = value < 0 ? defined + value : value - 1;
+        if (id < 0)
+        {
+          error = where() + "vertex " + std::to_string(value) + " is before the first vertex";
+          return nullptr;
+        }
+        if (id >= defined)
+        {
+          forward.emplace_back(lineNumber, id);
+        }
+        connectivity.push_back(static_cast<vtkIdType>(id));
+        ++corners;
+      }
+      if (corners < 3)
+      {
+        error = where() + "a face needs at least 3 vertices";
+        return nullptr;
+      }
+      offsets.push_back(static_cast<vtkIdType>(connectivity.size()));
+    }
+    // vt, vn, g, o, s, usemtl, mtllib, l, p, comments: not needed for smoothing.
+  }
+  const auto count = static_cast<std::int64_t>(coordinates.size() / 3);
+  for (const auto& entry : forward)
+  {
+    if (entry.second >= count)
+    {
+      error = "line " + std::to_string(entry.first) + ": a face refers to vertex " +
+        std::to_string(entry.second + 1) + ", but there are " + std::to_string(count) + " vertices";
+      return nullptr;
+    }
+  }
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataType(VTK_FLOAT);
+  points->SetNumberOfPoints(count);
+  std::copy(coordinates.begin(), coordinates.end(),
+    static_cast<float*>(points->GetData()->GetVoidPointer(0)));
+  return MakePolyData(points, offsets, connectivity);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Legacy VTK: the declared counts against the file's size.
+
+namespace
+{
+
+class LegacyWalker
+{
+public:
+  LegacyWalker(const std::string& bytes)
+    : Bytes(bytes)
+  {
+  }
+
+  bool Run(std::string& error);
+
+private:
+  // The next non-empty line (keywords stand on lines of their own), false at the end.
+  bool NextLine(std::vector<std::string_view>& words)
+  {
+    words.clear();
+    while (this->Position < this->Bytes.size())
+    {
+      size_t end = this->Bytes.find('\n', this->Position);
+      if (end == std::string::npos)
+      {
+        end = this->Bytes.size();
+      }
+      std::string_view line(this->Bytes.data() + this->Position, end - this->Position);
+      this->Position = end + 1;
+      Tokens tokens(line.data(), line.size());
+      std::string_view word;
+      while (tokens.Next(word))
+      {
+        words.push_back(word);
+      }
+      if (!words.empty())
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Skips @p values values of @p type (ASCII: tokens; binary: bytes), after checking that the
+  // rest of the file can hold them.
+  bool Skip(long double values, const std::string& type, const std::string& what,
+    std::string& error)
+  {
+    const size_t remaining =
+      this->Position < this->Bytes.size() ? this->Bytes.size() - this->Position : 0;
+    if (values < 0)
+    {
+      error = what + " declares a negative count";
+      return false;
+    }
+    long double bytesNeeded = 0;
+    if (this->Binary)
+    {
+      const size_t size = TypeSize(type);
+      if (size == 0)
+      {
+        this->Stopped = true; // strings and other variable-length data: VTK checks the rest
+        return true;
+      }
+      bytesNeeded = type == "bit" ? std::ceil(values / 8) : values * size;
+    }
+    else
+    {
+      bytesNeeded = 2 * values - 1;
+    }
+    if (bytesNeeded > static_cast<long double>(remaining))
+    {
+      error = "truncated, or a count beyond the data: " + what + " declares " +
+        std::to_string(static_cast<std::uint64_t>(std::min<long double>(values, 1e19L))) +
+        " values, which need at least " +
+        std::to_string(static_cast<std::uint64_t>(std::min<long double>(bytesNeeded, 1e19L))) +
+        " bytes, but " + std::to_string(remaining) + " remain";
+      return false;
+    }
+    if (this->Binary)
+    {
+      this->Position += static_cast<size_t>(bytesNeeded);
+      return true;
+    }
+    if (values < 1)
+    {
+      return true;
+    }
+    Tokens tokens(this->Bytes.data(), this->Bytes.size(), this->Position);
+    std::string_view token;
+    for (std::uint64_t i = 0; i < static_cast<std::uint64_t>(values); ++i)
+    {
+      if (!tokens.Next(token))
+      {
+        error = "truncated: " + what + " ends after " + std::to_string(i) + " of " +
+          std::to_string(static_cast<std::uint64_t>(values)) + " values";
+        return false;
+      }
+    }
+    this->Position = static_cast<size_t>(token.data() + token.size() - this->Bytes.data());
+    return true;
+  }
+
+  // METADATA: lines up to an empty one.
+  void SkipMetadata()
+  {
+    while (this->Position < this->Bytes.size())
+    {
+      size_t end = this->Bytes.find('\n', this->Position);
+      if (end == std::string::npos)
+      {
+        end = this->Bytes.size();
+      }
+      const std::string_view line(this->Bytes.data() + this->Position, end - this->Position);
+      this->Position = end + 1;
+      if (line.find_first_not_of(" \t\r") == std::string_view::npos)
+      {
+        return;
+      }
+    }
+  }
+
+  static size_t TypeSize(const std::string& type)
+  {
+    static const std::pair<const char*, size_t> sizes[] = { { "bit", 1 },
+      { "unsigned_char", 1 }, { "char", 1 }, { "signed_char", 1 }, { "short", 2 },
+      { "unsigned_short", 2 }, { "int", 4 }, { "unsigned_int", 4 }, { "long", 4 },
+      { "unsigned_long", 4 }, { "float", 4 }, { "double", 8 }, { "vtktypeint64", 8 },
+      { "vtktypeuint64", 8 }, { "vtkidtype", 4 } };
+    for (const auto& entry : sizes)
+    {
+      if (type == entry.first)
+      {
+        return entry.second;
+      }
+    }
+    return 0;
+  }
+
+  bool Count(std::string_view word, long double& value, const std::string& what,
+    std::string& error)
+  {
+    std::int64_t parsed = 0;
+    if (!ParseInteger(word, parsed) || parsed < 0)
+    {
+      error = what + ": '" + Shown(word) + "' is not a count (a whole number, 0 or more)";
+      return false;
+    }
+    value = static_cast<long double>(parsed);
+    return true;
+  }
+
+  const std::string& Bytes;
+  size_t Position = 0;
+  bool Binary = false;
+  bool Stopped = false;
+};
+
+bool LegacyWalker::Run(std::string& error)
+{
+  std::vector<std::string_view> words;
+  // Line 1: "# vtk DataFile Version x.y"; line 2: a title; line 3: ASCII or BINARY.
+  const size_t firstEnd = this->Bytes.find('\n');
+  const std::string_view first(this->Bytes.data(),
+    firstEnd == std::string::npos ? std::min<size_t>(this->Bytes.size(), 80) : firstEnd);
+  const std::string lower = LowerCase(first);
+  if (lower.compare(0, 22, "# vtk datafile version") != 0)
+  {
+    error = "not a legacy VTK file: the first line is not '# vtk DataFile Version x.y'";
+    return false;
+  }
+  double version = 0.0;
+  {
+    Tokens rest(lower.data() + 22, lower.size() - 22);
+    std::string_view token;
+    if (rest.Next(token))
+    {
+      ParseDouble(token, version);
+    }
+  }
+  const size_t titleEnd =
+    firstEnd == std::string::npos ? firstEnd : this->Bytes.find('\n', firstEnd + 1);
+  if (titleEnd == std::string::npos)
+  {
+    error = "truncated: the legacy VTK header ends before the ASCII/BINARY line";
+    return false;
+  }
+  this->Position = titleEnd + 1;
+  if (!this->NextLine(words))
+  {
+    error = "truncated: the legacy VTK header ends before the ASCII/BINARY line";
+    return false;
+  }
+  const std::string mode = LowerCase(words[0]);
+  if (mode != "ascii" && mode != "binary")
+  {
+    error = "bad legacy VTK header: '" + Shown(words[0]) + "' where ASCII or BINARY was expected";
+    return false;
+  }
+  this->Binary = mode == "binary";
+  long double attributeCount = 0;
+  long double pendingOffsets = -1, pendingConnectivity = -1;
+  while (!this->Stopped && this->NextLine(words))
+  {
+    const std::string keyword = LowerCase(words[0]);
+    const std::string what = Shown(words[0]);
+    auto word = [&](size_t i) { return i < words.size() ? words[i] : std::string_view(); };
+    auto type = [&](size_t i) { return LowerCase(word(i)); };
+    long double a = 0, b = 0;
+    if (keyword == "dataset")
+    {
+      continue;
+    }
+    if (keyword == "dimensions")
+    {
+      long double c = 0;
+      if (!this->Count(word(1), a, what, error) || !this->Count(word(2), b, what, error) ||
+        !this->Count(word(3), c, what, error))
+      {
+        return false;
+      }
+      if (a * b * c > 1e9L)
+      {
+        error = "DIMENSIONS declares " + std::to_string(static_cast<double>(a * b * c)) +
+          " points, more than polysmooth handles";
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "origin" || keyword == "spacing" || keyword == "aspect_ratio")
+    {
+      continue;
+    }
+    if (keyword == "points")
+    {
+      if (!this->Count(word(1), a, what, error) || !this->Skip(3 * a, type(2), what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "x_coordinates" || keyword == "y_coordinates" || keyword == "z_coordinates")
+    {
+      if (!this->Count(word(1), a, what, error) || !this->Skip(a, type(2), what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "vertices" || keyword == "lines" || keyword == "polygons" ||
+      keyword == "triangle_strips" || keyword == "cells")
+    {
+      if (!this->Count(word(1), a, what, error) || !this->Count(word(2), b, what, error))
+      {
+        return false;
+      }
+      if (version >= 5.0)
+      {
+        pendingOffsets = a;
+        pendingConnectivity = b;
+      }
+      else if (!this->Skip(b, "int", what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "offsets" || keyword == "connectivity")
+    {
+      const long double values = keyword == "offsets" ? pendingOffsets : pendingConnectivity;
+      if (values < 0)
+      {
+        error = what + " without a cells line before it";
+        return false;
+      }
+      if (!this->Skip(values, type(1), what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "cell_types")
+    {
+      if (!this->Count(word(1), a, what, error) || !this->Skip(a, "int", what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "point_data" || keyword == "cell_data")
+    {
+      if (!this->Count(word(1), attributeCount, what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "scalars")
+    {
+      long double components = 1;
+      if (words.size() > 3 && !this->Count(word(3), components, what, error))
+      {
+        return false;
+      }
+      // "LOOKUP_TABLE name" follows.
+      const size_t before = this->Position;
+      std::vector<std::string_view> next;
+      if (!this->NextLine(next) || LowerCase(next[0]) != "lookup_table" || next.size() != 2)
+      {
+        this->Position = before;
+      }
+      if (!this->Skip(attributeCount * components, type(2), what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "lookup_table")
+    {
+      if (!this->Count(word(2), a, what, error) ||
+        !this->Skip(4 * a, this->Binary ? "unsigned_char" : "float", what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "color_scalars")
+    {
+      if (!this->Count(word(2), a, what, error) ||
+        !this->Skip(attributeCount * a, this->Binary ? "unsigned_char" : "float", what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "vectors" || keyword == "normals")
+    {
+      if (!this->Skip(3 * attributeCount, type(2), what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "tensors" || keyword == "tensors6")
+    {
+      if (!this->Skip((keyword == "tensors" ? 9 : 6) * attributeCount, type(2), what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "texture_coordinates")
+    {
+      if (!this->Count(word(2), a, what, error) ||
+        !this->Skip(a * attributeCount, type(3), what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "global_ids" || keyword == "pedigree_ids")
+    {
+      if (!this->Skip(attributeCount, type(2), what, error))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (keyword == "field")
+    {
+      if (!this->Count(word(2), a, what, error))
+      {
+        return false;
+      }
+      for (std::uint64_t i = 0; i < static_cast<std::uint64_t>(a) && !this->Stopped; ++i)
+      {
+        if (!this->NextLine(words))
+        {
+          error = "truncated: FIELD ends after " + std::to_string(i) + " of its arrays";
+          return false;
+        }
+        if (LowerCase(words[0]) == "null_array")
+        {
+          continue;
+        }
+        if (LowerCase(words[0]) == "metadata")
+        {
+          this->SkipMetadata();
+          --i;
+          continue;
+        }
+        long double components = 0, tuples = 0;
+        if (!this->Count(word(1), components, "FIELD array", error) ||
+          !this->Count(word(2), tuples, "FIELD array", error) ||
+          !this->Skip(components * tuples, type(3), "FIELD array " + Shown(words[0]), error))
+        {
+          return false;
+        }
+      }
+      continue;
+    }
+    if (keyword == "metadata")
+    {
+      this->SkipMetadata();
+      continue;
+    }
+    this->Stopped = true; // a keyword this check does not know: VTK's reader judges the rest
+  }
+  return true;
+}
+
+}
+
+bool PrecheckLegacyVTK(const std::string& path, std::string& error)
+{
+  std::string bytes;
+  if (!ReadBytes(path, bytes, error))
+  {
+    return false;
+  }
+  LegacyWalker walker(bytes);
+  return walker.Run(error);
+}
+
+// ---------------------------------------------------------------------------------------------
+// VTP: the piece sizes against the file's size.
+
+bool PrecheckVTP(const std::string& path, std::string& error)
+{
+  std::string bytes;
+  if (!ReadBytes(path, bytes, error))
+  {
+    return false;
+  }
+  const size_t file = bytes.find("<VTKFile");
+  if (file == std::string::npos)
+  {
+    error = "not a VTK XML file: it has no <VTKFile> element";
+    return false;
+  }
+  const size_t fileEnd = bytes.find('>', file);
+  const bool compressed = fileEnd != std::string::npos &&
+    bytes.substr(file, fileEnd - file).find("compressor=") != std::string::npos;
+  // zlib inflates at most about 1032 to 1; each point needs at least 3 bytes, each cell 1.
+  const long double budget = static_cast<long double>(bytes.size()) * (compressed ? 1032 : 1);
+  long double points = 0, cells = 0;
+  for (size_t piece = bytes.find("<Piece"); piece != std::string::npos;
+       piece = bytes.find("<Piece", piece + 6))
+  {
+    const size_t end = bytes.find('>', piece);
+    const std::string tag = bytes.substr(piece, end == std::string::npos ? 4096 : end - piece);
+    for (const char* name :
+      { "NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+    {
+      const std::string key = std::string(" ") + name + "=\"";
+      const size_t at = tag.find(key);
+      if (at == std::string::npos)
+      {
+        continue;
+      }
+      const size_t begin = at + key.size();
+      const size_t close = tag.find('"', begin);
+      std::uint64_t value = 0;
+      if (close == std::string::npos ||
+        !ParseCount(std::string_view(tag).substr(begin, close - begin), value))
+      {
+        const size_t shown = close == std::string::npos ? 30 : close - begin;
+        error = "bad <Piece>: " + std::string(name) + "=\"" +
+          Shown(std::string_view(tag).substr(begin, shown)) + "\" is not a count";
+        return false;
+      }
+      (std::strcmp(name, "NumberOfPoints") == 0 ? points : cells) += value;
+    }
+  }
+  if (3 * points > budget || cells > budget)
+  {
+    error = "truncated, or counts beyond the data: it declares " +
+      std::to_string(static_cast<std::uint64_t>(points)) + " points and " +
+      std::to_string(static_cast<std::uint64_t>(cells)) + " cells in " +
+      std::to_string(bytes.size()) + " bytes";
+    return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// After reading: the dataset itself.
+
+namespace
+{
+
+bool CheckPoints(vtkPoints* points, std::string& error)
+{
+  if (!points)
+  {
+    return true;
+  }
+  vtkDataArray* data = points->GetData();
+  const vtkIdType count = points->GetNumberOfPoints();
+  if (data->GetNumberOfComponents() != 3)
+  {
+    error = "its points have " + std::to_string(data->GetNumberOfComponents()) +
+      " components instead of 3";
+    return false;
+  }
+  for (vtkIdType p = 0; p < count; ++p)
+  {
+    double xyz[3];
+    data->GetTuple(p, xyz);
+    if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))
+    {
+      error = "point " + std::to_string(p) + " has a coordinate that is not finite";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool CheckCells(vtkCellArray* cells, vtkIdType points, vtkIdType minimum, const char* what,
+  std::string& error, vtkUnsignedCharArray* types = nullptr)
+{
+  if (!cells || cells->GetNumberOfCells() == 0)
+  {
+    return true;
+  }
+  if (!cells->IsValid())
+  {
+    error = std::string("its ") + what + " are malformed (offsets out of order or beyond the ids)";
+    return false;
+  }
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  vtkIdType cell = 0;
+  auto iterator = vtk::TakeSmartPointer(cells->NewIterator());
+  for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+       iterator->GoToNextCell(), ++cell)
+  {
+    iterator->GetCurrentCell(size, ids);
+    vtkIdType needed = minimum;
+    if (types)
+    {
+      const int type = types->GetValue(cell);
+      needed = type == VTK_EMPTY_CELL                   ? 0
+        : type == VTK_VERTEX || type == VTK_POLY_VERTEX ? 1
+        : type == VTK_LINE || type == VTK_POLY_LINE     ? 2
+                                                        : 3;
+      if ((type == VTK_TRIANGLE && size != 3) ||
+        ((type == VTK_QUAD || type == VTK_PIXEL) && size != 4))
+      {
+        error = "cell " + std::to_string(cell) + " is a " +
+          vtkCellTypes::GetClassNameFromTypeId(type) + " with " + std::to_string(size) + " points";
+        return false;
+      }
+    }
+    if (size < needed)
+    {
+      error = std::string(what) + " " + std::to_string(cell) + " has " + std::to_string(size) +
+        " points; it needs at least " + std::to_string(needed);
+      return false;
+    }
+    for (vtkIdType i = 0; i < size; ++i)
+    {
+      if (ids[i] < 0 || ids[i] >= points)
+      {
+        error = std::string(what) + " " + std::to_string(cell) + " refers to point " +
+          std::to_string(ids[i]) + ", but there are " + std::to_string(points) + " points";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}
+
+bool ValidateDataSet(vtkDataSet* data, std::string& error)
+{
+  auto* pointSet = vtkPointSet::SafeDownCast(data);
+  if (pointSet && !CheckPoints(pointSet->GetPoints(), error))
+  {
+    return false;
+  }
+  const vtkIdType points = data->GetNumberOfPoints();
+  if (auto* mesh = vtkPolyData::SafeDownCast(data))
+  {
+    return CheckCells(mesh->GetVerts(), points, 1, "vertex cell", error) &&
+      CheckCells(mesh->GetLines(), points, 2, "line", error) &&
+      CheckCells(mesh->GetPolys(), points, 3, "polygon", error) &&
+      CheckCells(mesh->GetStrips(), points, 3, "triangle strip", error);
+  }
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    vtkCellArray* cells = grid->GetCells();
+    vtkUnsignedCharArray* types = grid->GetCellTypesArray();
+    if (cells && (!types || types->GetNumberOfTuples() != cells->GetNumberOfCells()))
+    {
+      error = "its cell types do not match its cells in number";
+      return false;
+    }
+    for (vtkIdType c = 0; types && c < types->GetNumberOfTuples(); ++c)
+    {
+      const int type = types->GetValue(c);
+      if (type == VTK_POLYHEDRON)
+      {
+        return true; // a volume cell: refused as not a surface, before its faces are used
+      }
+      if (type < 0 || type >= VTK_NUMBER_OF_CELL_TYPES ||
+        std::strcmp(vtkCellTypes::GetClassNameFromTypeId(type), "UnknownClass") == 0)
+      {
+        error = "cell " + std::to_string(c) + " has the unknown cell type " + std::to_string(type);
+        return false;
+      }
+    }
+    return CheckCells(cells, points, 1, "cell", error, types);
+  }
+  return true;
+}
+
+}
