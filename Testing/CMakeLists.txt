@@ -67,6 +67,7 @@ polysmooth_cli_test(BadInput DISPLAY)
 polysmooth_cli_test(MatchesFilter)
 polysmooth_cli_test(Report DISPLAY
   ARGS --baseline-dir "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+polysmooth_cli_test(HostileInput)
 polysmooth_cli_test(DataSafety)
 # Needs root and `mount -t tmpfs` for its small full disk; skipped (exit 77) without them.
 polysmooth_cli_test(FullDisk)

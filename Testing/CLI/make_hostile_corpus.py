@@ -1,0 +1,431 @@
+"""Writes the hostile-input corpus of the `polysmooth` command into a folder, with manifest.json:
+for each file its class, its format and whether the command must refuse or accept it.
+
+    /usr/bin/python3 Testing/CLI/make_hostile_corpus.py FOLDER
+
+Every file is made here from a few lines of text or struct.pack (nothing binary is committed);
+the random bytes come from a fixed seed. TestHostileInput.py runs the command on each.
+"""
+import base64
+import json
+import math
+import os
+import random
+import struct
+import sys
+
+# A small valid surface: a 6 x 5 grid of points, slightly curved, split into triangles.
+NX, NY = 6, 5
+
+
+def grid():
+    points = [(float(i), float(j), 0.05 * math.sin(i + 2 * j))
+              for j in range(NY) for i in range(NX)]
+    triangles = []
+    for j in range(NY - 1):
+        for i in range(NX - 1):
+            a = j * NX + i
+            triangles += [(a, a + 1, a + NX + 1), (a, a + NX + 1, a + NX)]
+    return points, triangles
+
+
+class Corpus:
+    def __init__(self, folder):
+        self.folder = folder
+        self.entries = []
+        os.makedirs(folder, exist_ok=True)
+
+    def add(self, name, klass, expect, content, note=""):
+        if isinstance(content, str):
+            content = content.encode("latin-1")
+        with open(os.path.join(self.folder, name), "wb") as stream:
+            stream.write(content)
+        self.entries.append({"file": name, "class": klass, "expect": expect, "note": note})
+
+    def finish(self):
+        with open(os.path.join(self.folder, "manifest.json"), "w") as stream:
+            json.dump(self.entries, stream, indent=1)
+
+
+# --- PLY ---------------------------------------------------------------------------------------
+
+TRIANGLE_LIST = "property list uchar int vertex_indices"
+
+
+def ply_header(fmt, vertices, faces, vertex_props=None, face_prop=TRIANGLE_LIST, extra=""):
+    vertex_props = vertex_props or ["property float x", "property float y", "property float z"]
+    lines = ["ply", "format %s 1.0" % fmt, "comment hostile corpus", "element vertex %s" % vertices]
+    lines += vertex_props
+    if faces is not None:
+        lines += ["element face %s" % faces, face_prop]
+    if extra:
+        lines.append(extra)
+    lines.append("end_header")
+    return "\n".join(lines) + "\n"
+
+
+def ply_ascii(points, faces, header=None):
+    text = header if header is not None else ply_header("ascii", len(points), len(faces))
+    text += "".join("%r %r %r\n" % p for p in points)
+    text += "".join("%d %s\n" % (len(f), " ".join(str(i) for i in f)) for f in faces)
+    return text
+
+
+def ply_binary(points, faces, big=False, header=None, count="B", index="i"):
+    order = ">" if big else "<"
+    fmt = "binary_big_endian" if big else "binary_little_endian"
+    data = (header if header is not None else ply_header(fmt, len(points), len(faces))).encode()
+    for p in points:
+        data += struct.pack(order + "3f", *p)
+    for f in faces:
+        data += struct.pack(order + count, len(f))
+        data += struct.pack(order + "%d%s" % (len(f), index), *f)
+    return data
+
+
+# --- STL ---------------------------------------------------------------------------------------
+
+def stl_ascii(points, triangles):
+    text = "solid corpus\n"
+    for t in triangles:
+        text += " facet normal 0 0 1\n  outer loop\n"
+        text += "".join("   vertex %r %r %r\n" % points[i] for i in t)
+        text += "  endloop\n endfacet\n"
+    return text + "endsolid corpus\n"
+
+
+def stl_binary(points, triangles, declared=None):
+    data = b"corpus binary STL".ljust(80, b" ")
+    data += struct.pack("<I", len(triangles) if declared is None else declared)
+    for t in triangles:
+        data += struct.pack("<3f", 0, 0, 1)
+        for i in t:
+            data += struct.pack("<3f", *points[i])
+        data += b"\0\0"
+    return data
+
+
+# --- OBJ, legacy VTK, VTP ----------------------------------------------------------------------
+
+def obj(points, faces):
+    text = "# corpus\n" + "".join("v %r %r %r\n" % p for p in points)
+    return text + "".join("f %s\n" % " ".join(str(i + 1) for i in f) for f in faces)
+
+
+def vtk_ascii(points, faces, points_line=None, polygons_line=None):
+    size = sum(len(f) + 1 for f in faces)
+    text = "# vtk DataFile Version 4.2\ncorpus\nASCII\nDATASET POLYDATA\n"
+    text += (points_line or "POINTS %d float" % len(points)) + "\n"
+    text += "".join("%r %r %r\n" % p for p in points)
+    text += (polygons_line or "POLYGONS %d %d" % (len(faces), size)) + "\n"
+    text += "".join("%d %s\n" % (len(f), " ".join(str(i) for i in f)) for f in faces)
+    return text
+
+
+def vtk_binary(points, faces):
+    size = sum(len(f) + 1 for f in faces)
+    data = b"# vtk DataFile Version 4.2\ncorpus\nBINARY\nDATASET POLYDATA\n"
+    data += b"POINTS %d float\n" % len(points)
+    for p in points:
+        data += struct.pack(">3f", *p)
+    data += b"\nPOLYGONS %d %d\n" % (len(faces), size)
+    for f in faces:
+        data += struct.pack(">%di" % (len(f) + 1), len(f), *f)
+    return data + b"\n"
+
+
+def vtp_ascii(points, faces, n_points=None, n_polys=None, coordinates=None):
+    offsets, connectivity = [], []
+    for f in faces:
+        connectivity += list(f)
+        offsets.append(len(connectivity))
+    coordinates = coordinates or " ".join("%r %r %r" % p for p in points)
+    return ('<?xml version="1.0"?>\n'
+            '<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" '
+            'header_type="UInt64">\n'
+            ' <PolyData>\n'
+            '  <Piece NumberOfPoints="%s" NumberOfVerts="0" NumberOfLines="0" NumberOfStrips="0" '
+            'NumberOfPolys="%s">\n'
+            '   <Points><DataArray type="Float32" NumberOfComponents="3" format="ascii">%s'
+            '</DataArray></Points>\n'
+            '   <Polys>\n'
+            '    <DataArray type="Int64" Name="connectivity" format="ascii">%s</DataArray>\n'
+            '    <DataArray type="Int64" Name="offsets" format="ascii">%s</DataArray>\n'
+            '   </Polys>\n'
+            '  </Piece>\n'
+            ' </PolyData>\n'
+            '</VTKFile>\n') % (
+                len(points) if n_points is None else n_points,
+                len(faces) if n_polys is None else n_polys, coordinates,
+                " ".join(str(i) for i in connectivity), " ".join(str(i) for i in offsets))
+
+
+def vtp_binary(points, faces):
+    """Inline binary (base64) data, uncompressed, as VTK writes it with SetDataModeToBinary."""
+    def array(kind, count_components, raw, name=""):
+        block = struct.pack("<Q", len(raw)) + raw
+        return ('<DataArray type="%s" %s%s format="binary">%s</DataArray>' % (
+            kind, ('Name="%s" ' % name) if name else "",
+            ('NumberOfComponents="%d"' % count_components) if count_components else "",
+            base64.b64encode(block).decode()))
+    offsets, connectivity = [], []
+    for f in faces:
+        connectivity += list(f)
+        offsets.append(len(connectivity))
+    xyz = b"".join(struct.pack("<3f", *p) for p in points)
+    return ('<?xml version="1.0"?>\n'
+            '<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" '
+            'header_type="UInt64">\n'
+            ' <PolyData>\n  <Piece NumberOfPoints="%d" NumberOfPolys="%d">\n'
+            '   <Points>%s</Points>\n   <Polys>%s%s</Polys>\n  </Piece>\n </PolyData>\n'
+            '</VTKFile>\n') % (
+                len(points), len(faces), array("Float32", 3, xyz),
+                array("Int64", 0, struct.pack("<%dq" % len(connectivity), *connectivity),
+                      "connectivity"),
+                array("Int64", 0, struct.pack("<%dq" % len(offsets), *offsets), "offsets"))
+
+
+def make(folder):
+    """Writes the corpus into folder; returns the manifest's entries."""
+    corpus = Corpus(folder)
+    points, triangles = grid()
+    quads = [(j * NX + i, j * NX + i + 1, (j + 1) * NX + i + 1, (j + 1) * NX + i)
+             for j in range(NY - 1) for i in range(NX - 1)]
+    n = len(points)
+    random.seed(19)
+
+    # Valid files (the control group): accepted.
+    corpus.add("valid_ascii.ply", "valid", "accept", ply_ascii(points, triangles))
+    corpus.add("valid_le.ply", "valid", "accept", ply_binary(points, triangles))
+    corpus.add("valid_be.ply", "valid", "accept", ply_binary(points, triangles, big=True))
+    extra_header = ply_header("binary_little_endian", n, len(triangles),
+                              vertex_props=["property double x", "property uchar flag",
+                                            "property double y", "property list uchar float junk",
+                                            "property double z"],
+                              face_prop="property list uint uint vertex_index\nproperty short tag",
+                              extra="element edge 2\nproperty int vertex1\nproperty int vertex2")
+    data = extra_header.encode()
+    for p in points:
+        data += struct.pack("<dBdBffd", p[0], 7, p[1], 2, 0.5, 0.25, p[2])
+    for t in triangles:
+        data += struct.pack("<I3Ih", 3, *t, -1)
+    data += struct.pack("<4i", 0, 1, 1, 2)
+    corpus.add("valid_other_props.ply", "valid", "accept", data,
+               "double x/y/z, uint counts, skipped properties, lists and elements")
+    corpus.add("valid_quads.ply", "valid", "accept", ply_ascii(points, quads))
+    corpus.add("valid_ascii.stl", "valid", "accept", stl_ascii(points, triangles))
+    corpus.add("valid_binary.stl", "valid", "accept", stl_binary(points, triangles))
+    text = "# forms\n" + "".join("v %r %r %r\n" % p for p in points) + "vt 0 0\nvn 0 0 1\n"
+    for k, t in enumerate(triangles):
+        if k % 3 == 0:
+            text += "f %d/1 %d/1 %d/1\n" % tuple(i + 1 for i in t)
+        elif k % 3 == 1:
+            text += "f %d//1 %d//1 %d//1\n" % tuple(i + 1 for i in t)
+        else:
+            text += "f %d/1/1 %d %d\n" % tuple(i - n for i in t)  # negative: relative
+    corpus.add("valid_forms.obj", "valid", "accept", text, "v/vt, v//vn, v/vt/vn, negative indices")
+    corpus.add("valid_ascii.vtk", "valid", "accept", vtk_ascii(points, triangles))
+    corpus.add("valid_binary.vtk", "valid", "accept", vtk_binary(points, triangles))
+    corpus.add("valid_ascii.vtp", "valid", "accept", vtp_ascii(points, triangles))
+    corpus.add("valid_binary.vtp", "valid", "accept", vtp_binary(points, triangles))
+
+    # A valid PLY with one face of 5000 vertices (a disc fan around it would not be needed):
+    # accepted, however the smoothing treats it.
+    ring = [(math.cos(2 * math.pi * k / 5000), math.sin(2 * math.pi * k / 5000), 0.0)
+            for k in range(5000)]
+    corpus.add("big_face_ascii.ply", "5000-vertex face", "accept",
+               ply_ascii(ring, [tuple(range(5000))],
+                         ply_header("ascii", 5000, 1,
+                                    face_prop="property list ushort int vertex_indices")))
+    corpus.add("big_face_le.ply", "5000-vertex face", "accept",
+               ply_binary(ring, [tuple(range(5000))],
+                          header=ply_header("binary_little_endian", 5000, 1,
+                                            face_prop="property list ushort int vertex_indices"),
+                          count="H"))
+
+    # Truncated files: cut inside the data.
+    def cut(content, fraction):
+        return content[:int(len(content) * fraction)]
+    corpus.add("truncated_ascii.ply", "truncated", "refuse", cut(ply_ascii(points, triangles), 0.6))
+    corpus.add("truncated_le.ply", "truncated", "refuse", cut(ply_binary(points, triangles), 0.6))
+    corpus.add("truncated_in_vertices.ply", "truncated", "refuse",
+               cut(ply_binary(points, triangles, big=True), 0.25))
+    corpus.add("truncated_ascii.stl", "truncated", "refuse", cut(stl_ascii(points, triangles), 0.5))
+    corpus.add("truncated_binary.stl", "truncated", "refuse",
+               cut(stl_binary(points, triangles), 0.5))
+    text = obj(points, triangles)
+    corpus.add("truncated_in_vertex.obj", "truncated", "refuse",
+               text[:text.index("v %r %r %r\n" % points[10])] + "v 1.5 2",
+               "cut inside vertex 11")
+    corpus.add("truncated_in_face.obj", "truncated", "refuse", text.rstrip("\n").rsplit(" ", 1)[0],
+               "the last face cut to two vertices")
+    corpus.add("truncated_ascii.vtk", "truncated", "refuse", cut(vtk_ascii(points, triangles), 0.5))
+    corpus.add("truncated_binary.vtk", "truncated", "refuse",
+               cut(vtk_binary(points, triangles), 0.6))
+    corpus.add("truncated_ascii.vtp", "truncated", "refuse", cut(vtp_ascii(points, triangles), 0.5))
+    corpus.add("truncated_binary.vtp", "truncated", "refuse",
+               cut(vtp_binary(points, triangles), 0.7))
+
+    # Bad headers.
+    body = ply_ascii(points, triangles)
+    corpus.add("no_end_header.ply", "bad header", "refuse", body.replace("end_header\n", ""))
+    corpus.add("no_end_header_binary.ply", "bad header", "refuse",
+               ply_binary(points, triangles).replace(b"end_header\n", b""))
+    corpus.add("no_xyz.ply", "bad header", "refuse",
+               ply_ascii(points, triangles, ply_header("ascii", n, len(triangles), vertex_props=[
+                   "property float a", "property float b", "property float c"])))
+    corpus.add("no_format.ply", "bad header", "refuse", body.replace("format ascii 1.0\n", ""))
+    corpus.add("unknown_format.ply", "bad header", "refuse", body.replace("ascii 1.0", "utf9 1.0"))
+    corpus.add("bad_count.ply", "bad header", "refuse", body.replace("element vertex %d" % n,
+                                                                     "element vertex thirty"))
+    corpus.add("negative_count.ply", "bad header", "refuse", body.replace("element vertex %d" % n,
+                                                                          "element vertex -30"))
+    corpus.add("infinite_count.ply", "bad header", "refuse", body.replace("element vertex %d" % n,
+                                                                          "element vertex 1e999"))
+    corpus.add("float_list_count.ply", "bad header", "refuse",
+               body.replace("list uchar int", "list float int"))
+    corpus.add("unknown_type.ply", "bad header", "refuse", body.replace("float x", "quad x"))
+    corpus.add("bad_first_line.vtk", "bad header", "refuse",
+               vtk_ascii(points, triangles).replace("# vtk DataFile Version 4.2", "# vtk"))
+    corpus.add("bad_mode.vtk", "bad header", "refuse",
+               vtk_ascii(points, triangles).replace("ASCII", "BINARYISH"))
+    corpus.add("bad_points_type.vtk", "bad header", "refuse",
+               vtk_ascii(points, triangles, points_line="POINTS %d quaternion" % n))
+    corpus.add("bad_count.vtp", "bad header", "refuse",
+               vtp_ascii(points, triangles, n_points="lots"))
+    corpus.add("negative_count.vtp", "bad header", "refuse",
+               vtp_ascii(points, triangles, n_points=-5))
+    corpus.add("no_vtkfile.vtp", "bad header", "refuse",
+               vtp_ascii(points, triangles).replace("VTKFile", "VTKFiel"))
+    corpus.add("bad_vertex.obj", "bad header", "refuse",
+               obj(points, triangles).replace("v %r %r %r\n" % points[0], "v x 0 0\n", 1),
+               "a vertex line whose first number is 'x'")
+    corpus.add("bad_facet.stl", "bad header", "refuse",
+               stl_ascii(points, triangles).replace("outer loop", "outer ring", 1))
+    corpus.add("header_only.ply", "bad header", "refuse", ply_header("ascii", n, len(triangles)),
+               "a header without data")
+
+    # Point ids out of range, negative, huge (2^60).
+    big = 2 ** 60
+    for label, bad in (("out_of_range", n), ("negative", -1), ("huge", big)):
+        klass = {"out_of_range": "ids out of range", "negative": "negative ids",
+                 "huge": "huge ids (2^60)"}[label]
+        faces = list(triangles)
+        faces[3] = (faces[3][0], bad, faces[3][2])
+        corpus.add("%s_ids_ascii.ply" % label, klass, "refuse", ply_ascii(points, faces))
+        if label != "negative":  # OBJ's negative ids are relative: see below
+            corpus.add("%s_ids.obj" % label, klass, "refuse", obj(points, faces))
+        corpus.add("%s_ids.vtk" % label, klass, "refuse", vtk_ascii(points, faces))
+        corpus.add("%s_ids.vtp" % label, klass, "refuse", vtp_ascii(points, faces))
+        if label != "huge":
+            corpus.add("%s_ids_le.ply" % label, klass, "refuse", ply_binary(points, faces))
+    faces = list(triangles)
+    faces[0] = (0, 4000000000, 2)
+    corpus.add("huge_ids_uint.ply", "huge ids (2^60)", "refuse",
+               ply_binary(points, faces, header=ply_header(
+                   "binary_little_endian", n, len(faces),
+                   face_prop="property list uchar uint vertex_indices"), index="I"),
+               "a uint index of 4e9")
+    faces[0] = (0, float(big), 2)
+    corpus.add("huge_ids_double.ply", "huge ids (2^60)", "refuse",
+               ply_binary(points, faces, header=ply_header(
+                   "binary_little_endian", n, len(faces),
+                   face_prop="property list uchar double vertex_indices"), index="d"),
+               "a double index of 2^60")
+    faces[0] = (0, 1.5, 2)
+    corpus.add("fractional_ids_double.ply", "ids out of range", "refuse",
+               ply_binary(points, faces, header=ply_header(
+                   "binary_little_endian", n, len(faces),
+                   face_prop="property list uchar double vertex_indices"), index="d"),
+               "a double index of 1.5")
+    corpus.add("negative_ids_relative.obj", "negative ids", "refuse",
+               obj(points, triangles) + "f -1 -2 -%d\n" % (n + 5), "relative index before vertex 1")
+    corpus.add("zero_id.obj", "ids out of range", "refuse", obj(points, triangles) + "f 0 1 2\n")
+
+    # Faces of fewer than 3 points.
+    for size in (2, 1, 0):
+        faces = list(triangles)
+        faces[5] = faces[5][:size]
+        corpus.add("face_of_%d_ascii.ply" % size, "faces of <3 points", "refuse",
+                   ply_ascii(points, faces))
+    faces = list(triangles)
+    faces[5] = faces[5][:2]
+    corpus.add("face_of_2_le.ply", "faces of <3 points", "refuse", ply_binary(points, faces))
+    corpus.add("face_of_2.obj", "faces of <3 points", "refuse", obj(points, faces))
+    corpus.add("face_of_2.vtk", "faces of <3 points", "refuse", vtk_ascii(points, faces))
+    corpus.add("face_of_2.vtp", "faces of <3 points", "refuse", vtp_ascii(points, faces))
+    corpus.add("facet_of_2.stl", "faces of <3 points", "refuse",
+               stl_ascii(points, triangles).replace(
+                   "   vertex %r %r %r\n" % points[triangles[0][2]], "", 1))
+    negative = ply_header("binary_little_endian", n, len(triangles),
+                          face_prop="property list char int vertex_indices").encode()
+    negative += b"".join(struct.pack("<3f", *p) for p in points)
+    negative += b"".join(struct.pack("<b3i", -3 if k == 2 else 3, *t)
+                         for k, t in enumerate(triangles))
+    corpus.add("negative_face_count.ply", "faces of <3 points", "refuse", negative,
+               "a signed face count of -3")
+
+    # Huge counts: headers far beyond the data.
+    corpus.add("huge_vertex_count.ply", "huge counts", "refuse",
+               ply_binary(points, triangles, header=ply_header("binary_little_endian", 2 ** 40,
+                                                                 len(triangles))))
+    corpus.add("huge_face_count_ascii.ply", "huge counts", "refuse",
+               ply_ascii(points, triangles, ply_header("ascii", n, 10 ** 15)))
+    huge_list = ply_header("binary_little_endian", n, 1,
+                           face_prop="property list uint int vertex_indices").encode()
+    huge_list += b"".join(struct.pack("<3f", *p) for p in points)
+    huge_list += struct.pack("<I3i", 4000000000, 0, 1, 2)
+    corpus.add("huge_list_count.ply", "huge counts", "refuse", huge_list, "a face of 4e9 indices")
+    corpus.add("huge_count_binary.stl", "huge counts", "refuse",
+               stl_binary(points, triangles, declared=4000000000))
+    corpus.add("huge_points.vtk", "huge counts", "refuse",
+               vtk_ascii(points, triangles, points_line="POINTS 1000000000000 float"))
+    corpus.add("huge_polygons.vtk", "huge counts", "refuse",
+               vtk_ascii(points, triangles, polygons_line="POLYGONS 100000000000 400000000000"))
+    binary_huge = vtk_binary(points, triangles).replace(b"POINTS %d float" % n,
+                                                        b"POINTS 5000000000 float")
+    corpus.add("huge_points_binary.vtk", "huge counts", "refuse", binary_huge)
+    corpus.add("huge_points.vtp", "huge counts", "refuse",
+               vtp_ascii(points, triangles, n_points=10 ** 12))
+    corpus.add("huge_polys.vtp", "huge counts", "refuse",
+               vtp_ascii(points, triangles, n_polys=10 ** 12))
+
+    # Non-finite coordinates.
+    bad_points = list(points)
+    bad_points[7] = (float("nan"), 0.0, 0.0)
+    inf_points = list(points)
+    inf_points[7] = (0.0, float("inf"), 0.0)
+    corpus.add("nan_ascii.ply", "non-finite coordinates", "refuse",
+               ply_ascii(bad_points, triangles))
+    corpus.add("inf_le.ply", "non-finite coordinates", "refuse", ply_binary(inf_points, triangles))
+    corpus.add("overflow_ascii.ply", "non-finite coordinates", "refuse",
+               ply_ascii(points, triangles).replace("%r %r %r\n" % points[7], "1e999 0 0\n", 1))
+    corpus.add("nan_binary.stl", "non-finite coordinates", "refuse",
+               stl_binary(bad_points, triangles))
+    corpus.add("inf_ascii.stl", "non-finite coordinates", "refuse",
+               stl_ascii(inf_points, triangles))
+    corpus.add("nan.obj", "non-finite coordinates", "refuse", obj(bad_points, triangles))
+    corpus.add("nan.vtk", "non-finite coordinates", "refuse", vtk_ascii(bad_points, triangles))
+    corpus.add("nan.vtp", "non-finite coordinates", "refuse", vtp_ascii(bad_points, triangles))
+
+    # Random bytes, bare and behind a valid-looking first line.
+    for extension in (".ply", ".stl", ".obj", ".vtk", ".vtp"):
+        corpus.add("random" + extension, "random bytes", "refuse",
+                   bytes(random.getrandbits(8) for _ in range(4096)))
+    starts = (("random_after_magic.ply", b"ply\n"),
+              ("random_after_header.ply",
+               ply_header("binary_little_endian", 100, 100).encode()),
+              ("random_after_solid.stl", b"solid x\n"),
+              ("random_after_magic.vtk", b"# vtk DataFile Version 3.0\nx\nBINARY\n"),
+              ("random_after_magic.vtp", b'<?xml version="1.0"?>\n<VTKFile type="PolyData">'))
+    for name, start in starts:
+        corpus.add(name, "random bytes", "refuse",
+                   start + bytes(random.getrandbits(8) for _ in range(4096)))
+    corpus.finish()
+    return corpus.entries
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2:
+        sys.exit("usage: make_hostile_corpus.py FOLDER")
+    print("%d files in %s" % (len(make(sys.argv[1])), sys.argv[1]))
