@@ -98,7 +98,12 @@ bool CheckReadableFile(const std::string& path, std::string& error)
 bool RunReader(vtkAlgorithm* reader, const std::string& path, MeshFormat format, std::string& error)
 {
   Console::Get().BeginCapture(true);
+  // VTK 9.2's readers abort on some sizes they cannot allocate (a VTP's offsets far beyond its
+  // data, say): the last resort turns that into a refusal of the file.
+  SetCrashMessage("polysmooth: error: cannot read " + Quote(path) + " as " + FormatName(format) +
+    ": VTK's reader failed on it (malformed, or it declares more data than it holds)");
   reader->Update();
+  ClearCrashMessage();
   const std::string messages = Console::Get().EndCapture();
   if (!messages.empty() || reader->GetErrorCode() != 0)
   {

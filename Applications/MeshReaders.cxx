@@ -1302,6 +1302,65 @@ private:
     return true;
   }
 
+  // The cells of a file before version 5: @p size ints, each cell its number of points then its
+  // ids. VTK's reader trusts the numbers of points (and reads past its buffer on a wrong one):
+  // they must add up to @p size, in @p cells cells.
+  bool SkipLegacyCells(long double cells, long double size, const std::string& what,
+    std::string& error)
+  {
+    const size_t start = this->Position;
+    if (!this->Skip(size, "int", what, error))
+    {
+      return false;
+    }
+    const size_t end = this->Position;
+    const auto values = static_cast<std::uint64_t>(size);
+    Tokens tokens(this->Bytes.data(), end, start);
+    std::string_view token;
+    std::uint64_t index = 0, cell = 0;
+    auto value = [&](std::int64_t& number)
+    {
+      if (this->Binary)
+      {
+        unsigned char raw[4];
+        std::memcpy(raw, this->Bytes.data() + start + 4 * index, 4);
+        number = static_cast<std::int32_t>((std::uint32_t(raw[0]) << 24) |
+          (std::uint32_t(raw[1]) << 16) | (std::uint32_t(raw[2]) << 8) | raw[3]);
+        return true;
+      }
+      return tokens.Next(token) && ParseInteger(token, number);
+    };
+    while (index < values)
+    {
+      std::int64_t points = 0;
+      if (!value(points))
+      {
+        error = what + ": '" + Shown(token) + "' is not an integer";
+        return false;
+      }
+      if (points < 0 || static_cast<std::uint64_t>(points) > values - index - 1)
+      {
+        error = what + ": cell " + std::to_string(cell) + " declares " + std::to_string(points) +
+          " points, which do not fit in the " + std::to_string(values) + " values of the section";
+        return false;
+      }
+      // The ids: checked against the points once read.
+      for (std::int64_t i = 0; i < points && !this->Binary; ++i)
+      {
+        tokens.Next(token);
+      }
+      index += static_cast<std::uint64_t>(points) + 1;
+      ++cell;
+    }
+    if (cell != static_cast<std::uint64_t>(cells))
+    {
+      error = what + " declares " + std::to_string(static_cast<std::uint64_t>(cells)) +
+        " cells, but its data hold " + std::to_string(cell);
+      return false;
+    }
+    return true;
+  }
+
   // METADATA: lines up to an empty one.
   void SkipMetadata()
   {
@@ -1460,7 +1519,7 @@ bool LegacyWalker::Run(std::string& error)
         pendingOffsets = a;
         pendingConnectivity = b;
       }
-      else if (!this->Skip(b, "int", what, error))
+      else if (!this->SkipLegacyCells(a, b, what, error))
       {
         return false;
       }
@@ -1680,6 +1739,45 @@ bool PrecheckVTP(const std::string& path, std::string& error)
       std::to_string(static_cast<std::uint64_t>(cells)) + " cells in " +
       std::to_string(bytes.size()) + " bytes";
     return false;
+  }
+  // Each array's values: its components times its tuples (NumberOfTuples, else at most the
+  // points or cells of the pieces).
+  const long double tuplesAtMost = std::max<long double>({ points, cells, 1 });
+  for (size_t array = bytes.find("<DataArray"); array != std::string::npos;
+       array = bytes.find("<DataArray", array + 10))
+  {
+    const size_t end = bytes.find('>', array);
+    const std::string tag = bytes.substr(array, end == std::string::npos ? 4096 : end - array);
+    long double values[2] = { 1, tuplesAtMost };
+    const char* names[2] = { "NumberOfComponents", "NumberOfTuples" };
+    for (int i = 0; i < 2; ++i)
+    {
+      const std::string key = std::string(" ") + names[i] + "=\"";
+      const size_t at = tag.find(key);
+      if (at == std::string::npos)
+      {
+        continue;
+      }
+      const size_t begin = at + key.size();
+      const size_t close = tag.find('"', begin);
+      std::uint64_t value = 0;
+      if (close == std::string::npos ||
+        !ParseCount(std::string_view(tag).substr(begin, close - begin), value))
+      {
+        error = "bad <DataArray>: its " + std::string(names[i]) + " is not a count";
+        return false;
+      }
+      values[i] = static_cast<long double>(value);
+    }
+    if (values[0] * values[1] > budget)
+    {
+      error = "truncated, or counts beyond the data: a <DataArray> declares " +
+        std::to_string(static_cast<std::uint64_t>(std::min<long double>(values[0], 1e19L))) +
+        " components of " +
+        std::to_string(static_cast<std::uint64_t>(std::min<long double>(values[1], 1e19L))) +
+        " tuples in " + std::to_string(bytes.size()) + " bytes";
+      return false;
+    }
   }
   return true;
 }

@@ -49,8 +49,15 @@ void Unregister(int slot)
   }
 }
 
-// Async-signal-safe: unlink, then the default action of the signal (SA_RESETHAND restored it;
-// the signal is blocked in the handler, so it is delivered on return).
+// The line SetCrashMessage gave, written by the handler while CrashMessageSet is 1.
+constexpr size_t CrashMessageSize = 2 * PATH_MAX + 512;
+volatile sig_atomic_t CrashMessageSet = 0;
+char CrashMessage[CrashMessageSize];
+size_t CrashMessageLength = 0;
+
+// Async-signal-safe: unlink, then either the crash message and exit status 1, or the default
+// action of the signal (SA_RESETHAND restored it; the signal is blocked in the handler, so it
+// is delivered on return).
 void OnSignal(int signalNumber)
 {
   const int savedErrno = errno;
@@ -60,6 +67,14 @@ void OnSignal(int signalNumber)
     {
       unlink(SlotPath[slot]);
     }
+  }
+  const bool crash = signalNumber == SIGSEGV || signalNumber == SIGBUS || signalNumber == SIGFPE ||
+    signalNumber == SIGILL || signalNumber == SIGABRT;
+  if (crash && CrashMessageSet)
+  {
+    const ssize_t ignored = write(STDERR_FILENO, CrashMessage, CrashMessageLength);
+    (void)ignored;
+    _exit(1);
   }
   errno = savedErrno;
   raise(signalNumber);
@@ -103,6 +118,20 @@ void InstallTemporaryFileCleanup()
     }
     sigaction(signalNumber, &action, nullptr);
   }
+}
+
+void SetCrashMessage(const std::string& line)
+{
+  CrashMessageSet = 0;
+  std::string text = line.substr(0, CrashMessageSize - 2) + "\n";
+  std::memcpy(CrashMessage, text.data(), text.size());
+  CrashMessageLength = text.size();
+  CrashMessageSet = 1;
+}
+
+void ClearCrashMessage()
+{
+  CrashMessageSet = 0;
 }
 
 OutputFile::~OutputFile()

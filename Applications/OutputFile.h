@@ -15,6 +15,16 @@ namespace polysmooth_cli
  */
 void InstallTemporaryFileCleanup();
 
+///@{
+/**
+ * A last resort around code that cannot be checked from outside (VTK's readers): while a
+ * message is set, a crash (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) writes it as one line on
+ * stderr, removes the temporary files and exits with status 1 instead of dying of the signal.
+ */
+void SetCrashMessage(const std::string& line);
+void ClearCrashMessage();
+///@}
+
 /**
  * A new file written under a temporary name beside its target and renamed onto the target only
  * when complete. Open() creates the temporary file with mkstemp (O_EXCL: no existing file, the

@@ -390,6 +390,46 @@ def make(folder):
     corpus.add("huge_polys.vtp", "huge counts", "refuse",
                vtp_ascii(points, triangles, n_polys=10 ** 12))
 
+    # Legacy cell streams (before version 5) whose counts of points do not add up, whose VTK
+    # reader would read past its buffer.
+    legacy = vtk_ascii(points, triangles)
+    size = 4 * len(triangles)
+    corpus.add("cell_size_beyond.vtk", "huge counts", "refuse",
+               legacy.replace("\n3 %d %d %d\n" % triangles[0],
+                              "\n300 %d %d %d\n" % triangles[0], 1),
+               "a polygon declaring 300 points in POLYGONS")
+    corpus.add("cell_size_negative.vtk", "faces of <3 points", "refuse",
+               legacy.replace("\n3 %d %d %d\n" % triangles[0], "\n-3 %d %d %d\n" % triangles[0], 1))
+    corpus.add("cell_count_mismatch.vtk", "bad header", "refuse",
+               legacy.replace("POLYGONS %d %d" % (len(triangles), size),
+                              "POLYGONS %d %d" % (len(triangles) + 5, size)))
+    grid_text = ("# vtk DataFile Version 4.2\ncorpus\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+                 "POINTS %d float\n" % n + "".join("%r %r %r\n" % p for p in points))
+    corpus.add("valid_grid.vtk", "valid", "accept",
+               grid_text + "CELLS %d %d\n" % (len(triangles), size)
+               + "".join("3 %d %d %d\n" % t for t in triangles)
+               + "CELL_TYPES %d\n" % len(triangles) + "5\n" * len(triangles))
+    corpus.add("grid_cell_size_beyond.vtk", "huge counts", "refuse",
+               grid_text + "CELLS 1 4\n1000 0 1 2\nCELL_TYPES 1\n5\n")
+    corpus.add("grid_unknown_type.vtk", "bad header", "refuse",
+               grid_text + "CELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n250\n")
+    corpus.add("huge_scalar_components.vtk", "huge counts", "refuse",
+               legacy + "POINT_DATA %d\nSCALARS s float 1000000000\nLOOKUP_TABLE default\n0\n" % n)
+    # VTP arrays declaring more than the file holds; offsets far beyond the connectivity (VTK's
+    # reader aborts on them: polysmooth's last resort turns that into a refusal).
+    vtp = vtp_ascii(points, triangles)
+    corpus.add("huge_components.vtp", "huge counts", "refuse",
+               vtp.replace('NumberOfComponents="3"', 'NumberOfComponents="1000000000"'))
+    corpus.add("huge_field_tuples.vtp", "huge counts", "refuse",
+               vtp.replace("<PolyData>\n", '<PolyData>\n<FieldData><DataArray type="Float32" '
+                           'Name="f" NumberOfTuples="100000000000" format="ascii">1</DataArray>'
+                           "</FieldData>\n"))
+    offsets = " ".join(str(3 * (k + 1)) for k in range(len(triangles)))
+    corpus.add("huge_offset.vtp", "huge counts", "refuse",
+               vtp.replace(offsets, offsets.rsplit(" ", 1)[0] + " " + str(2 ** 40)))
+    corpus.add("decreasing_offsets.vtp", "bad header", "refuse",
+               vtp.replace(offsets, "6 3 " + offsets.split(" ", 2)[2]))
+
     # Non-finite coordinates.
     bad_points = list(points)
     bad_points[7] = (float("nan"), 0.0, 0.0)
