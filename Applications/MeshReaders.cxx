@@ -21,6 +21,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <string_view>
@@ -165,7 +166,9 @@ bool ParseDouble(std::string_view token, double& value)
   const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
   if (result.ec == std::errc::result_out_of_range)
   {
-    value = std::numeric_limits<double>::infinity(); // reported as not finite
+    // Beyond the doubles: strtod tells an overflow (infinite, reported as not finite) from an
+    // underflow (0 or a denormal, as good as any value).
+    value = std::strtod(std::string(token).c_str(), nullptr);
     return result.ptr == token.data() + token.size();
   }
   return result.ec == std::errc() && result.ptr == token.data() + token.size();
@@ -1091,7 +1094,7 @@ vtkSmartPointer<vtkPolyData> ReadOBJFile(const std::string& path, std::string& e
   {
     return nullptr;
   }
-  std::vector<float> coordinates;
+  std::vector<double> coordinates; // double, as VTK's OBJ reader
   std::vector<vtkIdType> offsets(1, 0);
   std::vector<vtkIdType> connectivity;
   std::vector<std::pair<std::uint64_t, std::int64_t>> forward; // line, id of later vertices
@@ -1135,13 +1138,12 @@ vtkSmartPointer<vtkPolyData> ReadOBJFile(const std::string& path, std::string& e
           error = where() + "a vertex needs three numbers";
           return nullptr;
         }
-        const auto single = static_cast<float>(value);
-        if (!std::isfinite(single))
+        if (!std::isfinite(value))
         {
           error = where() + "a coordinate that is not finite";
           return nullptr;
         }
-        coordinates.push_back(single);
+        coordinates.push_back(value);
       }
     }
     else if (keyword == "f")
@@ -1191,10 +1193,10 @@ vtkSmartPointer<vtkPolyData> ReadOBJFile(const std::string& path, std::string& e
     }
   }
   auto points = vtkSmartPointer<vtkPoints>::New();
-  points->SetDataType(VTK_FLOAT);
+  points->SetDataType(VTK_DOUBLE);
   points->SetNumberOfPoints(count);
   std::copy(coordinates.begin(), coordinates.end(),
-    static_cast<float*>(points->GetData()->GetVoidPointer(0)));
+    static_cast<double*>(points->GetData()->GetVoidPointer(0)));
   return MakePolyData(points, offsets, connectivity);
 }
 

@@ -107,8 +107,8 @@ void InstallTemporaryFileCleanup()
   action.sa_handler = OnSignal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESETHAND;
-  for (const int signalNumber :
-    { SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
+  for (const int signalNumber : { SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1,
+         SIGUSR2, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
   {
     struct sigaction previous;
     // A signal ignored by the parent (nohup, a shell's background job) stays ignored.
@@ -118,6 +118,9 @@ void InstallTemporaryFileCleanup()
     }
     sigaction(signalNumber, &action, nullptr);
   }
+  // Beyond the file size limit (ulimit -f), write() fails with EFBIG, which is reported, instead
+  // of the process being killed.
+  signal(SIGXFSZ, SIG_IGN);
 }
 
 void SetCrashMessage(const std::string& line)

@@ -9,9 +9,10 @@ namespace polysmooth_cli
 {
 
 /**
- * Removes registered temporary files when the process gets SIGINT, SIGTERM, SIGHUP or SIGQUIT,
- * or crashes (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT), then dies of the same signal. Call
- * once, early in main.
+ * Removes registered temporary files when the process gets a signal that ends it (SIGINT,
+ * SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1, SIGUSR2) or crashes (SIGSEGV, SIGBUS,
+ * SIGFPE, SIGILL, SIGABRT), then dies of the same signal; ignores SIGXFSZ, so that a write
+ * beyond the file size limit fails and is reported. Call once, early in main.
  */
 void InstallTemporaryFileCleanup();
 

@@ -2,9 +2,11 @@
 user files named like a temporary file survive, upper-case extensions work, an unwritable output
 folder is refused before anything is read or smoothed, SIGTERM and SIGINT during a run remove
 the temporary file and leave the old output (or the input, with --overwrite-input) as it was,
-and after SIGKILL the old output is intact. (A full disk: TestFullDisk.py.)"""
+and after SIGKILL the old output is intact; a write beyond the file size limit fails cleanly.
+(A full disk: TestFullDisk.py.)"""
 import hashlib
 import os
+import resource
 import shutil
 import signal
 import subprocess
@@ -177,6 +179,31 @@ def signals(check, args, panel):
     check.expect(listing(folder) == ["out.vtp", "panel.vtp"], "files: %s" % listing(folder))
 
 
+def file_size_limit(check, args, panel):
+    """A write that fails half-way (the file size limit, `ulimit -f`, which needs no root: the
+    full disk of TestFullDisk.py without a tmpfs): exit 1, the old output as it was, nothing
+    left behind, in every format."""
+    folder = os.path.join(args.work, "limit")
+    os.makedirs(folder)
+    limit = 200000  # bytes; the panel takes 1.9 MB or more in every format
+    for name in ("out.vtp", "out.ply", "out.stl", "out.obj", "out.vtk"):
+        old = os.path.join(folder, name)
+        with open(old, "w") as stream:
+            stream.write("the old output\n")
+        completed = subprocess.run(
+            [args.polysmooth, panel, "-o", name] + QUICK, cwd=folder, capture_output=True,
+            text=True, timeout=300,
+            preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit)))
+        errors = [line for line in completed.stderr.splitlines()
+                  if line.startswith("polysmooth: error:")]
+        check.expect(completed.returncode == 1 and len(errors) == 1 and "cannot write" in errors[0],
+                     "%s beyond the file size limit: exit %d, %r"
+                     % (name, completed.returncode, completed.stderr))
+        with open(old) as stream:
+            check.expect(stream.read() == "the old output\n", name + ": the old output changed")
+    check.expect(not temporaries(folder), "temporary files left: %s" % temporaries(folder))
+
+
 def overwrite_input(check, args, panel):
     """--overwrite-input goes through the same temporary file; the input's mode is kept."""
     folder = os.path.join(args.work, "overwrite")
@@ -203,6 +230,7 @@ def main():
     upper_case(check, args, panel)
     unwritable(check, args, panel)
     signals(check, args, panel)
+    file_size_limit(check, args, panel)
     overwrite_input(check, args, panel)
     check.finish()
 

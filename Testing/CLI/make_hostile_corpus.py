@@ -213,6 +213,9 @@ def make(folder):
     corpus.add("valid_other_props.ply", "valid", "accept", data,
                "double x/y/z, uint counts, skipped properties, lists and elements")
     corpus.add("valid_quads.ply", "valid", "accept", ply_ascii(points, quads))
+    corpus.add("valid_underflow.ply", "valid", "accept",
+               ply_ascii(points, triangles).replace("%r %r %r\n" % points[0], "0 1e-400 0\n", 1),
+               "a coordinate below the smallest double: 0")
     corpus.add("valid_ascii.stl", "valid", "accept", stl_ascii(points, triangles))
     corpus.add("valid_binary.stl", "valid", "accept", stl_binary(points, triangles))
     text = "# forms\n" + "".join("v %r %r %r\n" % p for p in points) + "vt 0 0\nvn 0 0 1\n"
