@@ -1,9 +1,9 @@
-"""The command never destroys a file it was not asked to write and never leaves a partial one:
-user files named like a temporary file survive, upper-case extensions work, an unwritable output
-folder is refused before anything is read or smoothed, SIGTERM and SIGINT during a run remove
-the temporary file and leave the old output (or the input, with --overwrite-input) as it was,
-and after SIGKILL the old output is intact; a write beyond the file size limit fails cleanly.
-(A full disk: TestFullDisk.py.)"""
+"""The command never destroys a file it was not asked to write and never leaves a partial one: user
+files named like a temporary file survive, upper-case extensions work, an unwritable output folder
+is refused before anything is read or smoothed, SIGTERM and SIGINT during a run (and, in gdb, at the
+write, fsync and rename steps) remove the temporary file and leave the old output (or the input,
+with --overwrite-input) as it was, and after SIGKILL the old output is intact; a write beyond the
+file size limit fails cleanly. (A full disk: TestFullDisk.py.)"""
 import hashlib
 import os
 import resource
@@ -179,6 +179,60 @@ def signals(check, args, panel):
     check.expect(listing(folder) == ["out.vtp", "panel.vtp"], "files: %s" % listing(folder))
 
 
+def signals_while_writing(check, args, panel):
+    """A signal at the steps of the write itself, each stopped at in gdb: SIGTERM inside the
+    write() of the temporary file, SIGINT at its fsync, SIGTERM and SIGKILL at the rename. The
+    output is the old one (at the rename, the old one or the complete new one); the temporary
+    file goes (after SIGKILL before the rename it stays, complete)."""
+    gdb = shutil.which("gdb")
+    if not gdb:
+        print("NOTE: gdb not found: signals at the write, fsync and rename steps not tested")
+        return
+    folder = os.path.join(args.work, "writing")
+    os.makedirs(folder)
+    shutil.copy(panel, os.path.join(folder, "panel.vtp"))
+    old = os.path.join(folder, "out.vtp")
+    for syscall, name in (("write", "SIGTERM"), ("fsync", "SIGINT"),
+                          ("rename renameat renameat2", "SIGTERM"),
+                          ("rename renameat renameat2", "SIGKILL")):
+        label = "%s at %s" % (name, syscall.split()[0])
+        with open(old, "w") as stream:
+            stream.write("the old output\n")
+        script = ["set pagination off", "handle SIGTERM nostop noprint pass",
+                  "handle SIGINT nostop noprint pass", "catch syscall " + syscall]
+        if syscall == "write":
+            script.append("condition 1 $rdi > 2")  # not stdout or stderr: the output file
+        script += ["run", "delete 1", "signal " + name]
+        command = [gdb, "-q", "-batch"]
+        for line in script:
+            command += ["-ex", line]
+        command += ["--args", args.polysmooth, "panel.vtp", "-o", "out.vtp"] + QUICK
+        completed = subprocess.run(command, cwd=folder, capture_output=True, text=True,
+                                   timeout=300)
+        output = completed.stdout + completed.stderr
+        check.expect("hit Catchpoint 1" in output, label + ": gdb did not stop there: " +
+                     output[-500:])
+        check.expect("Program terminated with signal " + name in output,
+                     "%s: the command did not die of %s: %s" % (label, name, output[-500:]))
+        with open(old, "rb") as stream:
+            unchanged = stream.read() == b"the old output\n"
+        if syscall == "write" or syscall == "fsync":
+            check.expect(unchanged, label + ": the old output changed")
+        elif not unchanged:
+            # Stopped on entering rename, the signal comes once the rename is done: the output
+            # is then the complete new one.
+            check.expect(read_mesh(old).GetNumberOfPoints() == 50052,
+                         label + ": the output is neither the old one nor the complete new one")
+        left = temporaries(folder)
+        if name == "SIGKILL" and unchanged:
+            check.expect(len(left) == 1 and os.path.getsize(os.path.join(folder, left[0])) > 0,
+                         "%s: expected the complete temporary file, found %s" % (label, left))
+            for stray in left:
+                os.remove(os.path.join(folder, stray))
+        else:
+            check.expect(not left, "%s: temporary files left: %s" % (label, left))
+
+
 def file_size_limit(check, args, panel):
     """A write that fails half-way (the file size limit, `ulimit -f`, which needs no root: the
     full disk of TestFullDisk.py without a tmpfs): exit 1, the old output as it was, nothing
@@ -230,6 +284,7 @@ def main():
     upper_case(check, args, panel)
     unwritable(check, args, panel)
     signals(check, args, panel)
+    signals_while_writing(check, args, panel)
     file_size_limit(check, args, panel)
     overwrite_input(check, args, panel)
     check.finish()
