@@ -652,18 +652,26 @@ vtkSmartPointer<vtkPolyData> ReadPLYFile(const std::string& path, std::string& e
     return nullptr;
   }
 
-  // Every element's items need some bytes: the counts against what follows the header, before
-  // anything is allocated.
+  // Every element's items need some bytes (a face at least its 3 indices): the counts against
+  // what follows the header, before anything is allocated.
   const size_t available = bytes.size() - dataStart;
   long double needed = 0.0L;
   for (const auto& element : elements)
   {
     size_t perItem = 0;
-    for (const auto& property : element.Properties)
+    for (size_t p = 0; p < element.Properties.size(); ++p)
     {
-      perItem += format == PlyFormat::ASCII ? 2
-                                            : PlySize(property.IsList ? property.CountType
-                                                                      : property.Type);
+      const auto& property = element.Properties[p];
+      const bool faceIndices = &element == faceElement && static_cast<int>(p) == indices;
+      if (format == PlyFormat::ASCII)
+      {
+        perItem += faceIndices ? 8 : 2;
+      }
+      else
+      {
+        perItem += PlySize(property.IsList ? property.CountType : property.Type) +
+          (faceIndices ? 3 * PlySize(property.Type) : 0);
+      }
     }
     needed += static_cast<long double>(element.Count) * perItem;
   }
@@ -696,6 +704,10 @@ vtkSmartPointer<vtkPolyData> ReadPLYFile(const std::string& path, std::string& e
   PlyValues values(bytes, dataStart, format);
   for (const auto& element : elements)
   {
+    if (element.Properties.empty())
+    {
+      continue; // no data, however many items it declares
+    }
     const bool isVertex = &element == vertexElement;
     const bool isFace = &element == faceElement;
     for (std::uint64_t item = 0; item < element.Count; ++item)

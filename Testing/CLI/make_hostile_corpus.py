@@ -369,6 +369,10 @@ def make(folder):
                "a signed face count of -3")
 
     # Huge counts: headers far beyond the data.
+    corpus.add("huge_empty_element.ply", "huge counts", "accept",
+               ply_ascii(points, triangles, ply_header("ascii", n, len(triangles),
+                                                       extra="element nothing 1000000000000000")),
+               "an element of 10^15 items without properties: no data, no time")
     corpus.add("huge_vertex_count.ply", "huge counts", "refuse",
                ply_binary(points, triangles, header=ply_header("binary_little_endian", 2 ** 40,
                                                                  len(triangles))))
