@@ -125,17 +125,23 @@ vtkSmartPointer<vtkPolyData> SurfaceOfDataSet(
 {
   std::map<int, vtkIdType> volumeCells;
   vtkIdType surfaceCells = 0;
-  for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c)
+  // Structured datasets have one cell type: the first cell tells (a 10^9-voxel image declared
+  // in a few bytes is refused at once, not after a billion lookups).
+  const bool structured = data->IsA("vtkImageData") || data->IsA("vtkRectilinearGrid") ||
+    data->IsA("vtkStructuredGrid");
+  const vtkIdType cellCount = data->GetNumberOfCells();
+  for (vtkIdType c = 0; c < (structured ? std::min<vtkIdType>(cellCount, 1) : cellCount); ++c)
   {
+    const vtkIdType count = structured ? cellCount : 1;
     const int type = data->GetCellType(c);
     const int dimension = vtkCellTypes::GetDimension(static_cast<unsigned char>(type));
     if (dimension == 3)
     {
-      ++volumeCells[type];
+      volumeCells[type] += count;
     }
     else if (dimension == 2)
     {
-      ++surfaceCells;
+      surfaceCells += count;
     }
   }
   if (!volumeCells.empty())

@@ -1,12 +1,13 @@
 """The command on every file of the hostile-input corpus (make_hostile_corpus.py): each is either
 refused (exit 1, one line on stderr that names the file, printable, and nothing written) or
 accepted (exit 0 and a valid output: re-read, point ids in range, 3 or more per polygon), as the
-corpus expects. A crash (death by a signal, exit 134 or 139) or a hang fails the test. A table
-of the outcomes by class ends the output."""
+corpus expects, within 30 s. A crash (death by a signal, exit 134 or 139) or a hang fails the
+test. A table of the outcomes by class ends the output."""
 import collections
 import os
 import subprocess
 import sys
+import time
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -53,12 +54,15 @@ def main():
         name = entry["file"]
         path = os.path.join(corpus, name)
         output = os.path.join(outputs, name + ".vtp")
+        start = time.time()
         try:
             completed = subprocess.run([args.polysmooth, path, "-o", output] + QUICK, cwd=args.work,
                                        capture_output=True, timeout=120)
             code, err = completed.returncode, completed.stderr.decode("latin-1")
         except subprocess.TimeoutExpired:
             code, err = None, ""
+        seconds = time.time() - start
+        check.expect(seconds < 30, "%s: the command took %.0f s" % (name, seconds))
         row = outcomes.setdefault(entry["class"], collections.Counter())
         written = os.listdir(outputs)
         if code is None:

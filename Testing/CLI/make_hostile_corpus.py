@@ -420,6 +420,12 @@ def make(folder):
                grid_text + "CELLS 1 4\n1000 0 1 2\nCELL_TYPES 1\n5\n")
     corpus.add("grid_unknown_type.vtk", "bad header", "refuse",
                grid_text + "CELLS 1 4\n3 0 1 2\nCELL_TYPES 1\n250\n")
+    image = "# vtk DataFile Version 3.0\ncorpus\nASCII\nDATASET STRUCTURED_POINTS\n"
+    corpus.add("huge_image.vtk", "huge counts", "refuse",
+               image + "DIMENSIONS 1000 1000 1000\nORIGIN 0 0 0\nSPACING 1 1 1\n",
+               "10^9 voxels declared in a few bytes")
+    corpus.add("huge_dimensions.vtk", "huge counts", "refuse",
+               image + "DIMENSIONS 100000 100000 100000\nORIGIN 0 0 0\nSPACING 1 1 1\n")
     corpus.add("huge_scalar_components.vtk", "huge counts", "refuse",
                legacy + "POINT_DATA %d\nSCALARS s float 1000000000\nLOOKUP_TABLE default\n0\n" % n)
     # VTP arrays declaring more than the file holds; offsets far beyond the connectivity (VTK's
