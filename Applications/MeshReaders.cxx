@@ -1493,10 +1493,17 @@ bool LegacyWalker::Run(std::string& error)
       {
         return false;
       }
-      if (a * b * c > 1e9L)
+      // An image's points are implicit: a few bytes can declare billions. At most a million,
+      // or 64 per byte of the file.
+      const long double limit =
+        std::max<long double>(1e6L, 64.0L * static_cast<long double>(this->Bytes.size()));
+      if (a * b * c > limit)
       {
-        error = "DIMENSIONS declares " + std::to_string(static_cast<double>(a * b * c)) +
-          " points, more than polysmooth handles";
+        error = "DIMENSIONS " + std::string(word(1)) + " " + std::string(word(2)) + " " +
+          std::string(word(3)) + " declares " +
+          std::to_string(static_cast<std::uint64_t>(std::min<long double>(a * b * c, 1e19L))) +
+          " points, more than the " + std::to_string(static_cast<std::uint64_t>(limit)) +
+          " allowed for a file of " + std::to_string(this->Bytes.size()) + " bytes";
         return false;
       }
       continue;
