@@ -18,8 +18,18 @@ QUICK = ["--iterations", "1", "--width", "2", "--no-report", "-q"]
 
 
 def digest(path):
+    if not os.path.isfile(path):
+        return None
     with open(path, "rb") as stream:
         return hashlib.sha1(stream.read()).hexdigest()
+
+
+def content(path):
+    """The text of the file at path, None if there is none."""
+    if not os.path.isfile(path):
+        return None
+    with open(path) as stream:
+        return stream.read()
 
 
 def listing(folder):
@@ -41,9 +51,8 @@ def collisions(check, args, panel):
     code, out, err = run(args.polysmooth, ["panel.vtp", "-o", "out.vtp"] + QUICK, folder)
     check.expect(code == 0, "-o out.vtp beside out.polysmooth-part.vtp failed (%d): %s"
                  % (code, err))
-    with open(user) as stream:
-        check.expect(stream.read() == "the user's own file\n",
-                     "out.polysmooth-part.vtp, a user's file, was overwritten")
+    check.expect(content(user) == "the user's own file\n",
+                 "out.polysmooth-part.vtp, a user's file, was overwritten or removed")
     # An input named like the old temporary file of its output.
     shutil.copy(panel, os.path.join(folder, "scan.polysmooth-part.vtp"))
     before = digest(os.path.join(folder, "scan.polysmooth-part.vtp"))
@@ -51,17 +60,17 @@ def collisions(check, args, panel):
                          folder)
     check.expect(code == 0, "smoothing scan.polysmooth-part.vtp into scan.vtp failed (%d): %s"
                  % (code, err))
-    check.expect(digest(os.path.join(folder, "scan.polysmooth-part.vtp")) == before,
-                 "the input scan.polysmooth-part.vtp was changed by writing scan.vtp")
+    scan = os.path.join(folder, "scan.polysmooth-part.vtp")
+    check.expect(os.path.isfile(scan) and digest(scan) == before,
+                 "the input scan.polysmooth-part.vtp was changed or removed by writing scan.vtp")
     # The default output name, with a user file named like its old temporary file.
     user = os.path.join(folder, "panel_smoothed.polysmooth-part.vtp")
     with open(user, "w") as stream:
         stream.write("mine\n")
     code, out, err = run(args.polysmooth, ["panel.vtp"] + QUICK, folder)
     check.expect(code == 0, "panel.vtp with its default output failed (%d): %s" % (code, err))
-    with open(user) as stream:
-        check.expect(stream.read() == "mine\n",
-                     "panel_smoothed.polysmooth-part.vtp was overwritten")
+    check.expect(content(user) == "mine\n",
+                 "panel_smoothed.polysmooth-part.vtp was overwritten or removed")
     expected = sorted(["out.polysmooth-part.vtp", "panel.vtp", "out.vtp",
                        "scan.polysmooth-part.vtp", "scan.vtp",
                        "panel_smoothed.polysmooth-part.vtp", "panel_smoothed.vtp"])
