@@ -282,4 +282,10 @@ void OutputFile::Discard()
   this->Slot = -1;
 }
 
+bool WriteWholeFile(const std::string& path, const std::string& bytes, std::string& error)
+{
+  OutputFile file;
+  return file.Open(path, error) && file.Write(bytes, error) && file.Commit(error);
+}
+
 }

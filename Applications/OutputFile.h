@@ -68,6 +68,9 @@ private:
   int Slot = -1;
 };
 
+/// @p bytes into @p path through an OutputFile: the old file or the complete new one, always.
+bool WriteWholeFile(const std::string& path, const std::string& bytes, std::string& error);
+
 }
 
 #endif

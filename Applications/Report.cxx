@@ -1,6 +1,7 @@
 #include "Report.h"
 
 #include "Console.h"
+#include "OutputFile.h"
 
 #include "vtkActor.h"
 #include "vtkAxis.h"
@@ -34,6 +35,7 @@
 #include "vtkTable.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVertexDisplacementFilter.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -41,7 +43,6 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <limits>
@@ -456,18 +457,23 @@ bool SavePNG(vtkRenderWindow* window, const std::string& path, std::string& erro
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
+  // Encoded in memory, written through an OutputFile (every write checked, renamed last).
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.c_str());
+  writer->WriteToMemoryOn();
   writer->SetInputConnection(grab->GetOutputPort());
   Console::Get().BeginCapture();
   writer->Write();
   const std::string messages = Console::Get().EndCapture();
-  if (writer->GetErrorCode() != 0 || !messages.empty())
+  vtkUnsignedCharArray* png = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || !messages.empty() || !png || png->GetNumberOfValues() == 0)
   {
     error = "cannot write '" + path + "': " + (messages.empty() ? "PNG writer failed" : messages);
     return false;
   }
-  return true;
+  return WriteWholeFile(path,
+    std::string(reinterpret_cast<const char*>(png->GetPointer(0)),
+      static_cast<size_t>(png->GetNumberOfValues())),
+    error);
 }
 
 // The height of the strip kept at the bottom of an image for a colour bar.
@@ -722,7 +728,7 @@ std::string Number(double value, int digits = 4)
 
 bool WriteCSV(const std::string& path, vtkTable* table, std::string& error)
 {
-  std::ofstream csv(path);
+  std::ostringstream csv;
   for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
   {
     csv << (c ? "," : "") << table->GetColumnName(c);
@@ -736,12 +742,7 @@ bool WriteCSV(const std::string& path, vtkTable* table, std::string& error)
     }
     csv << "\n";
   }
-  if (!csv)
-  {
-    error = "cannot write '" + path + "'";
-    return false;
-  }
-  return true;
+  return WriteWholeFile(path, csv.str(), error);
 }
 
 struct PageFigures
@@ -779,7 +780,7 @@ std::string ParameterRows(const Options& o, const ReportData& d)
 bool WritePage(const std::string& path, const Options& o, const ReportData& d, const PageFigures& f,
   bool hasConvergence, std::string& error)
 {
-  std::ofstream html(path);
+  std::ostringstream html;
   const vtkIdType points = d.Input->GetNumberOfPoints();
   const vtkIdType cells = d.Input->GetNumberOfCells();
   html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -881,12 +882,7 @@ bool WritePage(const std::string& path, const Options& o, const ReportData& d, c
   html << "<p>PolySmooth: polynomial fitting with neighbourhood erosion after Vieira et al., "
        << "ASME J. Computing and Information Science in Engineering (2004), "
        << "DOI 10.1115/1.1737381.</p>\n</body>\n</html>\n";
-  if (!html)
-  {
-    error = "cannot write '" + path + "'";
-    return false;
-  }
-  return true;
+  return WriteWholeFile(path, html.str(), error);
 }
 
 //------------------------------------------------------------------------------
