@@ -375,6 +375,31 @@ private:
   bool Kept = false;
 };
 
+// The report's folder, or the nearest folder above it that exists (the report makes the rest),
+// must take a new file: tried with a temporary file, removed at once.
+bool CheckReportFolder(const std::string& folder, std::string& error)
+{
+  if (folder.empty())
+  {
+    return true;
+  }
+  std::error_code code;
+  fs::path existing = fs::absolute(folder, code);
+  while (!existing.empty() && !fs::exists(existing, code) && existing != existing.parent_path())
+  {
+    existing = existing.parent_path();
+  }
+  polysmooth_cli::OutputFile probe;
+  if (!probe.Open((existing / "report.html").string(), error))
+  {
+    error = "cannot write the report into '" + folder + "': the folder '" + existing.string() +
+      "' does not take new files";
+    return false;
+  }
+  probe.Discard();
+  return true;
+}
+
 int Run(int argc, char* argv[])
 {
   Console& console = Console::Get();
@@ -408,7 +433,7 @@ int Run(int argc, char* argv[])
     sampleFolder.Make(fs::path(plan.Output).parent_path());
   }
   polysmooth_cli::OutputFile outputFile;
-  if (!outputFile.Open(plan.Output, error))
+  if (!outputFile.Open(plan.Output, error) || !CheckReportFolder(plan.ReportFolder, error))
   {
     console.Error(error);
     return Failure;

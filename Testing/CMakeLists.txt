@@ -68,7 +68,8 @@ polysmooth_cli_test(MatchesFilter)
 polysmooth_cli_test(Report DISPLAY
   ARGS --baseline-dir "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
 polysmooth_cli_test(HostileInput)
-polysmooth_cli_test(DataSafety)
+# DISPLAY: its unwritable report folder must first pass the check for an X display.
+polysmooth_cli_test(DataSafety DISPLAY)
 # Needs root and `mount -t tmpfs` for its small full disk; skipped (exit 77) without them.
 polysmooth_cli_test(FullDisk)
 set_tests_properties("PolySmooth::CLI::FullDisk" PROPERTIES SKIP_RETURN_CODE 77)

@@ -131,6 +131,15 @@ def unwritable(check, args, panel):
         check.expect(out == "", "the command read or smoothed before refusing: %r" % out)
         check.expect(time.time() - start < 20, "refusing took %.1f s" % (time.time() - start))
         check.expect(len(err.strip().splitlines()) == 1, "not one line: %r" % err)
+        # The report's folder too (the report is written after the mesh).
+        code, out, err = run(args.polysmooth, [panel, "-o", "out.vtp", "--iterations", "30",
+                                               "--report", os.path.join(folder, "report")],
+                             args.work)
+        check.expect(code == 1 and "cannot write the report" in err and out == "",
+                     "an unwritable report folder was not refused at once (%d): %r %r"
+                     % (code, out, err))
+        check.expect(not os.path.exists(os.path.join(args.work, "out.vtp")),
+                     "out.vtp was written although the report could not be")
     finally:
         undo()
 
