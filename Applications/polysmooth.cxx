@@ -512,16 +512,16 @@ int main(int argc, char* argv[])
   catch (const std::bad_alloc&)
   {
     Console::Get().Error("out of memory (the mesh is too large for this machine, or a file "
-                         "declares more data than it holds); nothing was written");
+                         "declares more data than it holds); an output not complete was removed");
   }
   catch (const std::exception& exception)
   {
     Console::Get().Error(std::string("unexpected failure: ") + exception.what() +
-      "; nothing was written");
+      "; an output not complete was removed");
   }
   catch (...)
   {
-    Console::Get().Error("unexpected failure; nothing was written");
+    Console::Get().Error("unexpected failure; an output not complete was removed");
   }
   return Failure;
 }
