@@ -1,5 +1,7 @@
 #include "Report.h"
 
+#include "vtkPolynomialSmoothingFilter.h"
+
 #include "Console.h"
 #include "OutputFile.h"
 
@@ -761,6 +763,26 @@ std::string ParameterRows(const Options& o, const ReportData& d)
   std::ostringstream rows;
   auto row = [&rows](const std::string& name, const std::string& value)
   { rows << "<tr><th>" << Escape(name) << "</th><td>" << Escape(value) << "</td></tr>\n"; };
+  if (o.Preset == 2)
+  {
+    // Auto: what it chose from the input.
+    const bool sharp = d.AutoBranch == vtkPolynomialSmoothingFilter::SHARP_BRANCH;
+    row("Preset", "auto (every setting from the input)");
+    row("Estimated noise", Number(d.EstimatedNoiseLevel) + " mean edge lengths (median fit "
+        "residual)");
+    row("Branch kept",
+      sharp ? "sharp (the robust preset: filtered normals, creases kept, order 2, width 6 to 3 "
+              "rings, 20 iterations, erosion 5 degrees widening to 20)"
+            : "smooth (fits to the input: order 2, 5 rings, Gaussian weights of 1.5 mean edge "
+              "lengths, feature angle 45 degrees, 4 + 1 iterations)");
+    row("Residual covariance (smooth, sharp)",
+      Number(d.SmoothBranchCovariance) + ", " + Number(d.SharpBranchCovariance) +
+        " square mean edge lengths; the branch nearer 0 is kept");
+    row("Iterations run", std::to_string(d.IterationsRun));
+    row("Boundary vertices", "smoothed along the border");
+    row("Threads", std::to_string(d.Threads) + " (" + d.Backend + " SMP backend)");
+    return rows.str();
+  }
   row("Preset", o.Preset == 1 ? "robust" : "paper");
   row("Polynomial order", std::to_string(o.Order));
   row("Neighbourhood width (rings)",

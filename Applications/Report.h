@@ -30,6 +30,11 @@ struct ReportData
   std::string ReferencePath;
   int IterationsRun = 0;
   vtkIdType UnmovedVertices = 0;
+  // What the Auto preset chose (AutoBranch 0 when another preset ran).
+  int AutoBranch = 0;
+  double EstimatedNoiseLevel = 0.0; // mean edge lengths
+  double SmoothBranchCovariance = 0.0;
+  double SharpBranchCovariance = 0.0;
   double MeanEdgeLength = 0.0;
   double Seconds = 0.0;
   int Threads = 1;

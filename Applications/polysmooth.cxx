@@ -337,6 +337,10 @@ bool Report(const Options& options, const Plan& plan, vtkPolyData* input, vtkPol
   data.ReferencePath = plan.Reference;
   data.IterationsRun = smoother->GetNumberOfIterationsRun();
   data.UnmovedVertices = smoother->GetNumberOfUnmovedVertices();
+  data.AutoBranch = smoother->GetAutoBranch();
+  data.EstimatedNoiseLevel = smoother->GetEstimatedNoiseLevel();
+  data.SmoothBranchCovariance = smoother->GetSmoothBranchCovariance();
+  data.SharpBranchCovariance = smoother->GetSharpBranchCovariance();
   data.MeanEdgeLength = MeanEdgeLength(smoother->GetOutput());
   data.Seconds = seconds;
   data.Threads = threads;

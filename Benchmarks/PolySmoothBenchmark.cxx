@@ -7,7 +7,7 @@
 //   PolySmoothBenchmark [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]
 //                       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N]
 //                       [--min-time SECONDS] [--warm-up SECONDS]
-//                       [--schedule | --machine | --after-idle]
+//                       [--schedule | --preset auto|robust|paper | --machine | --after-idle]
 //
 // Sweep (default): one iteration per order and constant width, at each thread count. The time of an
 // iteration is that of the second iteration of a two-iteration run, from the filter's progress
@@ -21,7 +21,10 @@
 // count's timed runs in a round the filter runs untimed once, or again and again for --warm-up
 // SECONDS (default 0: once).
 // --schedule: the paper's full schedule (order 3, widths 6 down to 2, 10 iterations, erosion
-// 5 degrees unless --erosion says otherwise) at one thread count, one markdown row.
+// 5 degrees unless --erosion says otherwise) at one thread count, one markdown row; with
+// --preset auto|robust|paper (implies --schedule) that preset's whole run instead. The row's
+// "x sinc" is the run's time over 20 iterations of vtkWindowedSincPolyDataFilter on the same
+// mesh and thread count.
 // --machine: what two threads can gain on this machine at all, from two kernels that touch no
 // memory: one that keeps the vector units busy every cycle (as the fit's SIMD loops try to),
 // one that waits on a chain of dependent operations. Two virtual cores that are hyperthreads
@@ -409,6 +412,20 @@ SmoothRun RunPolySmooth(
   return run;
 }
 
+// A whole run of the filter at one of its presets (vtkPolynomialSmoothingFilter::AUTO, ...).
+SmoothRun RunPreset(vtkPolyData* mesh, int preset)
+{
+  vtkNew<vtkPolynomialSmoothingFilter> filter;
+  filter->SetInputData(mesh);
+  filter->SetPreset(preset);
+  SmoothRun run;
+  const Timing timing = Time([&] { filter->Update(); });
+  run.Seconds = timing.Wall;
+  run.CPU = timing.CPU;
+  run.Unmoved = filter->GetNumberOfUnmovedVertices();
+  return run;
+}
+
 double RunWindowedSinc(vtkPolyData* mesh)
 {
   vtkNew<vtkWindowedSincPolyDataFilter> filter;
@@ -597,6 +614,7 @@ struct Options
   double MinTime = 0.0; // seconds the sweep's rounds take at least (at least Repeat rounds)
   double WarmUp = 0.0;  // seconds of untimed runs before a sweep's timed ones (at least one run)
   bool Schedule = false;
+  int Preset = -1; // schedule: a preset's whole run instead of the paper's schedule
   bool Machine = false;
   bool AfterIdle = false;
 };
@@ -609,6 +627,20 @@ bool Parse(int argc, char* argv[], Options& options)
     const bool hasValue = k + 1 < argc;
     if (arg == "--schedule")
     {
+      options.Schedule = true;
+    }
+    else if (arg == "--preset" && hasValue)
+    {
+      const std::string preset = argv[++k];
+      options.Preset = preset == "auto" ? vtkPolynomialSmoothingFilter::AUTO
+        : preset == "robust"            ? vtkPolynomialSmoothingFilter::ROBUST
+        : preset == "paper"             ? vtkPolynomialSmoothingFilter::PAPER
+                                        : -2;
+      if (options.Preset == -2)
+      {
+        std::fprintf(stderr, "--preset takes auto, robust or paper\n");
+        return false;
+      }
       options.Schedule = true;
     }
     else if (arg == "--machine")
@@ -657,7 +689,7 @@ bool Parse(int argc, char* argv[], Options& options)
         "usage: %s [--mesh panel100k|panel1m|sphere1m] [--threads 1,2] [--orders 2,3,4]\n"
         "       [--widths 1,2,3,4,5,6] [--erosion DEGREES] [--repeat N]\n"
         "       [--min-time SECONDS] [--warm-up SECONDS]\n"
-        "       [--schedule | --machine | --after-idle]\n",
+        "       [--schedule | --preset auto|robust|paper | --machine | --after-idle]\n",
         argv[0]);
       return false;
     }
@@ -819,8 +851,10 @@ void Schedule(vtkPolyData* mesh, const MeshChoice& choice, const Options& option
   const double meshRSS = PeakRSSMegabytes();
   const int threads = options.Threads.empty() ? 1 : options.Threads.front();
   vtkSMPTools::Initialize(threads);
-  const SmoothRun run =
-    Fastest(options.Repeat, [&] { return RunPolySmooth(mesh, 3, 6, 2, 10, options.Erosion); });
+  const SmoothRun run = Fastest(options.Repeat, [&] {
+    return options.Preset >= 0 ? RunPreset(mesh, options.Preset)
+                               : RunPolySmooth(mesh, 3, 6, 2, 10, options.Erosion);
+  });
   const double peakRSS = PeakRSSMegabytes(); // before the reference adds its own
   const double sinc = Fastest(options.Repeat, [&] { return RunWindowedSinc(mesh); });
   const double n = static_cast<double>(mesh->GetNumberOfPoints());

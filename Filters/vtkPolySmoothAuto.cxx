@@ -260,7 +260,7 @@ void NormalResiduals(const MeshTopology& topology, const double* input, const do
   }
 }
 
-void ResidualCorrelationSums(const MeshTopology& topology, const std::vector<double>& residuals,
+void ResidualCovarianceSums(const MeshTopology& topology, const std::vector<double>& residuals,
   double mean, const std::function<bool(vtkIdType)>& owned, double sums[4])
 {
   std::fill(sums, sums + 4, 0.0);
@@ -313,30 +313,16 @@ vtkIdType AutoIteration::Run(const MeshTopology& topology, const double* input,
   const vtkIdType degenerate = this->FilteredNormals(topology, current, filter);
   outcomes.assign(static_cast<size_t>(numPoints), AutoOutcome());
   const double* data = settings.FitToInput ? input : current;
-  const double* normals = this->VertexNormals.data();
-  vtkSMPThreadLocal<AutoVertexUpdater> updaters;
-  vtkSMPTools::For(0, numPoints, 1024, [&](vtkIdType begin, vtkIdType end) {
-    AutoVertexUpdater& updater = updaters.Local();
-    updater.Initialize(numPoints);
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      double* x = next + 3 * i;
-      if (!movable[i])
-      {
-        std::copy(current + 3 * i, current + 3 * i + 3, x);
-        continue;
-      }
-      outcomes[i] = updater.Update(topology, current, data, this->FaceNormals.data(),
-        normals + 3 * i, i, settings, x);
-    }
-  });
   if (settings.Tangential > 0.0)
   {
-    // Tangential relaxation: each interior vertex towards the centroid of its 1-ring, within
-    // the tangent plane of its filtered normal. Undoes the tangential part of noise along a
-    // viewing direction, which folds faces that the moves along the normals cannot unfold.
-    this->Scratch.assign(next, next + 3 * numPoints);
-    const double* fitted = this->Scratch.data();
+    // Tangential relaxation first: each interior vertex towards the centroid of its 1-ring,
+    // within the tangent plane of its filtered normal. Undoes the tangential part of noise along
+    // a viewing direction, which folds faces that the moves along the normals cannot unfold.
+    // The fit then places the relaxed vertex on the surface, so polynomial surfaces of the fit's
+    // order stay fixed points.
+    this->Scratch.assign(current, current + 3 * numPoints);
+    const double* fitted = current;
+    double* relaxed = this->Scratch.data();
     const double* vn = this->VertexNormals.data();
     vtkSMPTools::For(0, numPoints, 1024, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
@@ -365,11 +351,29 @@ vtkIdType AutoIteration::Run(const MeshTopology& topology, const double* input,
         const double along = Dot(d, n);
         for (int a = 0; a < 3; ++a)
         {
-          next[3 * i + a] = xi[a] + settings.Tangential * (d[a] - along * n[a]);
+          relaxed[3 * i + a] = xi[a] + settings.Tangential * (d[a] - along * n[a]);
         }
       }
     });
   }
+  const double* start = settings.Tangential > 0.0 ? this->Scratch.data() : current;
+  const double* normals = this->VertexNormals.data();
+  vtkSMPThreadLocal<AutoVertexUpdater> updaters;
+  vtkSMPTools::For(0, numPoints, 1024, [&](vtkIdType begin, vtkIdType end) {
+    AutoVertexUpdater& updater = updaters.Local();
+    updater.Initialize(numPoints);
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double* x = next + 3 * i;
+      if (!movable[i])
+      {
+        std::copy(current + 3 * i, current + 3 * i + 3, x);
+        continue;
+      }
+      outcomes[i] = updater.Update(topology, start, data, this->FaceNormals.data(),
+        normals + 3 * i, i, settings, x);
+    }
+  });
   return degenerate;
 }
 

@@ -80,13 +80,13 @@ void NormalResiduals(const MeshTopology& topology, const double* input, const do
   std::vector<double>& residuals);
 
 /**
- * Sums for the lag-one correlation of the residuals less @p mean over the points @p owned says
+ * Sums for the lag-one covariance of the residuals less @p mean over the points @p owned says
  * are counted: sum r_i^2, their number, sum over their neighbours j of r_i r_j, its number.
  * A denoising that removed the noise and nothing else leaves white residuals (correlation 0
  * between neighbours); one that also removed a crease or left noise in as features leaves
  * residuals correlated along them.
  */
-void ResidualCorrelationSums(const MeshTopology& topology, const std::vector<double>& residuals,
+void ResidualCovarianceSums(const MeshTopology& topology, const std::vector<double>& residuals,
   double mean, const std::function<bool(vtkIdType)>& owned, double sums[4]);
 
 /// One Jacobi iteration of the Auto path.

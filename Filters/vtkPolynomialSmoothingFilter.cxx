@@ -726,9 +726,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
 
   this->NumberOfIterationsRun = 0;
   this->NumberOfUnmovedVertices = 0;
-  this->ResidualCorrelation = 0.0;
-  this->SmoothBranchCorrelation = 0.0;
-  this->SharpBranchCorrelation = 0.0;
+  this->ResidualCovariance = 0.0;
+  this->SmoothBranchCovariance = 0.0;
+  this->SharpBranchCovariance = 0.0;
   this->AutoBranch = NO_BRANCH;
   this->EstimatedNoiseLevel = 0.0;
 
@@ -942,8 +942,31 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
           }
         }
         vtkIdType count = 0;
-        double mean, rms, largest, median;
-        distributed.Statistics(residuals, 50, count, mean, rms, largest, median);
+        double median = 0.0;
+        if (distributed.IsParallel())
+        {
+          double mean, rms, largest;
+          distributed.Statistics(residuals, 50, count, mean, rms, largest, median);
+        }
+        else
+        {
+          // The nearest-rank median, as Statistics() computes it over all ranks.
+          std::vector<double> finite;
+          for (const double r : residuals)
+          {
+            if (std::isfinite(r))
+            {
+              finite.push_back(r);
+            }
+          }
+          count = static_cast<vtkIdType>(finite.size());
+          if (count > 0)
+          {
+            const size_t k = (finite.size() + 1) / 2 - 1;
+            std::nth_element(finite.begin(), finite.begin() + k, finite.end());
+            median = finite[k];
+          }
+        }
         this->EstimatedNoiseLevel = count > 0 && meanEdge > 0.0 ? median / meanEdge : 0.0;
         autoSettings.MaximumMove = std::max(2.0, 6.0 * this->EstimatedNoiseLevel);
       }
@@ -1120,7 +1143,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   distributed.UpdateGhosts(neighborhoodSize.data(), 1);
   WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize);
   {
-    // The whiteness of the residual along the normals: its lag-one correlation.
+    // The whiteness of the residual along the normals: its lag-one covariance.
     std::vector<double> residuals;
     polysmooth::NormalResiduals(topology, original.data(), current.data(), residuals);
     const auto owned = [&](vtkIdType p) { return distributed.IsOwned(p); };
@@ -1135,28 +1158,30 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       }
     }
     distributed.Sum(first, 2);
-    polysmooth::ResidualCorrelationSums(
+    polysmooth::ResidualCovarianceSums(
       topology, residuals, first[1] > 0.0 ? first[0] / first[1] : 0.0, owned, sums);
     distributed.Sum(sums, 4);
-    this->ResidualCorrelation = sums[0] > 0.0 && sums[1] > 0.0 && sums[3] > 0.0
-      ? (sums[2] / sums[3]) / (sums[0] / sums[1])
+    // The residual's energy that neighbouring vertices share, in square mean edge lengths.
+    this->ResidualCovariance = sums[3] > 0.0 && meanEdge > 0.0
+      ? (sums[2] / sums[3]) / (meanEdge * meanEdge)
       : 0.0;
   }
   const bool aborted = distributed.Anywhere(this->GetAbortExecute() != 0);
   if (autoPreset && this->NumberOfIterationsRun > 0 && !aborted)
   {
-    // The sharp branch, the Robust preset: kept when its residual is the whiter of the two.
+    // The sharp branch, the Robust preset: kept when its residual is the whiter of the two (the
+    // smaller part of its energy shared between neighbours: removed shape, not noise).
     this->AutoBranch = SMOOTH_BRANCH;
-    this->SmoothBranchCorrelation = this->ResidualCorrelation;
+    this->SmoothBranchCovariance = this->ResidualCovariance;
     vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(inputVector);
-    this->SharpBranchCorrelation = sharp->GetResidualCorrelation();
-    if (std::abs(this->SharpBranchCorrelation) < std::abs(this->SmoothBranchCorrelation))
+    this->SharpBranchCovariance = sharp->GetResidualCovariance();
+    if (std::abs(this->SharpBranchCovariance) < std::abs(this->SmoothBranchCovariance))
     {
       output->ShallowCopy(sharp->GetOutput());
       table->ShallowCopy(sharp->GetConvergenceTable());
       this->NumberOfIterationsRun = sharp->GetNumberOfIterationsRun();
       this->NumberOfUnmovedVertices = sharp->GetNumberOfUnmovedVertices();
-      this->ResidualCorrelation = this->SharpBranchCorrelation;
+      this->ResidualCovariance = this->SharpBranchCovariance;
       this->AutoBranch = SHARP_BRANCH;
     }
   }
@@ -1171,9 +1196,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     branch->InsertNextValue(this->AutoBranch);
     output->GetFieldData()->AddArray(branch);
     vtkNew<vtkDoubleArray> correlations;
-    correlations->SetName("ResidualCorrelation");
+    correlations->SetName("ResidualCovariance");
     correlations->SetNumberOfComponents(2);
-    correlations->InsertNextTuple2(this->SmoothBranchCorrelation, this->SharpBranchCorrelation);
+    correlations->InsertNextTuple2(this->SmoothBranchCovariance, this->SharpBranchCovariance);
     correlations->SetComponentName(0, "Smooth");
     correlations->SetComponentName(1, "Sharp");
     output->GetFieldData()->AddArray(correlations);

@@ -447,15 +447,18 @@ public:
   };
   ///@{
   /**
-   * What the Auto preset chose in the last execution: the branch, and the lag-one correlation
-   * between neighbouring vertices of the residual (input - output along the output's vertex
-   * normals) of each branch; Auto keeps the branch whose residual is the whiter (nearer 0).
-   * GetResidualCorrelation() is that of the output, for every preset.
+   * What the Auto preset chose in the last execution: the branch, and for each branch the
+   * lag-one covariance of its residual r = (input - output) . n along the output's vertex normals,
+   * the mean of r_i r_j over neighbouring vertices in square mean edge lengths. Noise is white:
+   * a smoothing that removed the noise and nothing else leaves a residual whose neighbours do not
+   * covary; one that also removed shape (a crease rounded off) or kept noise as shape (spurious
+   * creases) leaves a residual that covaries along them. Auto keeps the branch whose covariance
+   * is nearer 0. GetResidualCovariance() is that of the output, for every preset.
    */
   vtkGetMacro(AutoBranch, int);
-  vtkGetMacro(ResidualCorrelation, double);
-  vtkGetMacro(SmoothBranchCorrelation, double);
-  vtkGetMacro(SharpBranchCorrelation, double);
+  vtkGetMacro(ResidualCovariance, double);
+  vtkGetMacro(SmoothBranchCovariance, double);
+  vtkGetMacro(SharpBranchCovariance, double);
   ///@}
 
 protected:
@@ -503,9 +506,9 @@ protected:
 
   int NumberOfIterationsRun = 0;
   vtkIdType NumberOfUnmovedVertices = 0;
-  double ResidualCorrelation = 0.0;
-  double SmoothBranchCorrelation = 0.0;
-  double SharpBranchCorrelation = 0.0;
+  double ResidualCovariance = 0.0;
+  double SmoothBranchCovariance = 0.0;
+  double SharpBranchCovariance = 0.0;
   int AutoBranch = 0;
 
 private:

@@ -140,7 +140,8 @@ def add_view(window, viewport, mesh, array, lut, title):
 
 def sample_image():
     noisy = read(SAMPLE)
-    smooth = polysmooth.vtkPolynomialSmoothingFilter()  # the paper's settings
+    smooth = polysmooth.vtkPolynomialSmoothingFilter()
+    smooth.SetPresetToAuto()  # the command's default
     smooth.SetInputData(noisy)
     smooth.Update()
     smoothed = smooth.GetOutput()
@@ -156,7 +157,7 @@ def sample_image():
     window.SetSize(960, 720)
     for column, (mesh, reflection, name) in enumerate(
             ((curvature[0], reflection_lines(noisy, stripes), "input (Data/panel_noisy.vtp)"),
-             (curvature[1], reflection_lines(smoothed, stripes), "smoothed (Paper preset)"))):
+             (curvature[1], reflection_lines(smoothed, stripes), "smoothed (Auto preset)"))):
         x0, x1 = 0.5 * column, 0.5 * (column + 1)
         add_view(window, (x0, 0.5, x1, 1.0), mesh, "Absolute_Mean_Curvature", curvature_lut,
                  "|H|, " + name)

@@ -65,9 +65,11 @@ def main():
 
     # (command-line options, the same for the filter: order, start, end, angle, iterations,
     #  boundary, tolerance, Gauss-Seidel, precision[, preset]); the robust preset's order 2,
-    #  width 6:3 and 20 iterations apply unless given, wherever on the line)
+    #  width 6:3 and 20 iterations apply unless given, wherever on the line; Auto is the
+    #  default, and a smoothing knob given without --preset selects the paper preset)
     configurations = [
-        ([], (3, 6, 2, 5.0, 10, False, 0.0, False, 2)),
+        ([], (3, 6, 2, 5.0, 10, False, 0.0, False, 2, 2)),
+        (["--preset", "paper"], (3, 6, 2, 5.0, 10, False, 0.0, False, 2, 0)),
         (["--order", "2", "--width", "4:1", "--angle", "12", "--iterations", "5",
           "--boundary", "smooth", "--precision", "single"],
          (2, 4, 1, 12.0, 5, True, 0.0, False, 0)),
@@ -119,6 +121,16 @@ def main():
             check.expect(0 < iterations_run < parameters[4],
                          "`%s`: the tolerance did not stop early (%d iterations)" % (
                              label, iterations_run))
+
+    # With --preset auto a knob that Auto chooses itself is refused, naming it.
+    for knob in (["--order", "2"], ["--width", "3"], ["--angle", "10"], ["--iterations", "4"],
+                 ["--boundary", "fixed"], ["--tolerance", "0.1"], ["--gauss-seidel"]):
+        output = os.path.join(args.work, "refused.vtp")
+        code, out, err = run(args.polysmooth, [panel_path, "-o", output, "--preset", "auto"] + knob,
+                             args.work)
+        check.expect(code == 2 and knob[0] in err and "auto preset" in err and
+                     not os.path.exists(output),
+                     "`--preset auto %s`: exit %d, %r" % (" ".join(knob), code, err))
 
     # Results do not depend on the thread count, and --quiet prints nothing.
     one = os.path.join(args.work, "one_thread.vtp")

@@ -674,7 +674,7 @@ void TestPresets(Checker& check)
   check.Expect(filter->GetMinimumClusterFaces() == 1, "SetMinimumClusterFaces clamps to 1");
   filter->SetMinimumClusterFaces(2);
   filter->SetPreset(7);
-  check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::ROBUST, "SetPreset clamps");
+  check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::AUTO, "SetPreset clamps");
   filter->SetPreset(-3);
   check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::PAPER, "SetPreset clamps");
 }

@@ -1,0 +1,371 @@
+// The Auto preset: fixed points (a plane, a quadric patch: the smooth branch is kept where there
+// is no noise), noise removed on a sphere with its volume kept, the sharp branch chosen on a
+// cube, the border of an open patch smoothed along itself without shrinking, every vertex
+// fitted, and the preset's bookkeeping (the other presets' knobs untouched, the choice
+// reported in the field data).
+#include "PolySmoothTestUtilities.h"
+
+#include "vtkPolynomialSmoothingFilter.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkMassProperties.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+using namespace polysmooth_test;
+
+namespace
+{
+struct AutoRun
+{
+  vtkSmartPointer<vtkPolyData> Output;
+  int Branch = 0;
+  vtkIdType Unmoved = -1;
+  double Noise = 0.0;
+};
+
+AutoRun RunAuto(vtkPolyData* input)
+{
+  vtkNew<vtkPolynomialSmoothingFilter> filter;
+  filter->SetPresetToAuto();
+  filter->SetInputData(input);
+  filter->Update();
+  AutoRun run;
+  run.Output = vtkSmartPointer<vtkPolyData>::New();
+  run.Output->DeepCopy(filter->GetOutput());
+  run.Branch = filter->GetAutoBranch();
+  run.Unmoved = filter->GetNumberOfUnmovedVertices();
+  run.Noise = filter->GetEstimatedNoiseLevel();
+  return run;
+}
+
+double MeanEdge(vtkPolyData* mesh)
+{
+  double sum = 0.0;
+  int count = 0;
+  for (vtkIdType cell = 0; cell < mesh->GetNumberOfCells(); ++cell)
+  {
+    const vtkIdType* ids;
+    vtkIdType n;
+    mesh->GetCellPoints(cell, n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      double a[3], b[3];
+      mesh->GetPoint(ids[k], a);
+      mesh->GetPoint(ids[(k + 1) % n], b);
+      sum += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      ++count;
+    }
+  }
+  return count ? sum / count : 0.0;
+}
+
+double Volume(vtkPolyData* mesh)
+{
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputData(mesh);
+  mass->Update();
+  return mass->GetVolume();
+}
+
+vtkSmartPointer<vtkPolyData> Sphere(int resolution)
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetRadius(1.0);
+  source->SetThetaResolution(resolution);
+  source->SetPhiResolution(resolution);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(source->GetOutputPort());
+  triangles->Update();
+  auto sphere = vtkSmartPointer<vtkPolyData>::New();
+  sphere->DeepCopy(triangles->GetOutput());
+  vtkNew<vtkPoints> points; // double precision, like the other tests' meshes
+  points->SetDataTypeToDouble();
+  points->DeepCopy(sphere->GetPoints());
+  sphere->SetPoints(points);
+  return sphere;
+}
+
+// A copy of @p mesh with every point moved by sigma x N(0, 1) along direction(x).
+vtkSmartPointer<vtkPolyData> Noised(vtkPolyData* mesh, double sigma, std::uint64_t seed,
+  const std::function<void(const double*, double*)>& direction)
+{
+  auto noisy = vtkSmartPointer<vtkPolyData>::New();
+  noisy->DeepCopy(mesh);
+  Gaussian gauss(seed);
+  for (vtkIdType p = 0; p < noisy->GetNumberOfPoints(); ++p)
+  {
+    double x[3], d[3];
+    noisy->GetPoint(p, x);
+    direction(x, d);
+    const double t = sigma * gauss.Next();
+    noisy->GetPoints()->SetPoint(p, x[0] + t * d[0], x[1] + t * d[1], x[2] + t * d[2]);
+  }
+  return noisy;
+}
+
+void TestFixedPoints(Checker& check)
+{
+  // A plane stays a plane, its border where it was; a quadric patch stays on the quadric.
+  const double h = 0.1;
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    const auto surface = [kind](double x, double y) {
+      return kind == 0 ? 0.0 : 0.3 * x * x - 0.2 * x * y + 0.1 * y * y;
+    };
+    auto patch = MakeHeightField(21, 21, h, surface, -1.0, -1.0);
+    const AutoRun run = RunAuto(patch);
+    double worst = 0.0, border = 0.0;
+    for (vtkIdType p = 0; p < patch->GetNumberOfPoints(); ++p)
+    {
+      double x[3], x0[3];
+      run.Output->GetPoint(p, x);
+      patch->GetPoint(p, x0);
+      worst = std::max(worst, std::abs(x[2] - surface(x[0], x[1])));
+      if (std::abs(std::abs(x0[0]) - 1.0) < 1e-12 || std::abs(std::abs(x0[1]) - 1.0) < 1e-12)
+      {
+        border = std::max(border, std::sqrt(vtkMath::Distance2BetweenPoints(x, x0)));
+      }
+    }
+    const char* name = kind == 0 ? "plane" : "quadric";
+    check.Info(std::string(kind == 0 ? "plane" : "quadric") +
+      Format(": largest distance off the surface %.3g edges, of a border point from where it "
+             "was %.3g edges",
+        worst / h, border / h));
+    // A quadric height field is a polynomial of order 2 over its own xy-plane only: in a frame
+    // tilted by the slope (up to 40 degrees here) the fit's bias is of third order, 0.006 edges
+    // measured. A fit of the wrong order or to the wrong points is off by tenths.
+    check.Expect(worst < (kind == 0 ? 1e-9 : 0.01) * h,
+      std::string(name) + ": every point stays on the surface");
+    check.Expect(border < (kind == 0 ? 1e-9 : 0.01) * h,
+      std::string(name) + ": the border stays where it is");
+    check.Expect(run.Unmoved == 0, std::string(name) + ": every vertex fitted");
+    check.Expect(run.Branch == vtkPolynomialSmoothingFilter::SMOOTH_BRANCH,
+      std::string(name) + ": the smooth branch, which leaves it in place, is kept");
+  }
+}
+
+void TestSphere(Checker& check)
+{
+  auto sphere = Sphere(48);
+  const double edge = MeanEdge(sphere);
+  const auto radial = [](const double* x, double* d) {
+    const double r = vtkMath::Norm(x);
+    for (int a = 0; a < 3; ++a)
+    {
+      d[a] = x[a] / r;
+    }
+  };
+  auto noisy = Noised(sphere, 0.3 * edge, 21, radial);
+  const AutoRun run = RunAuto(noisy);
+  double before = 0.0, after = 0.0;
+  for (vtkIdType p = 0; p < noisy->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    noisy->GetPoint(p, x);
+    before += std::abs(vtkMath::Norm(x) - 1.0);
+    run.Output->GetPoint(p, x);
+    after += std::abs(vtkMath::Norm(x) - 1.0);
+  }
+  before /= noisy->GetNumberOfPoints() * edge;
+  after /= noisy->GetNumberOfPoints() * edge;
+  const double v0 = Volume(noisy), v1 = Volume(run.Output);
+  check.Info(Format("sphere at 0.3 edges: mean radial error %.4f -> %.4f edges, volume change "
+                    "%.2e",
+    before, after, (v1 - v0) / v0));
+  check.Info(Format("sphere: estimated noise %.3f edges, branch %g", run.Noise, run.Branch));
+  check.Expect(after < 0.25 * before, "the sphere's radial error falls below a quarter");
+  check.Near(v1, v0, 1e-9 * v0, "the sphere keeps the input's volume");
+  check.Near(run.Noise, 0.3, 0.1, "the estimated noise level is near the true 0.3 edges");
+  check.Expect(run.Unmoved == 0, "sphere: every vertex fitted");
+  vtkDataArray* branch = run.Output->GetFieldData()->GetArray("AutoBranch");
+  check.Expect(branch && branch->GetComponent(0, 0) == run.Branch,
+    "the branch is in the field data AutoBranch");
+}
+
+void TestCube(Checker& check)
+{
+  // A cube of 12 x 12 squares a side, noised along the faces' own normals.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  const int n = 12;
+  // Six height fields of the cube's faces, merged by position.
+  std::vector<std::array<double, 3>> xyz;
+  auto id = [&](double x, double y, double z) {
+    for (size_t k = 0; k < xyz.size(); ++k)
+    {
+      if (std::abs(xyz[k][0] - x) + std::abs(xyz[k][1] - y) + std::abs(xyz[k][2] - z) < 1e-9)
+      {
+        return static_cast<vtkIdType>(k);
+      }
+    }
+    xyz.push_back({ x, y, z });
+    return static_cast<vtkIdType>(points->InsertNextPoint(x, y, z));
+  };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side : { -1, 1 })
+    {
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      for (int i = 0; i < n; ++i)
+      {
+        for (int j = 0; j < n; ++j)
+        {
+          vtkIdType corner[4];
+          const int di[4] = { 0, 1, 1, 0 }, dj[4] = { 0, 0, 1, 1 };
+          for (int k = 0; k < 4; ++k)
+          {
+            double x[3];
+            x[axis] = side;
+            x[a] = -1.0 + 2.0 * (i + di[k]) / n;
+            x[b] = -1.0 + 2.0 * (j + dj[k]) / n;
+            corner[k] = id(x[0], x[1], x[2]);
+          }
+          if (side < 0)
+          {
+            std::swap(corner[1], corner[3]);
+          }
+          InsertQuad(polys, corner[0], corner[1], corner[2], corner[3], (i + j) % 2 != 0);
+        }
+      }
+    }
+  }
+  auto clean = MakePolyData(points, polys);
+  const double edge = MeanEdge(clean);
+  const auto outward = [](const double* x, double* d) {
+    for (int a = 0; a < 3; ++a)
+    {
+      d[a] = std::abs(std::abs(x[a]) - 1.0) < 1e-9 ? (x[a] > 0 ? 1.0 : -1.0) : 0.0;
+    }
+    const double len = vtkMath::Norm(d);
+    for (int a = 0; a < 3; ++a)
+    {
+      d[a] /= len;
+    }
+  };
+  auto noisy = Noised(clean, 0.3 * edge, 23, outward);
+  const AutoRun run = RunAuto(noisy);
+  // Distance of the points of the faces' interiors to their planes.
+  double before = 0.0, after = 0.0;
+  int count = 0;
+  for (vtkIdType p = 0; p < clean->GetNumberOfPoints(); ++p)
+  {
+    double x0[3], x[3], y[3];
+    clean->GetPoint(p, x0);
+    int onFaces = 0, axis = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (std::abs(std::abs(x0[a]) - 1.0) < 1e-9)
+      {
+        ++onFaces;
+        axis = a;
+      }
+    }
+    if (onFaces != 1)
+    {
+      continue;
+    }
+    noisy->GetPoint(p, y);
+    run.Output->GetPoint(p, x);
+    before += std::abs(y[axis] - x0[axis]);
+    after += std::abs(x[axis] - x0[axis]);
+    ++count;
+  }
+  before /= count * edge;
+  after /= count * edge;
+  check.Info(Format("cube at 0.3 edges: branch %g, mean distance to the face planes %.4f -> "
+                    "%.4f edges",
+    run.Branch, before, after));
+  check.Expect(run.Branch == vtkPolynomialSmoothingFilter::SHARP_BRANCH,
+    "a cube takes the sharp branch");
+  check.Expect(after < 0.25 * before, "the cube's faces are flattened to a quarter");
+}
+
+void TestOpenBorder(Checker& check)
+{
+  // A noisy open patch of a paraboloid: the border is smoothed (not a fixed noisy ring) and
+  // does not shrink.
+  const double h = 0.05;
+  const auto surface = [](double x, double y) { return 0.2 * (x * x + y * y); };
+  auto patch = MakeHeightField(41, 41, h, surface, -1.0, -1.0);
+  auto noisy = Noised(patch, 0.3 * h, 29, [](const double*, double* d) {
+    d[0] = 0.0;
+    d[1] = 0.0;
+    d[2] = 1.0;
+  });
+  const AutoRun run = RunAuto(noisy);
+  double before = 0.0, after = 0.0, inward = 0.0;
+  int count = 0;
+  for (vtkIdType p = 0; p < patch->GetNumberOfPoints(); ++p)
+  {
+    double x0[3], x[3], y[3];
+    patch->GetPoint(p, x0);
+    if (std::abs(std::abs(x0[0]) - 1.0) > 1e-12 && std::abs(std::abs(x0[1]) - 1.0) > 1e-12)
+    {
+      continue;
+    }
+    noisy->GetPoint(p, y);
+    run.Output->GetPoint(p, x);
+    before += std::abs(y[2] - surface(y[0], y[1]));
+    after += std::abs(x[2] - surface(x[0], x[1]));
+    // Inward move of the border point: towards the centre in the xy-plane.
+    inward +=
+      std::max(std::abs(x0[0]), std::abs(x0[1])) - std::max(std::abs(x[0]), std::abs(x[1]));
+    ++count;
+  }
+  before /= count * h;
+  after /= count * h;
+  inward /= count * h;
+  check.Info(Format("open patch at 0.3 edges: border height error %.4f -> %.4f edges, mean "
+                    "inward move %.4f edges",
+    before, after, inward));
+  check.Expect(after < 0.5 * before, "the border is smoothed, not left a noisy ring");
+  check.Expect(std::abs(inward) < 0.05, "the border does not shrink");
+  check.Expect(run.Unmoved == 0, "open patch: every vertex fitted");
+}
+
+void TestBookkeeping(Checker& check)
+{
+  vtkNew<vtkPolynomialSmoothingFilter> filter;
+  check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::PAPER,
+    "the class's default preset is the paper's");
+  filter->SetPresetToAuto();
+  check.Expect(filter->GetPreset() == vtkPolynomialSmoothingFilter::AUTO, "Auto is set");
+  filter->SetPresetToPaper();
+  check.Expect(filter->GetPolynomialOrder() == 3 && filter->GetNumberOfIterations() == 10 &&
+      filter->GetEndWidth() == 2 && !filter->GetNormalFiltering(),
+    "Paper after Auto has the paper's settings");
+  filter->SetPresetToAuto();
+  filter->SetPresetToRobust();
+  check.Expect(filter->GetPolynomialOrder() == 2 && filter->GetNumberOfIterations() == 20 &&
+      filter->GetNormalFiltering() && filter->GetAlignmentPasses() == 10,
+    "Robust after Auto has the robust settings");
+}
+} // namespace
+
+int TestPolynomialSmoothingAuto(int, char*[])
+{
+  Checker check("TestPolynomialSmoothingAuto");
+  TestFixedPoints(check);
+  TestSphere(check);
+  TestCube(check);
+  TestOpenBorder(check);
+  TestBookkeeping(check);
+  return check.Result();
+}
