@@ -667,6 +667,12 @@ bool vtkPolynomialSmoothingFilter::UsesRobustMode() const
 //------------------------------------------------------------------------------
 int vtkPolynomialSmoothingFilter::GetNumberOfRingsRead() const
 {
+  if (this->Preset == AUTO)
+  {
+    // The sharp branch, the Robust preset: width 6 + 1 and 20 filtering passes; the smooth
+    // branch reads less (5 rings + 2 of growth and 10 passes).
+    return std::max(6 + 1 + 20, 5 + 2 + 10);
+  }
   // The widest width + 1 (growth fallback); each pass of the normal filtering reads one ring of
   // faces further.
   const int rings = std::max(this->StartWidth, this->EndWidth) + 1;

@@ -49,9 +49,9 @@
                          number_of_elements="1"
                          default_values="2">
         <EnumerationDomain name="enum">
-          <Entry value="2" text="Auto"/>
           <Entry value="0" text="Paper"/>
           <Entry value="1" text="Robust"/>
+          <Entry value="2" text="Auto"/>
         </EnumerationDomain>
         <Documentation>
           The method's preset. Auto (default here; the C++ class defaults to Paper): every

@@ -20,9 +20,8 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 from polysmooth_cli_testing import Checker, arguments, read_mesh, run
 
 IMAGES = ("curvature.png", "reflection.png", "displacement.png", "convergence.png")
-# vtkImageDifference's thresholded error of the displacement map against the baseline. The same
-# run gives 0; the sample smoothed with an erosion angle of 6 instead of 5 degrees gives 23,
-# 5.5 degrees 252, 9 instead of 10 iterations 231, order 2 248, widths 6:3 235.
+# vtkImageDifference's thresholded error of the displacement map against the baseline (the Auto
+# preset's). The same run gives 0; the paper preset's smoothing gives 288.
 THRESHOLD = 1.0
 
 
@@ -97,15 +96,19 @@ def check_default_run(check, args):
     for name in IMAGES + ("convergence.csv",):
         check.expect('src="%s"' % name in html or 'href="%s"' % name in html,
                      "report.html does not show " + name)
-    check.expect("<th>Polynomial order</th><td>3</td>" in html,
-                 "report.html does not give the order 3")
+    # The default run is the Auto preset's: the report names what it chose.
+    for name in ("Estimated noise", "Branch kept", "Residual covariance (smooth, sharp)"):
+        check.expect("<th>%s</th>" % name in html, "report.html does not give " + name)
+    check.expect("<th>Preset</th><td>auto" in html, "report.html does not name the auto preset")
+    check.expect("<th>Branch kept</th><td>smooth" in html,
+                 "the sample (a smooth panel) does not keep the smooth branch")
     # The figures shown are those of the smoothing: the mean displacement of the report is the
     # last row of the convergence table, and the noise-free twin measures the improvement.
     with open(os.path.join(folder, "convergence.csv")) as stream:
         rows = [line.strip().split(",") for line in stream]
     header, last = rows[0], [float(v) for v in rows[-1]]
-    check.expect(len(rows) == 11, "convergence.csv has %d rows, expected 10 iterations" %
-                 (len(rows) - 1))
+    check.expect(len(rows) == 6, "convergence.csv has %d rows, expected the smooth branch's 5 "
+                 "iterations" % (len(rows) - 1))
     mean = last[header.index("MeanDisplacement")]
     shown = table_row(html, "Mean displacement")
     check.expect(shown and abs(shown[0] - mean) <= 1e-3 * mean,

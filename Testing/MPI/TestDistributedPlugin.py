@@ -106,7 +106,8 @@ split_filter = RedistributeDataSet if args.split == "RedistributeDataSet" else D
 distributed = GhostCellsGenerator(Input=ExtractSurface(Input=split_filter(Input=ids)))
 # Double output: RedistributeDataSet turns the float points into double ones, and "same as
 # input" would then compare double positions with float ones.
-settings = dict(StartWidth=3, EndWidth=2, NumberOfIterations=3, OutputPointsPrecision="Double")
+settings = dict(Preset="Paper", StartWidth=3, EndWidth=2, NumberOfIterations=3,
+                OutputPointsPrecision="Double")
 whole = PolynomialSmoothing(Input=ids, **settings)  # noqa: F821 (from the plugin)
 split = PolynomialSmoothing(Input=distributed, **settings)  # noqa: F821
 

@@ -45,7 +45,7 @@ if how == "LoadPlugin":
 elif how == "LoadDistributedPlugin":
     simple.LoadDistributedPlugin("PolySmooth")
 panel = simple.SyntheticPanel(Resolution=[30, 20], NoiseLevel=0.05)
-smooth = simple.PolynomialSmoothing(Input=panel, NumberOfIterations=2)
+smooth = simple.PolynomialSmoothing(Input=panel, Preset="Paper", NumberOfIterations=2)
 smooth.UpdatePipeline()
 smooth.UpdatePropertyInformation()
 print("iterations", smooth.GetPropertyValue("NumberOfIterationsRun"))

@@ -26,7 +26,9 @@ check = Checker("TestPluginPipeline")
 
 noisy = XMLPolyDataReader(FileName=[args.data + "/panel_noisy.vtp"])
 clean = XMLPolyDataReader(FileName=[args.data + "/panel_clean.vtp"])
-smooth = PolynomialSmoothing(Input=noisy)  # the paper's settings are the defaults
+smooth = PolynomialSmoothing(Input=noisy)
+check.expect(smooth.Preset == "Auto", "the proxy's default preset is Auto")
+smooth.Preset = "Paper"  # the checks below count the paper's ten iterations
 smooth.UpdatePipeline()
 
 

@@ -132,6 +132,9 @@ for group, name, class_name, exceptions in PROXIES:
             continue
         covered.add(command)
         expected = cxx_value(defaults, key)
+        if name == "PolynomialSmoothing" and key == "Preset":
+            # The one intended difference: the proxy defaults to Auto, the class to Paper.
+            expected = (2,)
         got = elements(prop)
         if all(isinstance(v, float) for v in expected):
             same = len(got) == len(expected) and all(abs(a - b) <= 1e-12 * max(1.0, abs(b))

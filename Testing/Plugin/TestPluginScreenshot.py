@@ -22,7 +22,7 @@ SIZE = [500, 380]
 THRESHOLD = 0.5  # a visible dot scores about 0.14; 9 iterations instead of 10 score 2.6
 
 noisy = XMLPolyDataReader(FileName=[args.data + "/panel_noisy.vtp"])
-smooth = PolynomialSmoothing(Input=noisy)
+smooth = PolynomialSmoothing(Input=noisy, Preset="Paper")  # the baseline's smoothing
 stripes = ReflectionLines(Input=smooth, StripeCount=36)
 
 _DisableFirstRenderCameraReset()  # the camera below is the one compared
