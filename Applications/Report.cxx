@@ -773,8 +773,10 @@ std::string ParameterRows(const Options& o, const ReportData& d)
     row("Branch kept",
       sharp ? "sharp (the robust preset: filtered normals, creases kept, order 2, width 6 to 3 "
               "rings, 20 iterations, erosion 5 degrees widening to 20)"
-            : "smooth (fits to the input: order 2, 5 rings, Gaussian weights of 1.5 mean edge "
-              "lengths, feature angle 45 degrees, 4 + 1 iterations)");
+            : "smooth (fits to the input: order 2, " +
+              std::string(d.AutoKernelWidth > 2.0 ? "9" : "5") + " rings, Gaussian weights of " +
+              Number(d.AutoKernelWidth) +
+              " mean edge lengths, feature angle 45 degrees, 4 + 1 iterations)");
     row("Residual covariance (smooth, sharp)",
       Number(d.SmoothBranchCovariance) + ", " + Number(d.SharpBranchCovariance) +
         " square mean edge lengths; the branch nearer 0 is kept");

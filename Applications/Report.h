@@ -35,6 +35,7 @@ struct ReportData
   double EstimatedNoiseLevel = 0.0; // mean edge lengths
   double SmoothBranchCovariance = 0.0;
   double SharpBranchCovariance = 0.0;
+  double AutoKernelWidth = 0.0; // the smooth branch's Gaussian sigma, mean edge lengths
   double MeanEdgeLength = 0.0;
   double Seconds = 0.0;
   int Threads = 1;

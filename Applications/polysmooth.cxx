@@ -341,6 +341,7 @@ bool Report(const Options& options, const Plan& plan, vtkPolyData* input, vtkPol
   data.EstimatedNoiseLevel = smoother->GetEstimatedNoiseLevel();
   data.SmoothBranchCovariance = smoother->GetSmoothBranchCovariance();
   data.SharpBranchCovariance = smoother->GetSharpBranchCovariance();
+  data.AutoKernelWidth = smoother->GetAutoKernelWidth();
   data.MeanEdgeLength = MeanEdgeLength(smoother->GetOutput());
   data.Seconds = seconds;
   data.Threads = threads;

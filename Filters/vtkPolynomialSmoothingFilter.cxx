@@ -41,6 +41,43 @@ namespace
 {
 using polysmooth::MeshTopology;
 
+// Collective: the nearest-rank median of the residuals of the fitted owned points (0 if none).
+double MedianResidual(const polysmooth::DistributedMesh& distributed,
+  const std::vector<polysmooth::AutoOutcome>& outcomes)
+{
+  std::vector<double> residuals(outcomes.size(), std::numeric_limits<double>::quiet_NaN());
+  for (size_t p = 0; p < outcomes.size(); ++p)
+  {
+    if (outcomes[p].Fitted)
+    {
+      residuals[p] = outcomes[p].Residual;
+    }
+  }
+  vtkIdType count = 0;
+  double median = 0.0;
+  if (distributed.IsParallel())
+  {
+    double mean, rms, largest;
+    distributed.Statistics(residuals, 50, count, mean, rms, largest, median);
+    return count > 0 ? median : 0.0;
+  }
+  std::vector<double> finite;
+  for (const double r : residuals)
+  {
+    if (std::isfinite(r))
+    {
+      finite.push_back(r);
+    }
+  }
+  if (finite.empty())
+  {
+    return 0.0;
+  }
+  const size_t k = (finite.size() + 1) / 2 - 1;
+  std::nth_element(finite.begin(), finite.begin() + k, finite.end());
+  return finite[k];
+}
+
 // Fits to the input's positions in the Auto preset's smooth branch.
 constexpr int AutoIterations = 4;
 
@@ -737,6 +774,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   this->SharpBranchCovariance = 0.0;
   this->AutoBranch = NO_BRANCH;
   this->EstimatedNoiseLevel = 0.0;
+  this->AutoKernelWidth = 0.0;
 
   // The convergence table always has its columns, even when nothing runs.
   const char* columnNames[] = { "Iteration", "Width", "MeanDisplacement", "MaxDisplacement",
@@ -888,6 +926,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   polysmooth::AutoSettings autoSettings;
   polysmooth::NormalFilterSettings autoFilter;
   std::vector<polysmooth::AutoOutcome> autoOutcomes;
+  std::vector<double> probe(autoPreset ? original.size() : 0);
   // Auto: AutoIterations fits to the input's positions, then one to the current positions.
   const int iterations = autoPreset ? AutoIterations + 1 : this->NumberOfIterations;
   if (autoPreset)
@@ -939,41 +978,33 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       if (iteration == 0)
       {
         // The noise level: the median fit residual, which bounds the later moves.
-        std::vector<double> residuals(autoOutcomes.size(), std::numeric_limits<double>::quiet_NaN());
-        for (size_t p = 0; p < autoOutcomes.size(); ++p)
+        const double narrow = MedianResidual(distributed, autoOutcomes);
+        // How far to smooth: the wider kernel (sigma 3 over 9 rings) when its median residual
+        // exceeds the narrower one's by less than 5 %, what the fewer degrees of freedom per
+        // point explain for pure noise (3.5 to 4.4 % on the synthetic panel); more means the
+        // wider fit leaves shape in the residual (15 to 54 % on the smooth development files).
+        polysmooth::AutoSettings wide = autoSettings;
+        wide.WeightSigma = 3.0;
+        wide.Width = 9;
+        std::vector<polysmooth::AutoOutcome> wideOutcomes;
+        autoIteration.Run(topology, original.data(), current.data(), probe.data(), movable.data(),
+          autoFilter, wide, wideOutcomes);
+        const double wider = MedianResidual(distributed, wideOutcomes);
+        this->AutoKernelWidth = autoSettings.WeightSigma;
+        if (wider <= 1.05 * narrow)
         {
-          if (autoOutcomes[p].Fitted)
+          autoSettings = wide;
+          next.swap(probe);
+          autoOutcomes.swap(wideOutcomes);
+          for (size_t p = 0; p < autoOutcomes.size(); ++p)
           {
-            residuals[p] = autoOutcomes[p].Residual;
+            residual[p] = autoOutcomes[p].Residual;
+            neighborhoodSize[p] = autoOutcomes[p].NumberOfPoints;
+            failed[p] = movable[p] && !autoOutcomes[p].Fitted ? NotFitted : 0;
           }
+          this->AutoKernelWidth = wide.WeightSigma;
         }
-        vtkIdType count = 0;
-        double median = 0.0;
-        if (distributed.IsParallel())
-        {
-          double mean, rms, largest;
-          distributed.Statistics(residuals, 50, count, mean, rms, largest, median);
-        }
-        else
-        {
-          // The nearest-rank median, as Statistics() computes it over all ranks.
-          std::vector<double> finite;
-          for (const double r : residuals)
-          {
-            if (std::isfinite(r))
-            {
-              finite.push_back(r);
-            }
-          }
-          count = static_cast<vtkIdType>(finite.size());
-          if (count > 0)
-          {
-            const size_t k = (finite.size() + 1) / 2 - 1;
-            std::nth_element(finite.begin(), finite.begin() + k, finite.end());
-            median = finite[k];
-          }
-        }
-        this->EstimatedNoiseLevel = count > 0 && meanEdge > 0.0 ? median / meanEdge : 0.0;
+        this->EstimatedNoiseLevel = meanEdge > 0.0 ? narrow / meanEdge : 0.0;
         autoSettings.MaximumMove = std::max(2.0, 6.0 * this->EstimatedNoiseLevel);
       }
     }

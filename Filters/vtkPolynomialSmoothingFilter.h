@@ -459,6 +459,8 @@ public:
   vtkGetMacro(ResidualCovariance, double);
   vtkGetMacro(SmoothBranchCovariance, double);
   vtkGetMacro(SharpBranchCovariance, double);
+  /// The smooth branch's kernel width (Gaussian sigma) in mean edge lengths: 1.5 or 3.
+  vtkGetMacro(AutoKernelWidth, double);
   ///@}
 
 protected:
@@ -509,6 +511,7 @@ protected:
   double ResidualCovariance = 0.0;
   double SmoothBranchCovariance = 0.0;
   double SharpBranchCovariance = 0.0;
+  double AutoKernelWidth = 0.0;
   int AutoBranch = 0;
 
 private:
