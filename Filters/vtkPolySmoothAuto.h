@@ -103,9 +103,6 @@ public:
   vtkIdType FilteredNormals(
     const MeshTopology& topology, const double* current, const NormalFilterSettings& filter);
 
-  void Align(const MeshTopology& topology, const double* current, double* next,
-    const unsigned char* movable) const;
-
   const std::vector<double>& GetFaceNormals() const { return this->FaceNormals; }
 
 private:

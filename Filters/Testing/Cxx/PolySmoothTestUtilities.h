@@ -140,6 +140,58 @@ inline vtkSmartPointer<vtkPolyData> MakeHeightField(int nx, int ny, double h,
   return MakePolyData(points, polys);
 }
 
+// Closed cube [-1, 1]^3, n x n squares a side, each cut along alternating diagonals, shared
+// points merged, outward triangles.
+inline vtkSmartPointer<vtkPolyData> MakeCube(int n)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  std::map<std::array<long, 3>, vtkIdType> ids;
+  auto point = [&](double x, double y, double z) {
+    const std::array<long, 3> key = { std::lround(x * n), std::lround(y * n), std::lround(z * n) };
+    auto it = ids.find(key);
+    if (it != ids.end())
+    {
+      return it->second;
+    }
+    const vtkIdType id = points->InsertNextPoint(x, y, z);
+    ids[key] = id;
+    return id;
+  };
+  vtkNew<vtkCellArray> polys;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side : { -1, 1 })
+    {
+      // (a, b, normal) right-handed so that the faces point outwards.
+      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+      for (int i = 0; i < n; ++i)
+      {
+        for (int j = 0; j < n; ++j)
+        {
+          vtkIdType corner[4];
+          const int di[4] = { 0, 1, 1, 0 }, dj[4] = { 0, 0, 1, 1 };
+          for (int k = 0; k < 4; ++k)
+          {
+            double x[3];
+            x[axis] = side;
+            x[a] = -1.0 + 2.0 * (i + di[k]) / n;
+            x[b] = -1.0 + 2.0 * (j + dj[k]) / n;
+            corner[k] = point(x[0], x[1], x[2]);
+          }
+          if (side < 0)
+          {
+            std::swap(corner[1], corner[3]);
+          }
+          InsertQuad(polys, corner[0], corner[1], corner[2], corner[3], (i + j) % 2 != 0);
+        }
+      }
+    }
+  }
+  return MakePolyData(points, polys);
+}
+
+
 /// Geodesic sphere: an icosahedron subdivided @p levels times, projected on radius @p radius,
 /// outward-facing triangles. Level 4 has 2562 points, level 5 has 10242.
 inline vtkSmartPointer<vtkPolyData> MakeSphere(double radius, int levels,

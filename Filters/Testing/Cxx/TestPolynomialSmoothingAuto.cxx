@@ -201,52 +201,7 @@ void TestSphere(Checker& check)
 void TestCube(Checker& check)
 {
   // A cube of 12 x 12 squares a side, noised along the faces' own normals.
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> polys;
-  const int n = 12;
-  // Six height fields of the cube's faces, merged by position.
-  std::vector<std::array<double, 3>> xyz;
-  auto id = [&](double x, double y, double z) {
-    for (size_t k = 0; k < xyz.size(); ++k)
-    {
-      if (std::abs(xyz[k][0] - x) + std::abs(xyz[k][1] - y) + std::abs(xyz[k][2] - z) < 1e-9)
-      {
-        return static_cast<vtkIdType>(k);
-      }
-    }
-    xyz.push_back({ x, y, z });
-    return static_cast<vtkIdType>(points->InsertNextPoint(x, y, z));
-  };
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int side : { -1, 1 })
-    {
-      const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-      for (int i = 0; i < n; ++i)
-      {
-        for (int j = 0; j < n; ++j)
-        {
-          vtkIdType corner[4];
-          const int di[4] = { 0, 1, 1, 0 }, dj[4] = { 0, 0, 1, 1 };
-          for (int k = 0; k < 4; ++k)
-          {
-            double x[3];
-            x[axis] = side;
-            x[a] = -1.0 + 2.0 * (i + di[k]) / n;
-            x[b] = -1.0 + 2.0 * (j + dj[k]) / n;
-            corner[k] = id(x[0], x[1], x[2]);
-          }
-          if (side < 0)
-          {
-            std::swap(corner[1], corner[3]);
-          }
-          InsertQuad(polys, corner[0], corner[1], corner[2], corner[3], (i + j) % 2 != 0);
-        }
-      }
-    }
-  }
-  auto clean = MakePolyData(points, polys);
+  auto clean = MakeCube(12);
   const double edge = MeanEdge(clean);
   const auto outward = [](const double* x, double* d) {
     for (int a = 0; a < 3; ++a)
