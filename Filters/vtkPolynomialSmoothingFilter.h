@@ -96,6 +96,27 @@
  * AutomaticParameters takes the median fit residual over the owned points of all ranks, the
  * serial estimate.
  *
+ * Auto preset (SetPresetToAuto(); the default of the polysmooth command and of the ParaView
+ * proxy, while this class keeps the paper's defaults: a default-constructed filter runs the
+ * paper's method). Every setting is chosen from the input; the order, widths, iterations,
+ * erosion angle, BoundarySmoothing and the robust knobs are not used. Two branches run and one
+ * is kept:
+ *  - smooth: four iterations that each relax the vertices tangentially and move them along
+ *    their filtered normals onto Gaussian-weighted order-2 polynomials fitted to the *input's*
+ *    positions of their eroded (45 degrees, face-based, connected) neighbourhoods, then one
+ *    narrow fit to the current positions. Fitting the input every iteration is what keeps a
+ *    wide fit from drifting: iterating a fit to its own output repeats the smoothing. The
+ *    kernel is 1.5 mean edge lengths over 5 rings, or 3 over 9 rings when that wider kernel's
+ *    median residual stays within 5 % of the narrow one's (GetAutoKernelWidth()). Boundary
+ *    vertices are fitted too; the noise level (GetEstimatedNoiseLevel(), the median fit
+ *    residual) bounds the moves; closed surfaces get their volume back;
+ *  - sharp: the Robust preset with boundary smoothing;
+ *  - the branch whose residual (input - output along the output's normals) is the whiter, with
+ *    the smaller lag-one covariance between neighbouring vertices, is kept (GetAutoBranch(),
+ *    GetSmoothBranchCovariance(), GetSharpBranchCovariance(); field data "AutoBranch",
+ *    "EstimatedNoiseLevel", "ResidualCovariance").
+ * docs/design.md ("The Auto preset") gives the measurements behind each choice.
+ *
  * The vertex loop runs with vtkSMPTools; Jacobi results do not depend on the number of threads.
  * Gauss-Seidel updates, where each vertex sees the newest positions of the vertices before it,
  * run on one thread.
@@ -251,7 +272,8 @@ public:
 
   ///@{
   /**
-   * The method's preset, PAPER (default) or ROBUST; other values are clamped. The presets
+   * The method's preset, PAPER (default), ROBUST or AUTO (see above); other values are
+   * clamped. Under AUTO the ten knobs below keep the paper's values and are not used. The presets
    * differ in ten knobs: PAPER has order 3, 10 iterations, EndWidth 2, no AlignmentPasses,
    * AlignAlongMedianNormal on and NormalFiltering, FaceBasedErosion, ConnectedErosion,
    * MultiSurfaceUpdate and PreserveVolume off (the paper's method and settings, the
