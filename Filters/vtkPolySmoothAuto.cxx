@@ -288,20 +288,7 @@ void ResidualCovarianceSums(const MeshTopology& topology, const std::vector<doub
 
 void AutoIteration::Initialize(const MeshTopology& topology)
 {
-  this->Neighborhoods.Build(topology);
-}
-
-vtkIdType AutoIteration::FilteredNormals(
-  const MeshTopology& topology, const double* current, const NormalFilterSettings& filter)
-{
-  const vtkIdType degenerate = ComputeFaceNormals(topology, current, this->FaceNormals);
-  FilterFaceNormals(topology, this->Neighborhoods, current, filter, this->FaceNormals);
-  const size_t size = 3 * static_cast<size_t>(topology.GetNumberOfPoints());
-  this->VertexNormals.resize(size);
-  this->MedianNormals.resize(size);
-  ComputeVertexNormals(topology, current, this->FaceNormals.data(), this->VertexNormals.data(),
-    this->MedianNormals.data());
-  return degenerate;
+  this->Normals.Initialize(topology);
 }
 
 vtkIdType AutoIteration::Run(const MeshTopology& topology, const double* input,
@@ -309,8 +296,18 @@ vtkIdType AutoIteration::Run(const MeshTopology& topology, const double* input,
   const NormalFilterSettings& filter, const AutoSettings& settings,
   std::vector<AutoOutcome>& outcomes)
 {
+  const vtkIdType degenerate = this->Normals.FilteredNormals(topology, current, filter);
+  this->Move(topology, input, current, next, movable, settings, outcomes);
+  return degenerate;
+}
+
+void AutoIteration::Move(const MeshTopology& topology, const double* input,
+  const double* current, double* next, const unsigned char* movable,
+  const AutoSettings& settings, std::vector<AutoOutcome>& outcomes)
+{
   const vtkIdType numPoints = topology.GetNumberOfPoints();
-  const vtkIdType degenerate = this->FilteredNormals(topology, current, filter);
+  const double* faceNormals = this->Normals.GetFaceNormals().data();
+  const double* normals = this->Normals.GetVertexNormals().data();
   outcomes.assign(static_cast<size_t>(numPoints), AutoOutcome());
   const double* data = settings.FitToInput ? input : current;
   if (settings.Tangential > 0.0)
@@ -323,7 +320,7 @@ vtkIdType AutoIteration::Run(const MeshTopology& topology, const double* input,
     this->Scratch.assign(current, current + 3 * numPoints);
     const double* fitted = current;
     double* relaxed = this->Scratch.data();
-    const double* vn = this->VertexNormals.data();
+    const double* vn = normals;
     vtkSMPTools::For(0, numPoints, 1024, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
@@ -357,7 +354,6 @@ vtkIdType AutoIteration::Run(const MeshTopology& topology, const double* input,
     });
   }
   const double* start = settings.Tangential > 0.0 ? this->Scratch.data() : current;
-  const double* normals = this->VertexNormals.data();
   vtkSMPThreadLocal<AutoVertexUpdater> updaters;
   vtkSMPTools::For(0, numPoints, 1024, [&](vtkIdType begin, vtkIdType end) {
     AutoVertexUpdater& updater = updaters.Local();
@@ -370,11 +366,10 @@ vtkIdType AutoIteration::Run(const MeshTopology& topology, const double* input,
         std::copy(current + 3 * i, current + 3 * i + 3, x);
         continue;
       }
-      outcomes[i] = updater.Update(topology, start, data, this->FaceNormals.data(),
-        normals + 3 * i, i, settings, x);
+      outcomes[i] = updater.Update(
+        topology, start, data, faceNormals, normals + 3 * i, i, settings, x);
     }
   });
-  return degenerate;
 }
 
 } // namespace polysmooth

@@ -95,21 +95,21 @@ class AutoIteration
 public:
   void Initialize(const MeshTopology& topology);
 
+  /// Filtered normals of @p current (RobustIteration::FilteredNormals), then Move().
   vtkIdType Run(const MeshTopology& topology, const double* input, const double* current,
     double* next, const unsigned char* movable, const NormalFilterSettings& filter,
     const AutoSettings& settings, std::vector<AutoOutcome>& outcomes);
 
-  /// Filtered face normals of @p current and the vertex and median normals they give.
-  vtkIdType FilteredNormals(
-    const MeshTopology& topology, const double* current, const NormalFilterSettings& filter);
-
-  const std::vector<double>& GetFaceNormals() const { return this->FaceNormals; }
+  /**
+   * The iteration's moves from @p current into @p next with the normals of the last Run() (of
+   * the same @p current): another setting tried on the same iteration.
+   */
+  void Move(const MeshTopology& topology, const double* input, const double* current,
+    double* next, const unsigned char* movable, const AutoSettings& settings,
+    std::vector<AutoOutcome>& outcomes);
 
 private:
-  FaceNeighborhoods Neighborhoods;
-  std::vector<double> FaceNormals;
-  std::vector<double> VertexNormals;
-  std::vector<double> MedianNormals;
+  RobustIteration Normals; // the filtered normals, as in the robust mode
   std::vector<double> Scratch;
 };
 

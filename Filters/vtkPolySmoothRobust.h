@@ -204,11 +204,14 @@ public:
   const std::vector<double>& GetFaceNormals() const { return this->FaceNormals; }
   const std::vector<double>& GetVertexNormals() const { return this->VertexNormals; }
 
-private:
-  // Face normals of @p current after @p filter's passes, and the vertex and median normals
-  // they give (one pass); returns the number of degenerate faces.
+  /**
+   * Face normals of @p current after @p filter's passes, and the vertex and median normals they
+   * give (one pass); returns the number of degenerate faces. (The Auto preset's frames too.)
+   */
   vtkIdType FilteredNormals(
     const MeshTopology& topology, const double* current, const NormalFilterSettings& filter);
+
+private:
 
   FaceNeighborhoods Neighborhoods;
   std::vector<double> FaceNormals;

@@ -967,14 +967,17 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         autoSettings.WeightSigma = 0.0;
         autoSettings.Tangential = 0.0;
       }
+      const auto storeAutoOutcomes = [&]() {
+        for (size_t p = 0; p < autoOutcomes.size(); ++p)
+        {
+          residual[p] = autoOutcomes[p].Residual;
+          neighborhoodSize[p] = autoOutcomes[p].NumberOfPoints;
+          failed[p] = movable[p] && !autoOutcomes[p].Fitted ? NotFitted : 0;
+        }
+      };
       degenerate = autoIteration.Run(topology, original.data(), current.data(), next.data(),
         movable.data(), autoFilter, autoSettings, autoOutcomes);
-      for (size_t p = 0; p < autoOutcomes.size(); ++p)
-      {
-        residual[p] = autoOutcomes[p].Residual;
-        neighborhoodSize[p] = autoOutcomes[p].NumberOfPoints;
-        failed[p] = movable[p] && !autoOutcomes[p].Fitted ? NotFitted : 0;
-      }
+      storeAutoOutcomes();
       if (iteration == 0)
       {
         // The noise level: the median fit residual, which bounds the later moves.
@@ -987,8 +990,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         wide.WeightSigma = 3.0;
         wide.Width = 9;
         std::vector<polysmooth::AutoOutcome> wideOutcomes;
-        autoIteration.Run(topology, original.data(), current.data(), probe.data(), movable.data(),
-          autoFilter, wide, wideOutcomes);
+        autoIteration.Move(topology, original.data(), current.data(), probe.data(),
+          movable.data(), wide, wideOutcomes);
         const double wider = MedianResidual(distributed, wideOutcomes);
         this->AutoKernelWidth = autoSettings.WeightSigma;
         if (wider <= 1.05 * narrow)
@@ -996,12 +999,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
           autoSettings = wide;
           next.swap(probe);
           autoOutcomes.swap(wideOutcomes);
-          for (size_t p = 0; p < autoOutcomes.size(); ++p)
-          {
-            residual[p] = autoOutcomes[p].Residual;
-            neighborhoodSize[p] = autoOutcomes[p].NumberOfPoints;
-            failed[p] = movable[p] && !autoOutcomes[p].Fitted ? NotFitted : 0;
-          }
+          storeAutoOutcomes();
           this->AutoKernelWidth = wide.WeightSigma;
         }
         this->EstimatedNoiseLevel = meanEdge > 0.0 ? narrow / meanEdge : 0.0;
