@@ -394,7 +394,7 @@ int vtkMeshCurvatures::RequestData(vtkInformation* vtkNotUsed(request),
   }
   // Distributed: the canonically numbered piece, owned points, global counts.
   polysmooth::DistributedMesh distributed;
-  input = distributed.Initialize(input, this);
+  input = distributed.Initialize(input, this, this->Method == FITTED ? this->FitWidth + 1 : 1);
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
   output->GetCellData()->PassData(input->GetCellData());
@@ -416,6 +416,7 @@ int vtkMeshCurvatures::RequestData(vtkInformation* vtkNotUsed(request),
     }
     this->NumberOfBoundaryVertices = distributed.SumCount(counts[0]);
     this->NumberOfUndefinedVertices = distributed.SumCount(counts[1]);
+    distributed.RemoveAddedCells(output); // the input piece's points and cells only
     return 1;
   };
 
@@ -529,10 +530,10 @@ int vtkMeshCurvatures::RequestData(vtkInformation* vtkNotUsed(request),
 int vtkMeshCurvatures::RequestUpdateExtent(vtkInformation* request,
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // Distributed: fitted rings up to FitWidth + 1 (growth fallback) and all faces of their points.
+  // Distributed: one ghost level says which rank owns the points pieces share; the filter
+  // fetches the fitted rings (up to FitWidth + 1, the growth fallback) itself.
   this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
-  polysmooth::RequestGhostLevels(
-    inputVector, outputVector, this->Method == FITTED ? this->FitWidth + 2 : 1);
+  polysmooth::RequestGhostLevels(inputVector, outputVector, 1);
   return 1;
 }
 

@@ -66,8 +66,9 @@
  * The point loop runs with vtkSMPTools; results do not depend on the number of threads.
  *
  * Distributed (pvbatch, pvserver under MPI): each rank computes the points it owns of its piece
- * and gives the serial values; the filter asks upstream for FitWidth + 2 ghost levels (FITTED)
- * or 1 (ONE_RING), and NumberOfBoundaryVertices and NumberOfUndefinedVertices count the owned
+ * and gives the serial values; the filter asks upstream for 1 ghost level and fetches the faces
+ * of the rings it reads (FitWidth + 1 when FITTED) from the ranks that own them, and
+ * NumberOfBoundaryVertices and NumberOfUndefinedVertices count the owned
  * points of all ranks. Ghost points keep whatever their partial neighbourhood gives; the piece
  * is renumbered by global ids (see vtkPolynomialSmoothingFilter).
  *

@@ -34,6 +34,7 @@ namespace {
 // Tags of the point-to-point messages (any value unlikely to clash with the pipeline's own).
 constexpr int SetupTag = 9187301;
 constexpr int ValuesTag = 9187302;
+constexpr int LayersTag = 9187303; // and the next
 
 // Blocking pairwise exchange with every partner, in increasing partner rank; of each pair the
 // lower rank sends first. Every rank visits its pairs in the same global (min, max) order, so the
@@ -76,8 +77,8 @@ void PairwiseExchange(vtkMultiProcessController* controller, const std::vector<i
   }
 }
 
-// Copy of @p src whose tuple k is tuple order[k] of the source, every array, same active
-// attributes.
+// Copy of @p src whose tuple k is tuple order[k] of the source (zeros where order[k] < 0), every
+// array, same active attributes.
 void PermuteAttributes(
   vtkDataSetAttributes* src, vtkDataSetAttributes* dst, const std::vector<vtkIdType>& order)
 {
@@ -91,7 +92,22 @@ void PermuteAttributes(
     out->SetName(in->GetName());
     out->SetNumberOfComponents(in->GetNumberOfComponents());
     out->SetNumberOfTuples(static_cast<vtkIdType>(order.size()));
-    if (!order.empty())
+    if (std::any_of(order.begin(), order.end(), [](vtkIdType k) { return k < 0; }))
+    {
+      // Tuples of points and cells the piece did not have (CompleteLayers): zeros.
+      if (vtkDataArray* values = vtkDataArray::SafeDownCast(out))
+      {
+        values->Fill(0.0);
+      }
+      for (size_t k = 0; k < order.size(); ++k)
+      {
+        if (order[k] >= 0)
+        {
+          out->SetTuple(static_cast<vtkIdType>(k), order[k], in);
+        }
+      }
+    }
+    else if (!order.empty())
     {
       in->GetTuples(ids, out);
     }
@@ -111,8 +127,8 @@ void PermuteAttributes(
 // their sorted point global ids without global cell ids), each cell type on its own. Points
 // sharing a global id are merged into one (the owned copy if there is one), cells sharing a
 // global cell id likewise: ghost layers met from two sides can bring a point or cell twice.
-vtkSmartPointer<vtkPolyData> Renumber(
-  vtkPolyData* input, const std::vector<vtkIdType>& gids, vtkIdType& merged)
+vtkSmartPointer<vtkPolyData> Renumber(vtkPolyData* input, const std::vector<vtkIdType>& gids,
+  vtkIdType& merged, std::vector<vtkIdType>& order, std::vector<vtkIdType>& cellOrder)
 {
   const vtkIdType numInput = input->GetNumberOfPoints();
   std::vector<vtkIdType> sorted(static_cast<size_t>(numInput));
@@ -123,7 +139,7 @@ vtkSmartPointer<vtkPolyData> Renumber(
   auto isGhost = [](vtkUnsignedCharArray* ghosts, vtkIdType id, unsigned char flag) {
     return ghosts && (ghosts->GetValue(id) & flag) != 0;
   };
-  std::vector<vtkIdType> order; // representative input point of each output point
+  order.clear(); // representative input point of each output point
   std::vector<vtkIdType> newId(sorted.size());
   for (size_t k = 0; k < sorted.size();)
   {
@@ -166,7 +182,7 @@ vtkSmartPointer<vtkPolyData> Renumber(
   {
     cellIds = nullptr;
   }
-  std::vector<vtkIdType> cellOrder;
+  cellOrder.clear(); // input cell of each output cell
   vtkIdType first = 0; // id of the block's first cell: verts, lines, polys, strips
   vtkCellArray* blocks[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(),
     input->GetStrips() };
@@ -236,6 +252,414 @@ vtkSmartPointer<vtkPolyData> Renumber(
   out->GetFieldData()->ShallowCopy(input->GetFieldData());
   return out;
 }
+// The faces (polygons and strips) of a piece over its distinct global point ids, which
+// CompleteLayers grows by the faces other ranks own.
+struct Shell
+{
+  std::vector<vtkIdType> Gid;               // per distinct point
+  std::vector<double> Xyz;                  // per distinct point
+  std::vector<unsigned char> Owned;         // per distinct point: some copy is not a ghost
+  std::unordered_map<vtkIdType, vtkIdType> Index; // global id -> distinct point
+  std::vector<std::vector<vtkIdType>> Incident;   // per distinct point: its faces
+  std::vector<std::vector<vtkIdType>> Faces;      // per face: its distinct points
+  std::vector<unsigned char> Block;         // per face: 2 polygon, 3 strip
+  std::vector<unsigned char> OwnedFace;     // per face: not a ghost cell of the piece
+  std::vector<vtkIdType> FaceGid;           // per face: global cell id, or -1
+
+  vtkIdType AddPoint(vtkIdType gid, const double xyz[3], bool owned)
+  {
+    auto found = this->Index.emplace(gid, static_cast<vtkIdType>(this->Gid.size()));
+    if (found.second)
+    {
+      this->Gid.push_back(gid);
+      this->Xyz.insert(this->Xyz.end(), xyz, xyz + 3);
+      this->Owned.push_back(owned ? 1 : 0);
+      this->Incident.emplace_back();
+    }
+    else if (owned)
+    {
+      this->Owned[found.first->second] = 1;
+    }
+    return found.first->second;
+  }
+
+  void AddFace(std::vector<vtkIdType> points, unsigned char block, bool owned, vtkIdType gid)
+  {
+    const vtkIdType f = static_cast<vtkIdType>(this->Faces.size());
+    for (size_t k = 0; k < points.size(); ++k)
+    {
+      if (std::find(points.begin(), points.begin() + k, points[k]) == points.begin() + k)
+      {
+        this->Incident[points[k]].push_back(f);
+      }
+    }
+    this->Faces.push_back(std::move(points));
+    this->Block.push_back(block);
+    this->OwnedFace.push_back(owned ? 1 : 0);
+    this->FaceGid.push_back(gid);
+  }
+
+  // Whether the piece has a face of that block on the same global points already.
+  bool HasFace(const std::vector<vtkIdType>& points, unsigned char block) const
+  {
+    std::vector<vtkIdType> key(points), other;
+    std::sort(key.begin(), key.end());
+    for (vtkIdType f : this->Incident[points[0]])
+    {
+      if (this->Block[f] != block || this->Faces[f].size() != points.size())
+      {
+        continue;
+      }
+      other = this->Faces[f];
+      std::sort(other.begin(), other.end());
+      if (other == key)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+// Collective. The piece @p input (global point ids @p gids, one per input point) grown, in
+// @p rounds rounds, by the faces other ranks own, until every point within rounds - 1 rings of
+// an owned point has all its faces: round k asks every rank for its owned faces around the
+// points k - 1 rings from the owned ones (rings counted over the faces the piece has by then,
+// which are exact up to k - 1 rings once the rounds before are done). This is what
+// vtkGhostCellsGenerator should give with that many levels, and does not always give in VTK 9.2
+// where three or more pieces meet. Returns nullptr when this rank gains no face; otherwise the input
+// with the new points and faces appended (ghosts: DUPLICATEPOINT, DUPLICATECELL; their other
+// point and cell values zero) and @p addedCells flags the new cells.
+vtkSmartPointer<vtkPolyData> CompleteLayers(vtkMultiProcessController* controller,
+  vtkPolyData* input, const std::vector<vtkIdType>& gids, int rounds,
+  std::vector<unsigned char>& addedCells)
+{
+  const int size = controller->GetNumberOfProcesses();
+  const int me = controller->GetLocalProcessId();
+  const vtkIdType numInput = input ? input->GetNumberOfPoints() : 0;
+  vtkUnsignedCharArray* pointGhosts = input ? input->GetPointGhostArray() : nullptr;
+  vtkUnsignedCharArray* cellGhosts = input ? input->GetCellGhostArray() : nullptr;
+  vtkDataArray* cellIds = input ? input->GetCellData()->GetGlobalIds() : nullptr;
+  if (cellIds && cellIds->GetNumberOfComponents() != 1)
+  {
+    cellIds = nullptr;
+  }
+
+  Shell shell;
+  std::vector<vtkIdType> distinct(static_cast<size_t>(numInput));
+  for (vtkIdType p = 0; p < numInput; ++p)
+  {
+    double xyz[3];
+    input->GetPoint(p, xyz);
+    const bool ghost =
+      pointGhosts && (pointGhosts->GetValue(p) & vtkDataSetAttributes::DUPLICATEPOINT);
+    distinct[p] = shell.AddPoint(gids[p], xyz, !ghost);
+  }
+  const vtkIdType numDistinct = static_cast<vtkIdType>(shell.Gid.size());
+  vtkCellArray* blocks[2] = { input ? input->GetPolys() : nullptr,
+    input ? input->GetStrips() : nullptr };
+  vtkIdType first = input ? input->GetNumberOfVerts() + input->GetNumberOfLines() : 0;
+  for (int b = 0; b < 2; ++b)
+  {
+    const vtkIdType numCells = blocks[b] ? blocks[b]->GetNumberOfCells() : 0;
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      blocks[b]->GetCellAtId(c, npts, pts);
+      if (npts < 1)
+      {
+        continue;
+      }
+      std::vector<vtkIdType> points(static_cast<size_t>(npts));
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        points[k] = distinct[pts[k]];
+      }
+      const vtkIdType cell = first + c;
+      const bool ghost =
+        cellGhosts && (cellGhosts->GetValue(cell) & vtkDataSetAttributes::DUPLICATECELL);
+      shell.AddFace(std::move(points), static_cast<unsigned char>(2 + b), !ghost,
+        cellIds ? static_cast<vtkIdType>(cellIds->GetTuple1(cell)) : -1);
+    }
+    first += numCells;
+  }
+  const vtkIdType numFaces = static_cast<vtkIdType>(shell.Faces.size());
+
+  std::vector<unsigned char> asked(static_cast<size_t>(numDistinct), 0);
+  long long gained = 0;
+  for (int round = 1; round <= rounds; ++round)
+  {
+    // Rings from the owned points, over the faces the piece has now.
+    const vtkIdType n = static_cast<vtkIdType>(shell.Gid.size());
+    asked.resize(static_cast<size_t>(n), 0);
+    std::vector<int> distance(static_cast<size_t>(n), -1);
+    std::vector<vtkIdType> front;
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      if (shell.Owned[p])
+      {
+        distance[p] = 0;
+        front.push_back(p);
+      }
+    }
+    for (int ring = 1; ring < round && !front.empty(); ++ring)
+    {
+      std::vector<vtkIdType> next;
+      for (vtkIdType p : front)
+      {
+        for (vtkIdType f : shell.Incident[p])
+        {
+          for (vtkIdType q : shell.Faces[f])
+          {
+            if (distance[q] < 0)
+            {
+              distance[q] = ring;
+              next.push_back(q);
+            }
+          }
+        }
+      }
+      front.swap(next);
+    }
+    std::vector<vtkIdType> request;
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      if (distance[p] >= 0 && !asked[p])
+      {
+        asked[p] = 1;
+        request.push_back(shell.Gid[p]);
+      }
+    }
+    std::vector<vtkIdType> lengths(static_cast<size_t>(size), 0);
+    const vtkIdType myLength = static_cast<vtkIdType>(request.size());
+    controller->AllGather(&myLength, lengths.data(), 1);
+    std::vector<vtkIdType> offsets(static_cast<size_t>(size) + 1, 0);
+    std::partial_sum(lengths.begin(), lengths.end(), offsets.begin() + 1);
+    if (offsets[size] == 0)
+    {
+      break; // every piece holds all it can reach
+    }
+    std::vector<vtkIdType> requests(static_cast<size_t>(std::max<vtkIdType>(offsets[size], 1)));
+    controller->AllGatherV(
+      request.data(), requests.data(), myLength, lengths.data(), offsets.data());
+
+    // Answers: the faces this rank owns around the points each other rank asked for, as
+    // (block, size, global cell id, global point ids...) and the points' coordinates.
+    std::vector<std::vector<vtkIdType>> replyIds(static_cast<size_t>(size));
+    std::vector<std::vector<double>> replyXyz(static_cast<size_t>(size));
+    std::vector<int> sentTo(static_cast<size_t>(numFaces), -1);
+    for (int s = 0; s < size; ++s)
+    {
+      if (s == me)
+      {
+        continue;
+      }
+      for (vtkIdType k = offsets[s]; k < offsets[s + 1]; ++k)
+      {
+        auto it = shell.Index.find(requests[k]);
+        if (it == shell.Index.end())
+        {
+          continue;
+        }
+        for (vtkIdType f : shell.Incident[it->second])
+        {
+          if (f >= numFaces || !shell.OwnedFace[f] || sentTo[f] == s)
+          {
+            continue;
+          }
+          sentTo[f] = s;
+          const std::vector<vtkIdType>& points = shell.Faces[f];
+          replyIds[s].push_back(shell.Block[f]);
+          replyIds[s].push_back(static_cast<vtkIdType>(points.size()));
+          replyIds[s].push_back(shell.FaceGid[f]);
+          for (vtkIdType q : points)
+          {
+            replyIds[s].push_back(shell.Gid[q]);
+            replyXyz[s].insert(
+              replyXyz[s].end(), shell.Xyz.begin() + 3 * q, shell.Xyz.begin() + 3 * (q + 1));
+          }
+        }
+      }
+    }
+    // counts[2 (r size + s) + j]: lengths of rank r's answer to rank s (ids, coordinates).
+    std::vector<long long> mine(static_cast<size_t>(2 * size * size), 0), counts(mine.size(), 0);
+    for (int s = 0; s < size; ++s)
+    {
+      mine[2 * (static_cast<size_t>(me) * size + s)] = static_cast<long long>(replyIds[s].size());
+      mine[2 * (static_cast<size_t>(me) * size + s) + 1] =
+        static_cast<long long>(replyXyz[s].size());
+    }
+    controller->AllReduce(
+      mine.data(), counts.data(), static_cast<vtkIdType>(mine.size()), vtkCommunicator::SUM_OP);
+    std::vector<int> partners;
+    std::vector<vtkIdType> sendIds, recvIds, sendXyz, recvXyz;
+    for (int r = 0; r < size; ++r)
+    {
+      const size_t out = 2 * (static_cast<size_t>(me) * size + r);
+      const size_t in = 2 * (static_cast<size_t>(r) * size + me);
+      if (r != me && (counts[out] > 0 || counts[in] > 0))
+      {
+        partners.push_back(r);
+        sendIds.push_back(counts[out]);
+        sendXyz.push_back(counts[out + 1]);
+        recvIds.push_back(counts[in]);
+        recvXyz.push_back(counts[in + 1]);
+      }
+    }
+    std::vector<std::vector<vtkIdType>> gotIds(partners.size());
+    std::vector<std::vector<double>> gotXyz(partners.size());
+    PairwiseExchange<vtkIdType>(
+      controller, partners, sendIds, recvIds, LayersTag,
+      [&](size_t k) -> const std::vector<vtkIdType>& { return replyIds[partners[k]]; },
+      [&](size_t k, const std::vector<vtkIdType>& in) { gotIds[k] = in; });
+    PairwiseExchange<double>(
+      controller, partners, sendXyz, recvXyz, LayersTag + 1,
+      [&](size_t k) -> const std::vector<double>& { return replyXyz[partners[k]]; },
+      [&](size_t k, const std::vector<double>& in) { gotXyz[k] = in; });
+
+    for (size_t k = 0; k < partners.size(); ++k)
+    {
+      const std::vector<vtkIdType>& ids = gotIds[k];
+      const double* xyz = gotXyz[k].data();
+      for (size_t at = 0; at + 3 <= ids.size();)
+      {
+        const unsigned char block = static_cast<unsigned char>(ids[at]);
+        const size_t npts = static_cast<size_t>(ids[at + 1]);
+        const vtkIdType faceGid = ids[at + 2];
+        std::vector<vtkIdType> points(npts);
+        for (size_t j = 0; j < npts; ++j)
+        {
+          points[j] = shell.AddPoint(ids[at + 3 + j], xyz, false);
+          xyz += 3;
+        }
+        at += 3 + npts;
+        if (!shell.HasFace(points, block))
+        {
+          shell.AddFace(std::move(points), block, false, faceGid);
+          ++gained;
+        }
+      }
+    }
+  }
+  if (gained == 0)
+  {
+    return nullptr;
+  }
+
+  // The input, then the new points and faces.
+  const vtkIdType numPoints = numInput + static_cast<vtkIdType>(shell.Gid.size()) - numDistinct;
+  std::vector<vtkIdType> at(shell.Gid.size()); // distinct point -> point of the result
+  for (vtkIdType p = numInput - 1; p >= 0; --p)
+  {
+    at[distinct[p]] = p;
+  }
+  for (vtkIdType q = numDistinct; q < static_cast<vtkIdType>(shell.Gid.size()); ++q)
+  {
+    at[q] = numInput + (q - numDistinct);
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input && input->GetPoints() ? input->GetPoints()->GetDataType() : VTK_DOUBLE);
+  points->SetNumberOfPoints(numPoints);
+  for (vtkIdType p = 0; p < numInput; ++p)
+  {
+    points->SetPoint(p, input->GetPoint(p));
+  }
+  for (vtkIdType q = numDistinct; q < static_cast<vtkIdType>(shell.Gid.size()); ++q)
+  {
+    points->SetPoint(at[q], shell.Xyz.data() + 3 * q);
+  }
+  out->SetPoints(points);
+  std::vector<vtkIdType> order(static_cast<size_t>(numPoints), -1);
+  std::iota(order.begin(), order.begin() + numInput, 0);
+  PermuteAttributes(input->GetPointData(), out->GetPointData(), order);
+  vtkUnsignedCharArray* ghosts = out->GetPointGhostArray();
+  if (!ghosts)
+  {
+    ghosts = out->AllocatePointGhostArray();
+  }
+  vtkDataArray* outIds = out->GetPointData()->GetGlobalIds();
+  for (vtkIdType q = numDistinct; q < static_cast<vtkIdType>(shell.Gid.size()); ++q)
+  {
+    ghosts->SetValue(at[q], vtkDataSetAttributes::DUPLICATEPOINT);
+    outIds->SetTuple1(at[q], static_cast<double>(shell.Gid[q]));
+  }
+
+  std::vector<vtkIdType> cellOrder;
+  const vtkIdType numOther = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  for (vtkIdType c = 0; c < numOther; ++c)
+  {
+    cellOrder.push_back(c);
+  }
+  vtkSmartPointer<vtkCellArray> grown[2];
+  vtkIdType firstInput = numOther;
+  std::vector<vtkIdType> newCellGid;
+  for (int b = 0; b < 2; ++b)
+  {
+    grown[b] = vtkSmartPointer<vtkCellArray>::New();
+    if (blocks[b])
+    {
+      grown[b]->DeepCopy(blocks[b]);
+    }
+    const vtkIdType numCells = blocks[b] ? blocks[b]->GetNumberOfCells() : 0;
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      cellOrder.push_back(firstInput + c);
+    }
+    firstInput += numCells;
+    std::vector<vtkIdType> ids;
+    for (vtkIdType f = numFaces; f < static_cast<vtkIdType>(shell.Faces.size()); ++f)
+    {
+      if (shell.Block[f] != 2 + b)
+      {
+        continue;
+      }
+      ids.clear();
+      for (vtkIdType q : shell.Faces[f])
+      {
+        ids.push_back(at[q]);
+      }
+      grown[b]->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      cellOrder.push_back(-1);
+      newCellGid.push_back(shell.FaceGid[f]);
+    }
+  }
+  if (input->GetVerts())
+  {
+    out->SetVerts(input->GetVerts());
+  }
+  if (input->GetLines())
+  {
+    out->SetLines(input->GetLines());
+  }
+  out->SetPolys(grown[0]);
+  out->SetStrips(grown[1]);
+  PermuteAttributes(input->GetCellData(), out->GetCellData(), cellOrder);
+  vtkUnsignedCharArray* cellFlags = out->GetCellGhostArray();
+  if (!cellFlags)
+  {
+    cellFlags = out->AllocateCellGhostArray();
+  }
+  vtkDataArray* outCellIds = out->GetCellData()->GetGlobalIds();
+  addedCells.assign(cellOrder.size(), 0);
+  size_t added = 0;
+  for (size_t c = 0; c < cellOrder.size(); ++c)
+  {
+    if (cellOrder[c] < 0)
+    {
+      addedCells[c] = 1;
+      cellFlags->SetValue(static_cast<vtkIdType>(c), vtkDataSetAttributes::DUPLICATECELL);
+      if (outCellIds)
+      {
+        outCellIds->SetTuple1(static_cast<vtkIdType>(c), static_cast<double>(newCellGid[added]));
+      }
+      ++added;
+    }
+  }
+  out->GetFieldData()->ShallowCopy(input->GetFieldData());
+  return out;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -270,9 +694,11 @@ void RequestGhostLevels(
 }
 
 //------------------------------------------------------------------------------
-vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self)
+vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self, int rings)
 {
   this->Piece = nullptr;
+  this->AddedPoints.clear();
+  this->AddedCells.clear();
   this->Controller = nullptr;
   this->NumberOfProcesses = 1;
   this->LocalProcessId = 0;
@@ -304,7 +730,8 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self)
     }
     // Work on the canonically numbered piece from here on.
     vtkIdType merged = 0;
-    this->Piece = Renumber(input, gids, merged);
+    std::vector<vtkIdType> order, cellOrder;
+    this->Piece = Renumber(input, gids, merged, order, cellOrder);
     input = this->Piece;
     numPoints = input->GetNumberOfPoints();
     std::sort(gids.begin(), gids.end());
@@ -316,12 +743,13 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self)
   }
 
   // Owned and ghost points.
-  std::vector<unsigned char> ghost(static_cast<size_t>(numPoints), 0);
-  vtkUnsignedCharArray* ghosts = input ? input->GetPointGhostArray() : nullptr;
+  std::vector<unsigned char> ghost;
   std::vector<vtkIdType> ghostPoints;
-  if (ghosts)
-  {
-    for (vtkIdType p = 0; p < numPoints; ++p)
+  auto findGhosts = [&]() {
+    ghost.assign(static_cast<size_t>(numPoints), 0);
+    ghostPoints.clear();
+    vtkUnsignedCharArray* ghosts = input ? input->GetPointGhostArray() : nullptr;
+    for (vtkIdType p = 0; ghosts && p < numPoints; ++p)
     {
       if (ghosts->GetValue(p) & vtkDataSetAttributes::DUPLICATEPOINT)
       {
@@ -329,7 +757,8 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self)
         ghostPoints.push_back(p);
       }
     }
-  }
+  };
+  findGhosts();
 
   // Does any rank have ghosts, and does every rank with points have global ids?
   long long local[3] = { static_cast<long long>(ghostPoints.size()),
@@ -369,6 +798,46 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self)
            "piece is now processed alone and differs from the serial result near its borders.");
     this->Piece = nullptr;
     return original;
+  }
+
+  if (rings > 0)
+  {
+    // The faces within reach that the ghost layers lack, from the ranks that own them.
+    auto readIds = [](vtkPolyData* data) {
+      vtkDataArray* array = data ? data->GetPointData()->GetGlobalIds() : nullptr;
+      std::vector<vtkIdType> ids(static_cast<size_t>(array ? data->GetNumberOfPoints() : 0));
+      for (size_t p = 0; p < ids.size(); ++p)
+      {
+        ids[p] = static_cast<vtkIdType>(array->GetTuple1(static_cast<vtkIdType>(p)));
+      }
+      return ids;
+    };
+    std::vector<unsigned char> addedCells;
+    vtkSmartPointer<vtkPolyData> grown =
+      CompleteLayers(controller, original, readIds(original), rings + 1, addedCells);
+    if (grown)
+    {
+      gids = readIds(grown);
+      vtkIdType merged = 0;
+      std::vector<vtkIdType> order, cellOrder;
+      this->Piece = Renumber(grown, gids, merged, order, cellOrder);
+      input = this->Piece;
+      numPoints = input->GetNumberOfPoints();
+      std::sort(gids.begin(), gids.end());
+      gids.erase(std::unique(gids.begin(), gids.end()), gids.end());
+      const vtkIdType numOriginal = original->GetNumberOfPoints();
+      this->AddedPoints.resize(order.size());
+      for (size_t p = 0; p < order.size(); ++p)
+      {
+        this->AddedPoints[p] = order[p] >= numOriginal ? 1 : 0;
+      }
+      this->AddedCells.resize(cellOrder.size());
+      for (size_t c = 0; c < cellOrder.size(); ++c)
+      {
+        this->AddedCells[c] = addedCells[cellOrder[c]];
+      }
+      findGhosts();
+    }
   }
 
   // All ghost ids of all ranks.
@@ -508,6 +977,71 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self)
   }
   this->Recv.swap(recvLocal);
   return input;
+}
+
+//------------------------------------------------------------------------------
+void DistributedMesh::RemoveAddedCells(vtkPolyData* output) const
+{
+  if (this->AddedPoints.empty() || !output ||
+    output->GetNumberOfPoints() != static_cast<vtkIdType>(this->AddedPoints.size()) ||
+    output->GetNumberOfCells() != static_cast<vtkIdType>(this->AddedCells.size()))
+  {
+    return;
+  }
+  std::vector<vtkIdType> keep, newId(this->AddedPoints.size(), -1);
+  for (size_t p = 0; p < this->AddedPoints.size(); ++p)
+  {
+    if (!this->AddedPoints[p])
+    {
+      newId[p] = static_cast<vtkIdType>(keep.size());
+      keep.push_back(static_cast<vtkIdType>(p));
+    }
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(output->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(static_cast<vtkIdType>(keep.size()));
+  for (size_t k = 0; k < keep.size(); ++k)
+  {
+    points->SetPoint(static_cast<vtkIdType>(k), output->GetPoint(keep[k]));
+  }
+  result->SetPoints(points);
+  PermuteAttributes(output->GetPointData(), result->GetPointData(), keep);
+  std::vector<vtkIdType> cellKeep, mapped;
+  vtkIdType first = 0;
+  vtkCellArray* blocks[4] = { output->GetVerts(), output->GetLines(), output->GetPolys(),
+    output->GetStrips() };
+  vtkSmartPointer<vtkCellArray> kept[4];
+  for (int b = 0; b < 4; ++b)
+  {
+    kept[b] = vtkSmartPointer<vtkCellArray>::New();
+    const vtkIdType numCells = blocks[b] ? blocks[b]->GetNumberOfCells() : 0;
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      if (this->AddedCells[first + c])
+      {
+        continue;
+      }
+      vtkIdType npts;
+      const vtkIdType* pts;
+      blocks[b]->GetCellAtId(c, npts, pts);
+      mapped.resize(static_cast<size_t>(npts));
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        mapped[k] = newId[pts[k]];
+      }
+      kept[b]->InsertNextCell(npts, mapped.data());
+      cellKeep.push_back(first + c);
+    }
+    first += numCells;
+  }
+  result->SetVerts(kept[0]);
+  result->SetLines(kept[1]);
+  result->SetPolys(kept[2]);
+  result->SetStrips(kept[3]);
+  PermuteAttributes(output->GetCellData(), result->GetCellData(), cellKeep);
+  result->GetFieldData()->ShallowCopy(output->GetFieldData());
+  output->ShallowCopy(result);
 }
 
 //------------------------------------------------------------------------------

@@ -98,8 +98,21 @@ public:
    * as this object), finds its owned and ghost points and sets up the exchange. When the pieces
    * cannot be matched (no global point ids, a ghost id owned by no rank or by several) an error
    * is reported through @p self on every rank and the object works locally (IsParallel() false).
+   * With @p rings > 0 the piece is first completed: every point within @p rings rings of an
+   * owned point gets all its faces, fetched by global id from the ranks owning them where the
+   * ghost layers of the input fall short (vtkGhostCellsGenerator of VTK 9.2 does where three or
+   * more pieces meet, whatever the number of levels asked). The fetched points and cells are
+   * ghosts; RemoveAddedCells() takes them out of a result again. One ghost level upstream is
+   * then enough: it says which rank owns the points that pieces share.
    */
-  vtkPolyData* Initialize(vtkPolyData* input, vtkAlgorithm* self);
+  vtkPolyData* Initialize(vtkPolyData* input, vtkAlgorithm* self, int rings = 0);
+
+  /**
+   * Removes from @p output, a result numbered as the piece Initialize() returned, the points and
+   * cells that Initialize(..., rings) fetched from other ranks, so that it lists the points and
+   * cells of the input piece (canonically numbered) and nothing else. Nothing to do otherwise.
+   */
+  void RemoveAddedCells(vtkPolyData* output) const;
 
   /// True when running on several processes with a working exchange.
   bool IsParallel() const { return this->Controller != nullptr; }
@@ -182,6 +195,8 @@ private:
   std::vector<int> Partners;                // ranks sharing ghosts with this one, increasing
   std::vector<std::vector<vtkIdType>> Send; // per partner: owned local ids, requester's order
   std::vector<std::vector<vtkIdType>> Recv; // per partner: local ghost ids, in that order
+  std::vector<unsigned char> AddedPoints;   // per point of the piece: fetched by CompleteLayers
+  std::vector<unsigned char> AddedCells;    // per cell of the piece, likewise
 };
 
 } // namespace polysmooth

@@ -789,8 +789,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
 
   // Distributed: the canonically numbered piece, owned and ghost points, global figures.
+  // The piece is completed to the rings the iteration reads, whatever the ghost levels upstream.
   polysmooth::DistributedMesh distributed;
-  input = distributed.Initialize(input, this);
+  input = distributed.Initialize(input, this, this->GetNumberOfRingsRead());
 
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
@@ -821,6 +822,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         << input->GetNumberOfVerts() << " verts and " << input->GetNumberOfLines()
         << " lines): nothing to smooth; the output is the input.");
     }
+    distributed.RemoveAddedCells(output);
     return 1;
   }
   ReportTopology(this, topology, original);
@@ -1201,6 +1203,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       ? (sums[2] / sums[3]) / (meanEdge * meanEdge)
       : 0.0;
   }
+  distributed.RemoveAddedCells(output); // the input piece's points and cells only
   const bool aborted = distributed.Anywhere(this->GetAbortExecute() != 0);
   if (autoPreset && this->NumberOfIterationsRun > 0 && !aborted)
   {
@@ -1287,9 +1290,10 @@ vtkSmartPointer<vtkPolynomialSmoothingFilter> vtkPolynomialSmoothingFilter::RunS
 int vtkPolynomialSmoothingFilter::RequestUpdateExtent(vtkInformation* request,
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // Distributed: the rings a vertex reads, and all faces of their points.
+  // Distributed: one ghost level says which rank owns the points pieces share; the filter
+  // fetches the rest of the rings it reads itself (DistributedMesh::Initialize).
   this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
-  polysmooth::RequestGhostLevels(inputVector, outputVector, this->GetNumberOfRingsRead() + 1);
+  polysmooth::RequestGhostLevels(inputVector, outputVector, 1);
   return 1;
 }
 

@@ -92,7 +92,7 @@
  * (a Gauss-Seidel request is reported and run as Jacobi) and also applies the erosion widening
  * (MaximumErosionAngle). With all five off the results are exactly the paper mode's, to the
  * bit. The quality benchmark (QualityBenchmark/) measures both presets. Distributed, the normal
- * filtering widens the ghost layers the filter asks for by its number of passes, and
+ * filtering widens the rings the filter reads by its number of passes, and
  * AutomaticParameters takes the median fit residual over the owned points of all ranks, the
  * serial estimate.
  *
@@ -123,8 +123,11 @@
  *
  * Distributed (pvbatch, pvserver under MPI): on more than one process each rank smooths the
  * points it owns (not flagged DUPLICATEPOINT) of its piece and gives the serial result, to
- * rounding. The filter asks upstream for max(StartWidth, EndWidth) + 2 ghost levels (rings up to
- * width + 1, and every face of their points; vtkGhostCellsGenerator provides them), matches
+ * rounding. The filter asks upstream for 1 ghost level (vtkGhostCellsGenerator provides it; it
+ * says which rank owns the points pieces share), fetches from the ranks that own them all faces
+ * of the points within GetNumberOfRingsRead() rings of its owned points (by global point id:
+ * VTK 9.2's ghost cells generator leaves some out where three or more pieces meet, whatever the
+ * number of levels), matches
  * ghost points to their owners by global point ids and, after every iteration, gives the ghost
  * points the positions their owners computed. The convergence table, NumberOfUnmovedVertices and
  * "MeanEdgeLength" are global figures, the same on every rank; ghost arrays pass through.
@@ -447,8 +450,8 @@ public:
 
   /**
    * Rings of neighbours the update of a vertex reads: the widest width + 1, plus the passes of
-   * the normal filtering on the robust path. Distributed, the filter asks for one ghost level
-   * more.
+   * the normal filtering on the robust path (Auto: its sharp branch's). Distributed, every face
+   * of the points within these rings of an owned point is fetched to the piece.
    */
   int GetNumberOfRingsRead() const;
 

@@ -325,7 +325,8 @@ int vtkReflectionLinesFilter::RequestData(vtkInformation* vtkNotUsed(request),
 
   // Distributed: the canonically numbered piece (vtkPolySmoothDistributed.h).
   polysmooth::DistributedMesh distributed;
-  input = distributed.Initialize(input, this);
+  input = distributed.Initialize(
+    input, this, this->NormalSource == FITTED_NORMALS ? this->FitWidth + 1 : 1);
 
   // Per point, for the global counts: the reflection status (empty: no point has a value) and
   // whether the fitted normal fell back to the vertex normal.
@@ -476,6 +477,7 @@ int vtkReflectionLinesFilter::RequestData(vtkInformation* vtkNotUsed(request),
     this->NumberOfUndefinedPoints = distributed.SumCount(undefinedOwned);
     this->NumberOfUnfittedPoints = distributed.SumCount(unfittedOwned);
   }
+  distributed.RemoveAddedCells(output); // the input piece's points and cells only
   return 1;
 }
 
@@ -483,10 +485,10 @@ int vtkReflectionLinesFilter::RequestData(vtkInformation* vtkNotUsed(request),
 int vtkReflectionLinesFilter::RequestUpdateExtent(vtkInformation* request,
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // Distributed: fitted rings up to FitWidth + 1 (growth fallback) and all faces of their points.
+  // Distributed: one ghost level says which rank owns the points pieces share; the filter
+  // fetches the fitted rings (up to FitWidth + 1, the growth fallback) itself.
   this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
-  polysmooth::RequestGhostLevels(inputVector, outputVector,
-    this->NormalSource == FITTED_NORMALS ? this->FitWidth + 2 : 1);
+  polysmooth::RequestGhostLevels(inputVector, outputVector, 1);
   return 1;
 }
 

@@ -76,8 +76,8 @@
  * not depend on the number of threads.
  *
  * Distributed (pvbatch, pvserver under MPI): the values at the points a rank owns are the serial
- * ones; the filter asks upstream for FitWidth + 2 ghost levels (FITTED_NORMALS) or 1, and the
- * piece is renumbered by global ids (see vtkPolynomialSmoothingFilter). The counts
+ * ones; the filter asks upstream for 1 ghost level and fetches the faces of the rings it reads
+ * (FitWidth + 1 with FITTED_NORMALS) from the ranks that own them, and the piece is renumbered by global ids (see vtkPolynomialSmoothingFilter). The counts
  * NumberOfUndefinedPoints and NumberOfUnfittedPoints are global: the owned points of all ranks,
  * the same on every rank and equal to the serial counts.
  *

@@ -31,6 +31,30 @@ set(_polysmooth_mpi_environment
   "POLYSMOOTH_MPI_OUTPUT=${_polysmooth_mpi_output}"
   "VTK_SMP_BACKEND_IN_USE=Sequential")
 
+# Every preset on irregular meshes, split by RedistributeDataSet and D3, on 2, 3 and 4 ranks:
+# a generated irregular surface and the panel, and the bunny and a development-set mesh from the
+# shared data folder where there is one.
+set(_polysmooth_mpi_meshes)
+foreach (mesh IN ITEMS bunny-zipper.ply devset/rocker-arm_g0.2.ply)
+  if (EXISTS "${POLYSMOOTH_SHARED_DATA_DIR}/${mesh}")
+    list(APPEND _polysmooth_mpi_meshes "${POLYSMOOTH_SHARED_DATA_DIR}/${mesh}")
+  else ()
+    message(STATUS "PolySmooth: ${POLYSMOOTH_SHARED_DATA_DIR}/${mesh} not found: "
+      "PolySmooth::MPI::Presets runs without it")
+  endif ()
+endforeach ()
+foreach (ranks IN ITEMS 2 3 4)
+  set(test "PolySmooth::MPI::Presets::np${ranks}")
+  add_test(NAME "${test}"
+    COMMAND "${POLYSMOOTH_MPIEXEC}" ${POLYSMOOTH_MPIEXEC_FLAGS} ${_polysmooth_mpi_preload}
+      -np ${ranks} "${POLYSMOOTH_PVBATCH}" --symmetric
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedPresets.py" ${_polysmooth_mpi_meshes})
+  set_tests_properties("${test}" PROPERTIES
+    ENVIRONMENT "${_polysmooth_mpi_environment}"
+    TIMEOUT 1200
+    RUN_SERIAL ON)
+endforeach ()
+
 foreach (ranks IN ITEMS 2 3)
   foreach (name IN ITEMS Smoothing Measures)
     set(test "PolySmooth::MPI::${name}::np${ranks}")

@@ -108,10 +108,12 @@ def vtk_points(mesh):
     return vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
 
 
-def short_ghosts_case(case, mesh):
-    """Counter-check: a piece given directly with 1 ghost level (no pipeline to ask for more)
-    differs from serial near the piece borders, and the filter says so."""
+def one_ghost_level_case(case, mesh):
+    """A piece given directly with 1 ghost level (no pipeline to ask for more), width 3: the
+    filter fetches the faces it reads beyond that level from their owners, gives the serial
+    result and does not warn about short ghost layers."""
     from vtkmodules.util.misc import calldata_type
+    from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.util.vtkConstants import VTK_STRING
     from vtkmodules.vtkCommonDataModel import vtkPolyData
     generator = distribute(mesh, "d3")
@@ -131,8 +133,14 @@ def short_ghosts_case(case, mesh):
     f.AddObserver("WarningEvent", on_warning)
     f.SetInputData(piece)
     f.UpdatePiece(RANK, SIZE, 0)
-    mine = owned_arrays(f.GetOutput(), [])
+    out = f.GetOutput()
+    mine = owned_arrays(out, [])
     mine["warned"] = np.array([any("beyond the ghost layers" in m for m in messages)])
+    # The output is the input piece: its points and cells, none of the fetched ones.
+    ids = [np.unique(vtk_to_numpy(d.GetPointData().GetGlobalIds())) if d.GetNumberOfPoints()
+           else np.zeros(0) for d in (piece, out)]
+    mine["same"] = np.array([np.array_equal(ids[0], ids[1]) and
+                             out.GetNumberOfPoints() == len(ids[1])])
     pieces = gather(case, mine)
     if RANK != 0:
         return
@@ -142,11 +150,16 @@ def short_ghosts_case(case, mesh):
     gid = np.concatenate([p["gid"] for p in pieces])
     xyz = np.concatenate([p["xyz"] for p in pieces])
     worst = float(np.max(np.linalg.norm(xyz - serial["xyz"][gid], axis=1))) / edge
-    check(worst > 1e-6, "%s: 1 ghost level for width 3 should change the result, max "
-          "difference %.3g edges" % (case, worst))
-    check(bool(pieces[0]["warned"][0]), "%s: no warning about the missing ghost levels" % case)
-    print("%s on %d ranks: max difference %.3g edges, warned %s"
-          % (case, SIZE, worst, bool(pieces[0]["warned"][0])), flush=True)
+    check(len(np.unique(gid)) == len(serial["xyz"]) == len(gid),
+          "%s: %d owned points, serial %d" % (case, len(gid), len(serial["xyz"])))
+    check(worst <= TOLERANCE, "%s: 1 ghost level, width 3: max difference %.3g edges"
+          % (case, worst))
+    check(not any(bool(p["warned"][0]) for p in pieces),
+          "%s: warned about short ghost layers" % case)
+    check(all(bool(p["same"][0]) for p in pieces),
+          "%s: the output pieces are not the input pieces' distinct points: %s"
+          % (case, [bool(p["same"][0]) for p in pieces]))
+    print("%s on %d ranks: max difference %.3g edges" % (case, SIZE, worst), flush=True)
 
 
 sample = panel()
@@ -168,5 +181,5 @@ run_case("panel-empty-rank", sample, "empty-last", smoother(2, 2, 2, True))
 if SIZE > 1:
     run_case("sphere-gauss-seidel-fallback", sphere, "d3", smoother(3, 2, 3, False, 1),
              serial_make=smoother(3, 2, 3, False, 0))
-    short_ghosts_case("panel-short-ghost-layers", sample)
+    one_ghost_level_case("panel-one-ghost-level", sample)
 finish()
