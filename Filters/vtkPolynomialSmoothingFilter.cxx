@@ -826,15 +826,16 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     return 1;
   }
   ReportTopology(this, topology, original);
+  // The piece has every face within the rings read (Initialize fetched them) unless the pieces
+  // do not fit together (a face no rank owns). An owned point reading such a point can differ
+  // from the serial result, and so can, in later iterations, the points that read it.
   const int rings = this->GetNumberOfRingsRead();
   const vtkIdType shortOf = distributed.CountShortGhostLayers(topology, rings);
   if (shortOf > 0 && distributed.GetLocalProcessId() == 0)
   {
-    // Conservative: a point counts when it is within the rings the iteration reads of a ghost
-    // point missing faces, whether or not its fit ends up using them.
-    vtkWarningMacro(<< shortOf << " owned vertices read points whose faces lie beyond the ghost "
-                    "layers of their piece; their results can differ from a serial run (more "
-                    "ghost layers upstream help).");
+    vtkWarningMacro(<< shortOf << " owned vertices read points whose faces are on no rank's "
+                    "piece; their results, and over the iterations those of the points within "
+                    << rings << " rings of them, can differ from a serial run.");
   }
 
   std::vector<unsigned char> movable(static_cast<size_t>(numPoints), 0);

@@ -23,16 +23,16 @@ from vtkmodules.vtkFiltersCore import vtkDelaunay3D
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkIOPLY import vtkPLYReader
 
-from polysmooth_mpi_testing import (RANK, SIZE, check, compare_points, distribute, finish, gather,
-                                    new_smoother, owned_arrays, panel, run_parallel, run_serial,
-                                    with_global_ids)
+import polysmooth
+from polysmooth_mpi_testing import (RANK, SIZE, check, distribute, finish, gather, new_smoother,
+                                    owned_arrays, run_parallel, run_serial, with_global_ids)
 
 TOLERANCE = 1e-9
 PRESETS = ("Paper", "Robust", "Auto")
 SPLITS = ("redistribute", "d3")
 
 
-def blob(count=3000, seed=3):
+def blob(count=8000, seed=3):
     """An irregular closed surface: the convex hull of random points on the unit sphere, moved
     radially by smooth bumps and by noise of 0.1 mean edge lengths."""
     rng = np.random.RandomState(seed)
@@ -61,6 +61,19 @@ def blob(count=3000, seed=3):
     valence = np.bincount(tri.ravel(), minlength=len(xyz))
     check(valence.min() < 5 and valence.max() > 7,
           "blob: valences %d to %d, not irregular" % (valence.min(), valence.max()))
+    return with_global_ids(mesh)
+
+
+def small_panel():
+    """The synthetic panel with its character line, 130 x 98 points (the bundled sample's shape
+    at a quarter of its points), noise 0.3 edges."""
+    source = polysmooth.vtkSyntheticPanelSource()
+    source.SetResolution(130, 98)
+    source.SetNoiseLevel(0.3)
+    source.Update()
+    mesh = vtkPolyData()
+    mesh.DeepCopy(source.GetOutput())
+    mesh.GetPointData().Initialize()
     return with_global_ids(mesh)
 
 
@@ -96,7 +109,7 @@ def run(name, mesh):
             warnings = []
             par = run_parallel(smoother(preset, warnings), distribute(mesh, how))
             mine = owned_arrays(par.GetOutput(), [])
-            mine["short"] = np.array([any("beyond the ghost" in w for w in warnings)])
+            mine["short"] = np.array([any("faces are on no rank" in w for w in warnings)])
             pieces = gather(case, mine)
             if RANK != 0:
                 continue
@@ -127,7 +140,7 @@ def run(name, mesh):
 
 
 run("blob", blob())
-run("panel", panel())
+run("panel", small_panel())
 for path in sys.argv[1:]:
     run(path.rsplit("/", 1)[-1].rsplit(".", 1)[0], ply(path))
 finish()

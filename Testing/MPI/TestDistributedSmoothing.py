@@ -135,7 +135,7 @@ def one_ghost_level_case(case, mesh):
     f.UpdatePiece(RANK, SIZE, 0)
     out = f.GetOutput()
     mine = owned_arrays(out, [])
-    mine["warned"] = np.array([any("beyond the ghost layers" in m for m in messages)])
+    mine["warned"] = np.array([any("faces are on no rank" in m for m in messages)])
     # The output is the input piece: its points and cells, none of the fetched ones.
     ids = [np.unique(vtk_to_numpy(d.GetPointData().GetGlobalIds())) if d.GetNumberOfPoints()
            else np.zeros(0) for d in (piece, out)]
