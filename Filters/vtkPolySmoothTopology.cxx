@@ -2,8 +2,14 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkObject.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
@@ -16,6 +22,7 @@
 #include <limits>
 #include <new>
 #include <numeric>
+#include <sstream>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -160,6 +167,236 @@ std::vector<double> CopyPoints(vtkPolyData* input)
     });
   }
   return xyz;
+}
+
+namespace
+{
+// vtkCellArray::Visit functor: the Kind of every cell of one cell array.
+struct ClassifyCells
+{
+  template <typename State>
+  void operator()(State& state, vtkIdType numPoints, vtkIdType fewest, unsigned char* kinds) const
+  {
+    const auto* offsets = state.GetOffsets()->GetPointer(0);
+    const auto* ids = state.GetConnectivity()->GetPointer(0);
+    vtkSMPTools::For(0, state.GetNumberOfCells(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        const vtkIdType first = static_cast<vtkIdType>(offsets[c]);
+        const vtkIdType last = static_cast<vtkIdType>(offsets[c + 1]);
+        unsigned char kind = last - first < fewest ? CellCheck::TooFewPoints : CellCheck::Valid;
+        for (vtkIdType k = first; k < last; ++k)
+        {
+          const vtkIdType id = static_cast<vtkIdType>(ids[k]);
+          if (id < 0 || id >= numPoints)
+          {
+            kind = id < 0 ? CellCheck::Negative : CellCheck::OutOfRange;
+            break;
+          }
+        }
+        kinds[c] = kind;
+      }
+    });
+  }
+};
+
+// The first bad point id of a cell, or its size: what an example of @p kind shows.
+vtkIdType ExampleValue(vtkCellArray* cells, vtkIdType c, unsigned char kind, vtkIdType numPoints)
+{
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkNew<vtkIdList> scratch;
+  cells->GetCellAtId(c, n, ids, scratch);
+  if (kind == CellCheck::TooFewPoints)
+  {
+    return n;
+  }
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    if (ids[k] < 0 || ids[k] >= numPoints)
+    {
+      return ids[k];
+    }
+  }
+  return -1;
+}
+} // namespace
+
+std::string CellCheck::Describe() const
+{
+  const vtkIdType invalid = this->GetNumberOfInvalidCells();
+  if (invalid == 0)
+  {
+    return std::string();
+  }
+  std::ostringstream text;
+  text << invalid << (invalid == 1 ? " invalid cell was" : " invalid cells were")
+       << " dropped (" << this->Counts[Valid] << " kept): ";
+  const char* what[4] = { "", " with a point id out of range", " with a negative point id",
+    " polygon or strip of fewer than 3 points" };
+  const char* whats[4] = { "", " with a point id out of range", " with a negative point id",
+    " polygons or strips of fewer than 3 points" };
+  bool first = true;
+  for (int kind : { OutOfRange, Negative, TooFewPoints })
+  {
+    const vtkIdType count = this->Counts[kind];
+    if (count == 0)
+    {
+      continue;
+    }
+    text << (first ? "" : ", ") << count << (count == 1 ? what[kind] : whats[kind]) << " (";
+    first = false;
+    const std::vector<Example>& examples = this->Examples[kind];
+    for (size_t k = 0; k < examples.size(); ++k)
+    {
+      text << (k > 0 ? ", " : "") << "cell " << examples[k].Cell << ": ";
+      if (kind == TooFewPoints)
+      {
+        text << examples[k].Value << (examples[k].Value == 1 ? " point" : " points");
+      }
+      else
+      {
+        text << "id " << examples[k].Value;
+      }
+    }
+    if (count > static_cast<vtkIdType>(examples.size()))
+    {
+      text << ", " << count - static_cast<vtkIdType>(examples.size()) << " more";
+    }
+    if (kind == OutOfRange)
+    {
+      text << "; there " << (this->NumberOfPoints == 1 ? "is " : "are ") << this->NumberOfPoints
+           << (this->NumberOfPoints == 1 ? " point" : " points");
+    }
+    text << ")";
+  }
+  text << ".";
+  return text.str();
+}
+
+vtkSmartPointer<vtkPolyData> DropInvalidCells(vtkPolyData* input, CellCheck& check)
+{
+  check = CellCheck();
+  if (!input)
+  {
+    return nullptr;
+  }
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  check.NumberOfPoints = numPoints;
+  // Cell ids run verts, lines, polygons, strips; polygons and strips need 3 points.
+  vtkCellArray* arrays[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(),
+    input->GetStrips() };
+  const vtkIdType fewest[4] = { 0, 0, 3, 3 };
+  std::vector<unsigned char> kinds[4];
+  vtkIdType firstCell[4];
+  vtkIdType cellId = 0;
+  for (int a = 0; a < 4; ++a)
+  {
+    firstCell[a] = cellId;
+    const vtkIdType n = arrays[a] ? arrays[a]->GetNumberOfCells() : 0;
+    cellId += n;
+    kinds[a].resize(static_cast<size_t>(n));
+    if (n > 0)
+    {
+      arrays[a]->Visit(ClassifyCells{}, numPoints, fewest[a], kinds[a].data());
+    }
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      const unsigned char kind = kinds[a][c];
+      ++check.Counts[kind];
+      if (kind != CellCheck::Valid && check.Examples[kind].size() < CellCheck::MaximumExamples)
+      {
+        check.Examples[kind].push_back(
+          { firstCell[a] + c, ExampleValue(arrays[a], c, kind, numPoints) });
+      }
+    }
+  }
+  check.NumberOfCells = cellId;
+  if (check.GetNumberOfInvalidCells() == 0)
+  {
+    return input;
+  }
+
+  auto valid = vtkSmartPointer<vtkPolyData>::New();
+  valid->SetPoints(input->GetPoints());
+  valid->GetPointData()->ShallowCopy(input->GetPointData());
+  valid->GetFieldData()->ShallowCopy(input->GetFieldData());
+  vtkCellData* inCD = input->GetCellData();
+  vtkCellData* outCD = valid->GetCellData();
+  outCD->CopyAllocate(inCD, check.Counts[CellCheck::Valid]);
+  vtkIdType kept = 0;
+  vtkSmartPointer<vtkCellArray> outArrays[4];
+  for (int a = 0; a < 4; ++a)
+  {
+    const vtkIdType n = static_cast<vtkIdType>(kinds[a].size());
+    if (std::count(kinds[a].begin(), kinds[a].end(), CellCheck::Valid) == n)
+    {
+      outArrays[a] = arrays[a]; // as it is
+    }
+    else
+    {
+      outArrays[a] = vtkSmartPointer<vtkCellArray>::New();
+      auto it = vtk::TakeSmartPointer(arrays[a]->NewIterator());
+      vtkIdType c = 0;
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++c)
+      {
+        if (kinds[a][c] == CellCheck::Valid)
+        {
+          vtkIdType size;
+          const vtkIdType* ids;
+          it->GetCurrentCell(size, ids);
+          outArrays[a]->InsertNextCell(size, ids);
+        }
+      }
+    }
+    // The cell data of the kept cells, run by run.
+    for (vtkIdType c = 0; c < n;)
+    {
+      if (kinds[a][c] != CellCheck::Valid)
+      {
+        ++c;
+        continue;
+      }
+      vtkIdType end = c;
+      while (end < n && kinds[a][end] == CellCheck::Valid)
+      {
+        ++end;
+      }
+      if (inCD->GetNumberOfArrays() > 0)
+      {
+        outCD->CopyData(inCD, kept, end - c, firstCell[a] + c);
+      }
+      kept += end - c;
+      c = end;
+    }
+  }
+  valid->SetVerts(outArrays[0]);
+  valid->SetLines(outArrays[1]);
+  valid->SetPolys(outArrays[2]);
+  valid->SetStrips(outArrays[3]);
+  outCD->Squeeze();
+  return valid;
+}
+
+vtkSmartPointer<vtkPolyData> ValidCells(
+  vtkPolyData* input, vtkObject* self, vtkIdType& count, const char* what)
+{
+  CellCheck check;
+  vtkSmartPointer<vtkPolyData> valid = DropInvalidCells(input, check);
+  count = check.GetNumberOfInvalidCells();
+  if (count > 0 && self)
+  {
+    const std::string text = check.Describe();
+    if (what)
+    {
+      vtkWarningWithObjectMacro(self, << what << ": " << text);
+    }
+    else
+    {
+      vtkWarningWithObjectMacro(self, << text);
+    }
+  }
+  return valid;
 }
 
 namespace

@@ -12,6 +12,10 @@
  * Faces that use a non-finite point and faces repeating another face's vertex set are left out,
  * so that a bad cell does not bias normals or neighbourhoods; the counts say how many.
  *
+ * polysmooth::ValidCells, which every filter calls on its input first, drops the cells no VTK code
+ * can read safely (a point id out of range or negative, a polygon or strip of fewer than 3
+ * points) and names them in one warning.
+ *
  * polysmooth::NeighborhoodCollector gathers l-ring neighbourhoods N_l(i) breadth first, one
  * ring at a time, with per-thread scratch (no allocation once warm).
  */
@@ -24,9 +28,11 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <string>
 #include <type_traits>
 #include <vector>
 
+class vtkObject;
 class vtkPolyData;
 
 /**
@@ -139,6 +145,61 @@ enum PointFlag : unsigned char
 
 /// Double-precision copy of a data set's points, 3 values a point (float and double inputs alike).
 std::vector<double> CopyPoints(vtkPolyData* input);
+
+/**
+ * What InvalidCells() finds: the cells of a vtkPolyData that VTK code cannot read safely. Each
+ * cell counts once, under its first bad point id, or, with every id in range, as a polygon or
+ * triangle strip of fewer than 3 points. Verts and lines are checked for their ids only.
+ */
+struct CellCheck
+{
+  enum Kind : unsigned char
+  {
+    Valid = 0,
+    OutOfRange = 1,  // a point id >= the number of points
+    Negative = 2,    // a negative point id
+    TooFewPoints = 3 // a polygon or strip of fewer than 3 points
+  };
+  struct Example
+  {
+    vtkIdType Cell;  // the cell id in the vtkPolyData (verts, lines, polygons, strips)
+    vtkIdType Value; // the bad point id, or the cell's number of points
+  };
+  /// How many examples of each kind Describe() names.
+  static constexpr std::size_t MaximumExamples = 3;
+
+  vtkIdType NumberOfPoints = 0;
+  vtkIdType NumberOfCells = 0; // all cells of the input
+  vtkIdType Counts[4] = { 0, 0, 0, 0 }; // by Kind (Counts[Valid]: the cells kept)
+  std::vector<Example> Examples[4];     // the first MaximumExamples of each kind, by cell id
+
+  vtkIdType GetNumberOfInvalidCells() const
+  {
+    return this->Counts[OutOfRange] + this->Counts[Negative] + this->Counts[TooFewPoints];
+  }
+  /**
+   * One sentence: "3 invalid cells were dropped (97 kept): 1 with a point id out of range
+   * (cell 17: id 5000; there are 1200 points), 1 with a negative point id (cell 20: id -1), 1
+   * polygon or strip of fewer than 3 points (cell 40: 2 points)."; empty without invalid cells.
+   */
+  std::string Describe() const;
+};
+
+/**
+ * @p input without its invalid cells (see CellCheck), which @p check describes: @p input itself
+ * when there is none (nothing copied), otherwise a new vtkPolyData with @p input's points,
+ * point data and field data (shared), its valid cells in their order (cell arrays without an
+ * invalid cell shared) and their cell data. @p input is never modified; nullptr gives nullptr.
+ */
+vtkSmartPointer<vtkPolyData> DropInvalidCells(vtkPolyData* input, CellCheck& check);
+
+/**
+ * DropInvalidCells() and, when it dropped cells, one warning of @p self (any vtkObject: its
+ * observers see a WarningEvent) that counts and names them, after @p what ("The reference
+ * surface") when given. @p count receives the number of cells dropped.
+ */
+vtkSmartPointer<vtkPolyData> ValidCells(
+  vtkPolyData* input, vtkObject* self, vtkIdType& count, const char* what = nullptr);
 
 class MeshTopology
 {
