@@ -392,6 +392,10 @@ int vtkMeshCurvatures::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("Missing input or output.");
     return 0;
   }
+  // Invalid cells dropped first, with one warning; the input stays as it is.
+  const vtkSmartPointer<vtkPolyData> validInput =
+    polysmooth::ValidCells(input, this, this->NumberOfInvalidCells);
+  input = validInput;
   // Distributed: the canonically numbered piece, owned points, global counts.
   polysmooth::DistributedMesh distributed;
   input = distributed.Initialize(input, this);

@@ -40,8 +40,11 @@
  * The mesh must be consistently oriented (vtkPolyDataNormals with ConsistencyOn fixes it).
  *
  * Input: vtkPolyData with polygons and/or triangle strips; verts and lines are ignored.
+ * Invalid cells (a point id out of range or negative; polygons and strips of fewer than 3
+ * points) are dropped from the computation and the output, with their cell data, and one
+ * warning counts and names them (GetNumberOfInvalidCells()). The input is never modified.
  *
- * Output: the input's points, cells, point, cell and field data, plus the point arrays
+ * Output: the input's points, valid cells, point, cell and field data, plus the point arrays
  * (vtkDoubleArray unless said otherwise):
  *  - "Mean_Curvature" H (the active scalars);
  *  - "Gauss_Curvature" K;
@@ -162,6 +165,8 @@ public:
    */
   vtkGetMacro(NumberOfBoundaryVertices, vtkIdType);
   vtkGetMacro(NumberOfUndefinedVertices, vtkIdType);
+  /// Input cells dropped as invalid (distributed: those of this rank's piece).
+  vtkGetMacro(NumberOfInvalidCells, vtkIdType);
   ///@}
 
 protected:
@@ -180,6 +185,7 @@ protected:
 
   vtkIdType NumberOfBoundaryVertices = 0;
   vtkIdType NumberOfUndefinedVertices = 0;
+  vtkIdType NumberOfInvalidCells = 0;
 
 private:
   vtkMeshCurvatures(const vtkMeshCurvatures&) = delete;

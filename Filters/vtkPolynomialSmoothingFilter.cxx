@@ -788,6 +788,19 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     columns.emplace_back(column.GetPointer());
   }
 
+  // Cells no code can read safely (ids out of range, polygons of fewer than 3 points) are
+  // dropped from the computation and the output, with one warning; the input stays as it is.
+  const vtkSmartPointer<vtkPolyData> validInput =
+    polysmooth::ValidCells(input, this, this->NumberOfInvalidCells);
+  input = validInput;
+  const auto done = [this, output]() {
+    vtkNew<vtkIdTypeArray> invalid;
+    invalid->SetName("NumberOfInvalidCells");
+    invalid->InsertNextValue(this->NumberOfInvalidCells);
+    output->GetFieldData()->AddArray(invalid);
+    return 1;
+  };
+
   // Distributed: the canonically numbered piece, owned and ghost points, global figures.
   polysmooth::DistributedMesh distributed;
   input = distributed.Initialize(input, this);
@@ -801,7 +814,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   if (distributed.Everywhere(numPoints == 0))
   {
     vtkWarningMacro("The input has no points: nothing to smooth.");
-    return 1;
+    return done();
   }
 
   // Topology once per execution; positions in double whatever the input precision.
@@ -821,7 +834,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         << input->GetNumberOfVerts() << " verts and " << input->GetNumberOfLines()
         << " lines): nothing to smooth; the output is the input.");
     }
-    return 1;
+    return done();
   }
   ReportTopology(this, topology, original);
   const int rings = this->GetNumberOfRingsRead();
@@ -1208,7 +1221,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     // smaller part of its energy shared between neighbours: removed shape, not noise).
     this->AutoBranch = SMOOTH_BRANCH;
     this->SmoothBranchCovariance = this->ResidualCovariance;
-    vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(inputVector);
+    vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(validInput);
     this->SharpBranchCovariance = sharp->GetResidualCovariance();
     if (std::abs(this->SharpBranchCovariance) < std::abs(this->SmoothBranchCovariance))
     {
@@ -1249,16 +1262,15 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   {
     output->GetFieldData()->GetArray("MeanEdgeLength")->SetTuple1(0, meanEdge);
   }
-  return 1;
+  return done();
 }
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkPolynomialSmoothingFilter> vtkPolynomialSmoothingFilter::RunSharpBranch(
-  vtkInformationVector** inputVector)
+  vtkPolyData* input)
 {
-  // The Robust preset on the same input, boundary smoothed as in the smooth branch; its progress
-  // is the second half of this filter's, and an abort of this filter reaches it.
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  // The Robust preset on the same (validated) input, boundary smoothed as in the smooth branch;
+  // its progress is the second half of this filter's, and an abort of this filter reaches it.
   auto robust = vtkSmartPointer<vtkPolynomialSmoothingFilter>::New();
   robust->SetPresetToRobust();
   robust->SetBoundarySmoothing(true);
@@ -1335,4 +1347,5 @@ void vtkPolynomialSmoothingFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EstimatedNoiseLevel: " << this->EstimatedNoiseLevel << "\n";
   os << indent << "NumberOfIterationsRun: " << this->NumberOfIterationsRun << "\n";
   os << indent << "NumberOfUnmovedVertices: " << this->NumberOfUnmovedVertices << "\n";
+  os << indent << "NumberOfInvalidCells: " << this->NumberOfInvalidCells << "\n";
 }

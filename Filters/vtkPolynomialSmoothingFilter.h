@@ -39,6 +39,13 @@
  *
  * Input: vtkPolyData with polygons (triangles, quads, any polygon) and/or triangle strips.
  * Strips are used as their triangles; verts and lines are passed through and ignored.
+ * Invalid cells, those with a point id out of range (>= the number of points) or negative and
+ * polygons or strips of fewer than 3 points (verts and lines: their ids only), are dropped: they
+ * take no part in the computation and are not in the output, together with their cell data, so
+ * that downstream code (vtkSTLWriter, bounds, rendering) never reads past the points. One
+ * warning counts them by kind and names the first few (cell id and bad id); the count is in
+ * GetNumberOfInvalidCells() and in the field data "NumberOfInvalidCells". The points they used
+ * stay in the output, and are unmoved when no valid face uses them. The input is never modified.
  * Boundary vertices (on an edge used by one face) and vertices on non-manifold edges (used by
  * more than two faces) stay fixed unless BoundarySmoothing is on. Points used by no face, and
  * points with NaN or Inf coordinates, are never moved; faces that use a non-finite point and
@@ -54,7 +61,8 @@
  *  - "NeighborhoodSize": number of points used by the last fit after erosion, vertex included
  *    (0 where no fit was made).
  * Field data: "NumberOfUnmovedVertices" (vertices left where they were because no fit could be
- * made at any order in the last iteration run) and "MeanEdgeLength" of the input.
+ * made at any order in the last iteration run), "MeanEdgeLength" of the input and
+ * "NumberOfInvalidCells" (input cells dropped, see above).
  *
  * Output port 1: a vtkTable with one row per iteration run (the paper's Fig. 7): "Iteration"
  * (1-based), "Width", "MeanDisplacement" and "MaxDisplacement" from the input, "MeanMove" and
@@ -140,6 +148,7 @@
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSmartPointer.h" // for the sharp branch
 
+class vtkPolyData;
 class vtkTable;
 
 class POLYSMOOTHFILTERS_EXPORT vtkPolynomialSmoothingFilter : public vtkPolyDataAlgorithm
@@ -459,6 +468,9 @@ public:
   /** Figures of the last execution. */
   vtkGetMacro(NumberOfIterationsRun, int);
   vtkGetMacro(NumberOfUnmovedVertices, vtkIdType);
+  /// Input cells dropped as invalid (a point id out of range or negative, a polygon or strip of
+  /// fewer than 3 points); distributed, those of this rank's piece.
+  vtkGetMacro(NumberOfInvalidCells, vtkIdType);
   ///@}
 
   enum AutoBranches
@@ -530,6 +542,7 @@ protected:
 
   int NumberOfIterationsRun = 0;
   vtkIdType NumberOfUnmovedVertices = 0;
+  vtkIdType NumberOfInvalidCells = 0;
   double ResidualCovariance = 0.0;
   double SmoothBranchCovariance = 0.0;
   double SharpBranchCovariance = 0.0;
@@ -537,7 +550,7 @@ protected:
   int AutoBranch = 0;
 
 private:
-  vtkSmartPointer<vtkPolynomialSmoothingFilter> RunSharpBranch(vtkInformationVector** inputVector);
+  vtkSmartPointer<vtkPolynomialSmoothingFilter> RunSharpBranch(vtkPolyData* input);
 
   vtkPolynomialSmoothingFilter(const vtkPolynomialSmoothingFilter&) = delete;
   void operator=(const vtkPolynomialSmoothingFilter&) = delete;

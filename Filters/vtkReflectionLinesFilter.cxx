@@ -323,6 +323,10 @@ int vtkReflectionLinesFilter::RequestData(vtkInformation* vtkNotUsed(request),
   this->NumberOfUndefinedPoints = 0;
   this->NumberOfUnfittedPoints = 0;
 
+  // Invalid cells dropped first, with one warning; the input stays as it is.
+  const vtkSmartPointer<vtkPolyData> validInput =
+    polysmooth::ValidCells(input, this, this->NumberOfInvalidCells);
+  input = validInput;
   // Distributed: the canonically numbered piece (vtkPolySmoothDistributed.h).
   polysmooth::DistributedMesh distributed;
   input = distributed.Initialize(input, this);

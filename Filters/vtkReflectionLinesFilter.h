@@ -57,7 +57,7 @@
  *    whose fit is refused at every order keeps its angle-weighted vertex normal; those are
  *    counted in NumberOfUnfittedPoints.
  *
- * Output: the input, with the point arrays
+ * Output: the input (its valid cells), with the point arrays
  *  - "ReflectionStripe" (double, 0 or 1, the active scalars);
  *  - "ReflectionPhase" (double, in stripes);
  *  - "ReflectedDirection" (double, 3 components, r) when GenerateReflectedDirection is on.
@@ -65,6 +65,9 @@
  * NaN or Inf, when it has no normal (used by no polygon, only degenerate faces, a zero or
  * non-finite input normal), when it sits at the CameraPosition, or when its reflected ray
  * points at the vanishing point; NumberOfUndefinedPoints counts them and a warning says why.
+ * Invalid cells (a point id out of range or negative; polygons and strips of fewer than 3
+ * points) are dropped from the computation and the output, with their cell data, and one
+ * warning counts and names them (GetNumberOfInvalidCells()). The input is never modified.
  * On invalid parameters (a zero or non-finite direction, light lines within 1 degree of the
  * view direction) the filter reports an error and every point has no value.
  *
@@ -217,6 +220,8 @@ public:
    */
   vtkGetMacro(NumberOfUndefinedPoints, vtkIdType);
   vtkGetMacro(NumberOfUnfittedPoints, vtkIdType);
+  /// Input cells dropped as invalid (distributed: those of this rank's piece).
+  vtkGetMacro(NumberOfInvalidCells, vtkIdType);
   ///@}
 
 protected:
@@ -239,6 +244,7 @@ protected:
 
   vtkIdType NumberOfUndefinedPoints = 0;
   vtkIdType NumberOfUnfittedPoints = 0;
+  vtkIdType NumberOfInvalidCells = 0;
 
 private:
   vtkReflectionLinesFilter(const vtkReflectionLinesFilter&) = delete;

@@ -451,6 +451,15 @@ int vtkVertexDisplacementFilter::RequestData(vtkInformation* vtkNotUsed(request)
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->ResetFigures();
   output->Initialize();
+  // Invalid cells dropped first, with one warning per input; the inputs stay as they are.
+  vtkIdType invalid[2] = { 0, 0 };
+  const vtkSmartPointer<vtkPolyData> validReference =
+    polysmooth::ValidCells(reference, this, invalid[0], "The reference surface");
+  const vtkSmartPointer<vtkPolyData> validDeformed =
+    polysmooth::ValidCells(deformed, this, invalid[1], "The deformed surface");
+  this->NumberOfInvalidCells = invalid[0] + invalid[1];
+  reference = validReference;
+  deformed = validDeformed;
   // Distributed: canonically numbered pieces, global figures; an empty piece takes part.
   polysmooth::DistributedMesh distributedReference, distributed;
   reference = distributedReference.Initialize(reference, this);

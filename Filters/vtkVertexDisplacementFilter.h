@@ -18,9 +18,12 @@
  *    SetReferenceData();
  *  - port 1, the DEFORMED mesh: SetInputConnection(1, ...) or SetDeformedConnection(),
  *    SetDeformedData().
- * Neither input is modified.
+ * Neither input is modified. Invalid cells of either (a point id out of range or negative;
+ * polygons and strips of fewer than 3 points) are dropped before anything else, with one
+ * warning per input that counts and names them (GetNumberOfInvalidCells()): the output has the
+ * deformed mesh's valid cells only, and the reference's take no part.
  *
- * Output: a copy of the DEFORMED mesh (its points, cells, point, cell and field data), with
+ * Output: a copy of the DEFORMED mesh (its points, valid cells, point, cell and field data), with
  * the point arrays and field data below added; arrays of the same names already present in the
  * deformed mesh are replaced, and the signed array of the other mode is removed (it would be
  * stale). The signed array ("NormalDisplacement" or "SignedDistance") is the active scalars.
@@ -161,6 +164,8 @@ public:
   vtkGetMacro(DeformedVolume, double);
   /// Number of points the statistics are over (0 after an error).
   vtkGetMacro(NumberOfMeasuredPoints, vtkIdType);
+  /// Cells dropped as invalid, reference and deformed mesh together (distributed: this rank's).
+  vtkGetMacro(NumberOfInvalidCells, vtkIdType);
   ///@}
 
 protected:
@@ -181,6 +186,7 @@ protected:
   double ReferenceVolume;
   double DeformedVolume;
   vtkIdType NumberOfMeasuredPoints = 0;
+  vtkIdType NumberOfInvalidCells = 0;
 
 private:
   vtkVertexDisplacementFilter(const vtkVertexDisplacementFilter&) = delete;
