@@ -1,5 +1,6 @@
 #include "Report.h"
 
+#include "vtkPolySmoothTopology.h" // for polysmooth::DropInvalidCells
 #include "vtkPolynomialSmoothingFilter.h"
 
 #include "Console.h"
@@ -1022,10 +1023,27 @@ bool WriteReport(const std::string& directory, const Options& options, const Rep
     files.push_back((fs::path(directory) / name).string());
     return files.back();
   };
-  const ViewFrame view = ComputeView(data.Input, options);
+  // The meshes without their invalid cells (point ids out of range, polygons of fewer than 3
+  // points): the view, the measuring filters and the renderer read every cell's points.
+  ReportData valid = data;
+  vtkSmartPointer<vtkPolyData> kept[3];
+  vtkPolyData** meshes[3] = { &valid.Input, &valid.Smoothed, &valid.Reference };
+  const char* names[3] = { "input", "smoothed mesh", "reference" };
+  for (int m = 0; m < 3; ++m)
+  {
+    polysmooth::CellCheck check;
+    kept[m] = polysmooth::DropInvalidCells(*meshes[m], check);
+    *meshes[m] = kept[m];
+    if (check.GetNumberOfInvalidCells() > 0)
+    {
+      Console::Get().Warning(std::string("the report leaves out invalid cells of the ") +
+        names[m] + ": " + check.Describe());
+    }
+  }
+  const ViewFrame view = ComputeView(valid.Input, options);
   PageFigures figures;
   Console::Get().MuteVTKWarnings();
-  const bool written = WriteFigures(file, options, data, view, figures, error);
+  const bool written = WriteFigures(file, options, valid, view, figures, error);
   Console::Get().UnmuteVTKWarnings();
   return written;
 }

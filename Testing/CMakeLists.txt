@@ -75,6 +75,33 @@ polysmooth_cli_test(DataSafety DISPLAY)
 polysmooth_cli_test(FullDisk)
 set_tests_properties("PolySmooth::CLI::FullDisk" PROPERTIES SKIP_RETURN_CODE 77)
 
+# The report's code path on meshes with invalid cells, which the command itself refuses to read:
+# the report's sources with a main of their own.
+set(_polysmooth_app "${PROJECT_SOURCE_DIR}/Applications")
+add_executable(TestReportInvalidCells CLI/TestReportInvalidCells.cxx
+  "${_polysmooth_app}/Report.cxx" "${_polysmooth_app}/Console.cxx"
+  "${_polysmooth_app}/CommandLine.cxx" "${_polysmooth_app}/OutputFile.cxx"
+  "${_polysmooth_app}/DisplayCheck.cxx")
+target_include_directories(TestReportInvalidCells PRIVATE "${_polysmooth_app}")
+get_target_property(_polysmooth_report_libraries polysmooth LINK_LIBRARIES)
+get_target_property(_polysmooth_report_definitions polysmooth COMPILE_DEFINITIONS)
+target_link_libraries(TestReportInvalidCells PRIVATE ${_polysmooth_report_libraries})
+target_compile_definitions(TestReportInvalidCells PRIVATE ${_polysmooth_report_definitions})
+set(_polysmooth_report_modules)
+foreach (library IN LISTS _polysmooth_report_libraries)
+  if (library MATCHES "^VTK::")
+    list(APPEND _polysmooth_report_modules "${library}")
+  endif ()
+endforeach ()
+vtk_module_autoinit(TARGETS TestReportInvalidCells MODULES ${_polysmooth_report_modules})
+add_test(NAME "PolySmooth::CLI::ReportInvalidCells"
+  COMMAND ${_polysmooth_display} "$<TARGET_FILE:TestReportInvalidCells>"
+    "${POLYSMOOTH_TEST_OUTPUT_DIR}/CLI/ReportInvalidCells")
+set_tests_properties("PolySmooth::CLI::ReportInvalidCells" PROPERTIES
+  ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread" TIMEOUT 180
+  PASS_REGULAR_EXPRESSION "report written"
+  FAIL_REGULAR_EXPRESSION "FAILED")
+
 find_program(_polysmooth_pvpython_install pvpython)
 set(_polysmooth_install_pythons "${Python3_EXECUTABLE}")
 if (_polysmooth_pvpython_install)
