@@ -16,6 +16,8 @@ set(private_classes
 
 vtk_module_add_module(PolySmooth::Filters
   CLASSES ${classes}
+  SOURCES vtkPolySmoothSetGet.cxx
+  HEADERS vtkPolySmoothSetGet.h
   PRIVATE_CLASSES ${private_classes}
   PRIVATE_HEADERS vtkPolySmoothNoiseStream.h)
 vtk_module_link(PolySmooth::Filters PRIVATE Eigen3::Eigen)

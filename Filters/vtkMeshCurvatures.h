@@ -80,6 +80,7 @@
 #define vtkMeshCurvatures_h
 
 #include "PolySmoothFiltersModule.h" // for export macro
+#include "vtkPolySmoothSetGet.h"       // for vtkPolySmoothSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 
 class POLYSMOOTHFILTERS_EXPORT vtkMeshCurvatures : public vtkPolyDataAlgorithm
@@ -137,7 +138,7 @@ public:
    * away the very points that carry the curvature. Set it (e.g. 30) to get one-sided
    * curvatures next to sharp edges.
    */
-  vtkSetClampMacro(ErosionAngle, double, 0.0, 180.0);
+  vtkPolySmoothSetClampMacro(ErosionAngle, double, 0.0, 180.0);
   vtkGetMacro(ErosionAngle, double);
   ///@}
 

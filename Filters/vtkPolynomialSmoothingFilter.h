@@ -145,6 +145,7 @@
 #define vtkPolynomialSmoothingFilter_h
 
 #include "PolySmoothFiltersModule.h" // for export macro
+#include "vtkPolySmoothSetGet.h"       // for vtkPolySmoothSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSmartPointer.h" // for the sharp branch
 
@@ -176,7 +177,7 @@ public:
    * suits mild scanner noise; at strong noise vertex normals deviate further and erosion
    * leaves too few neighbours, so little moves.
    */
-  vtkSetClampMacro(ErosionAngle, double, 0.0, 180.0);
+  vtkPolySmoothSetClampMacro(ErosionAngle, double, 0.0, 180.0);
   vtkGetMacro(ErosionAngle, double);
   ///@}
 
@@ -219,7 +220,7 @@ public:
    * Stop early when the largest move of an iteration falls below this tolerance, in units of
    * the input's mean edge length, 0 to 1 (default 0: run every iteration).
    */
-  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkPolySmoothSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
   vtkGetMacro(ConvergenceTolerance, double);
   ///@}
 
@@ -320,9 +321,9 @@ public:
   vtkGetMacro(NormalFilteringFirstPasses, int);
   vtkSetClampMacro(NormalFilteringPasses, int, 0, 1000);
   vtkGetMacro(NormalFilteringPasses, int);
-  vtkSetClampMacro(NormalFilteringSpatialSigma, double, 0.01, 100.0);
+  vtkPolySmoothSetClampMacro(NormalFilteringSpatialSigma, double, 0.01, 100.0);
   vtkGetMacro(NormalFilteringSpatialSigma, double);
-  vtkSetClampMacro(NormalFilteringRangeSigma, double, 0.01, 2.0);
+  vtkPolySmoothSetClampMacro(NormalFilteringRangeSigma, double, 0.01, 2.0);
   vtkGetMacro(NormalFilteringRangeSigma, double);
   ///@}
 
@@ -362,11 +363,11 @@ public:
   vtkSetMacro(MultiSurfaceUpdate, vtkTypeBool);
   vtkGetMacro(MultiSurfaceUpdate, vtkTypeBool);
   vtkBooleanMacro(MultiSurfaceUpdate, vtkTypeBool);
-  vtkSetClampMacro(ClusterAngle, double, 1.0, 90.0);
+  vtkPolySmoothSetClampMacro(ClusterAngle, double, 1.0, 90.0);
   vtkGetMacro(ClusterAngle, double);
   vtkSetClampMacro(MinimumClusterFaces, int, 1, 100);
   vtkGetMacro(MinimumClusterFaces, int);
-  vtkSetClampMacro(MaximumSurfaceMove, double, 0.0, 100.0);
+  vtkPolySmoothSetClampMacro(MaximumSurfaceMove, double, 0.0, 100.0);
   vtkGetMacro(MaximumSurfaceMove, double);
   ///@}
 
@@ -379,7 +380,7 @@ public:
    * coarse curved patch pulls the vertex off the surface. A MaximumErosionAngle at or below
    * ErosionAngle disables the widening.
    */
-  vtkSetClampMacro(MaximumErosionAngle, double, 0.0, 180.0);
+  vtkPolySmoothSetClampMacro(MaximumErosionAngle, double, 0.0, 180.0);
   vtkGetMacro(MaximumErosionAngle, double);
   vtkSetClampMacro(MinimumPointsPerCoefficient, int, 1, 100);
   vtkGetMacro(MinimumPointsPerCoefficient, int);
@@ -403,7 +404,7 @@ public:
    */
   vtkSetClampMacro(AlignmentPasses, int, 0, 1000);
   vtkGetMacro(AlignmentPasses, int);
-  vtkSetClampMacro(AlignmentRangeSigma, double, 0.01, 2.0);
+  vtkPolySmoothSetClampMacro(AlignmentRangeSigma, double, 0.01, 2.0);
   vtkGetMacro(AlignmentRangeSigma, double);
   vtkSetMacro(AlignAlongMedianNormal, vtkTypeBool);
   vtkGetMacro(AlignAlongMedianNormal, vtkTypeBool);
@@ -447,7 +448,7 @@ public:
    * Stop early when the mean fit residual of an iteration differs from the previous one's by
    * less than this fraction of it, 0 to 1 (default 0: no such test).
    */
-  vtkSetClampMacro(ResidualTolerance, double, 0.0, 1.0);
+  vtkPolySmoothSetClampMacro(ResidualTolerance, double, 0.0, 1.0);
   vtkGetMacro(ResidualTolerance, double);
   ///@}
 

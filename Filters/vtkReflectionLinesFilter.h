@@ -90,6 +90,7 @@
 #define vtkReflectionLinesFilter_h
 
 #include "PolySmoothFiltersModule.h" // for export macro
+#include "vtkPolySmoothSetGet.h"       // for vtkPolySmoothSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 
 class POLYSMOOTHFILTERS_EXPORT vtkReflectionLinesFilter : public vtkPolyDataAlgorithm
@@ -202,7 +203,7 @@ public:
    * left out of the fit, so the fit does not reach across a character line; see
    * vtkPolynomialSmoothingFilter::SetErosionAngle. Noise makes vertex normals deviate too.
    */
-  vtkSetClampMacro(FitErosionAngle, double, 0.0, 180.0);
+  vtkPolySmoothSetClampMacro(FitErosionAngle, double, 0.0, 180.0);
   vtkGetMacro(FitErosionAngle, double);
   ///@}
 

@@ -73,6 +73,7 @@
 #define vtkSyntheticPanelSource_h
 
 #include "PolySmoothFiltersModule.h" // for export macro
+#include "vtkPolySmoothSetGet.h"       // for vtkPolySmoothSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 
 class POLYSMOOTHFILTERS_EXPORT vtkSyntheticPanelSource : public vtkPolyDataAlgorithm
@@ -107,7 +108,7 @@ public:
    * Dihedral angle of the character line in degrees, 0 to 90 (default 20): the angle between
    * the normals of the two patches across the line.
    */
-  vtkSetClampMacro(CharacterLineAngle, double, 0.0, 90.0);
+  vtkPolySmoothSetClampMacro(CharacterLineAngle, double, 0.0, 90.0);
   vtkGetMacro(CharacterLineAngle, double);
   ///@}
 
@@ -116,7 +117,7 @@ public:
    * Standard deviation of the Gaussian noise along the clean normals, in units of the clean
    * panel's mean edge length, 0 to 1 (default 0: a clean panel).
    */
-  vtkSetClampMacro(NoiseLevel, double, 0.0, 1.0);
+  vtkPolySmoothSetClampMacro(NoiseLevel, double, 0.0, 1.0);
   vtkGetMacro(NoiseLevel, double);
   ///@}
 
