@@ -3,8 +3,8 @@ default in each preset.
 
 The parameters are read from the public headers Filters/vtk*.h (the classes with vtkTypeMacro
 whose file does not start with vtkPolySmooth): every vtkSet*Macro and every hand-written
-SetName(...) whose member Name has a default there. Ranges come from vtkSetClampMacro (enum
-constants resolved), defaults from the member initialisers; the presets are the class's
+SetName(...) whose member Name has a default there. Ranges come from vtkSetClampMacro and
+vtkPolySmoothSetClampMacro (the same, refusing NaN; enum constants resolved), defaults from the member initialisers; the presets are the class's
 SetPresetToX() methods, and their defaults are read from the wrapped filter itself (import
 polysmooth) after calling each. The ParaView proxies (Plugin/PolySmooth/*.xml) must agree: every
 property that sets a parameter is documented, its default_values are the documented default of
@@ -95,11 +95,11 @@ def read_header(path):
             value = resolve(given, constants) if given.strip() else value + 1
             constants[key.strip()] = value
     parameters = {}
-    for macro, arguments in re.findall(r"\b(vtkSet\w*Macro|vtkBooleanMacro)\s*\(([^;]*?)\)\s*;",
-                                       code):
+    macros = r"\b(vtkSet\w*Macro|vtkPolySmoothSetClampMacro|vtkBooleanMacro)\s*\(([^;]*?)\)\s*;"
+    for macro, arguments in re.findall(macros, code):
         fields = [field.strip() for field in arguments.split(",")]
         parameter = parameters.setdefault(fields[0], Parameter(fields[0]))
-        if macro == "vtkSetClampMacro":
+        if macro in ("vtkSetClampMacro", "vtkPolySmoothSetClampMacro"):
             parameter.kind = "scalar"
             parameter.range = (resolve(fields[2], constants), resolve(fields[3], constants))
         elif macro == "vtkBooleanMacro" or (macro == "vtkSetMacro" and
