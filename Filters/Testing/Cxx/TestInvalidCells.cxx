@@ -291,10 +291,13 @@ void ExpectOneWarning(Checker& check, const std::string& what, const Messages& b
   check.Expect(bad.Errors.empty() && clean.Errors.empty(), what + ": no error");
 }
 
-template <typename Configure>
-void CheckSmoothing(Checker& check, const Meshes& m, const std::string& what, Configure configure)
+// A filter of one input on the bad and on the clean mesh, configured alike; @p more checks
+// what is particular to the filter.
+template <typename Filter, typename Configure, typename More>
+void CheckFilter(
+  Checker& check, const Meshes& m, const std::string& what, Configure configure, More more)
 {
-  vtkNew<vtkPolynomialSmoothingFilter> bad, clean;
+  vtkNew<Filter> bad, clean;
   Messages badMessages(bad), cleanMessages(clean);
   configure(bad.GetPointer());
   configure(clean.GetPointer());
@@ -305,13 +308,24 @@ void CheckSmoothing(Checker& check, const Meshes& m, const std::string& what, Co
   ExpectOneWarning(check, what, badMessages, cleanMessages, m.Expected);
   check.Expect(bad->GetNumberOfInvalidCells() == m.Invalid && clean->GetNumberOfInvalidCells() == 0,
     what + ": GetNumberOfInvalidCells()");
-  vtkDataArray* field = bad->GetOutput()->GetFieldData()->GetArray("NumberOfInvalidCells");
-  check.Expect(field && field->GetTuple1(0) == m.Invalid, what + ": field data NumberOfInvalidCells");
-  Compare(check, what, bad->GetOutput(), clean->GetOutput(), "NumberOfInvalidCells");
-  check.Expect(bad->GetNumberOfIterationsRun() == clean->GetNumberOfIterationsRun() &&
-      bad->GetNumberOfIterationsRun() > 0,
-    what + ": the same iterations run");
-  check.Expect(MaxPointDistance(bad->GetOutput(), m.Bad) > 1e-6, what + ": the mesh was smoothed");
+  more(bad.GetPointer(), clean.GetPointer());
+}
+
+template <typename Configure>
+void CheckSmoothing(Checker& check, const Meshes& m, const std::string& what, Configure configure)
+{
+  CheckFilter<vtkPolynomialSmoothingFilter>(check, m, what, configure,
+    [&](vtkPolynomialSmoothingFilter* bad, vtkPolynomialSmoothingFilter* clean) {
+      vtkDataArray* field = bad->GetOutput()->GetFieldData()->GetArray("NumberOfInvalidCells");
+      check.Expect(
+        field && field->GetTuple1(0) == m.Invalid, what + ": field data NumberOfInvalidCells");
+      Compare(check, what, bad->GetOutput(), clean->GetOutput(), "NumberOfInvalidCells");
+      check.Expect(bad->GetNumberOfIterationsRun() == clean->GetNumberOfIterationsRun() &&
+          bad->GetNumberOfIterationsRun() > 0,
+        what + ": the same iterations run");
+      check.Expect(
+        MaxPointDistance(bad->GetOutput(), m.Bad) > 1e-6, what + ": the mesh was smoothed");
+    });
 }
 } // namespace
 
@@ -337,38 +351,25 @@ int TestInvalidCells(int, char*[])
     f->SetErosionAngle(30.0);
   });
 
+  const auto compare = [&](const std::string& what) {
+    return [&check, what](vtkPolyDataAlgorithm* bad, vtkPolyDataAlgorithm* clean) {
+      Compare(check, what, bad->GetOutput(), clean->GetOutput());
+    };
+  };
   for (int method : { vtkMeshCurvatures::FITTED, vtkMeshCurvatures::ONE_RING })
   {
     const std::string what =
       std::string("curvatures ") + (method == vtkMeshCurvatures::FITTED ? "FITTED" : "ONE_RING");
-    vtkNew<vtkMeshCurvatures> bad, clean;
-    Messages badMessages(bad), cleanMessages(clean);
-    bad->SetMethod(method);
-    clean->SetMethod(method);
-    bad->SetInputData(m.Bad);
-    clean->SetInputData(m.Clean);
-    bad->Update();
-    clean->Update();
-    ExpectOneWarning(check, what, badMessages, cleanMessages, m.Expected);
-    check.Expect(bad->GetNumberOfInvalidCells() == m.Invalid, what + ": GetNumberOfInvalidCells()");
-    Compare(check, what, bad->GetOutput(), clean->GetOutput());
+    CheckFilter<vtkMeshCurvatures>(check, m, what,
+      [method](vtkMeshCurvatures* f) { f->SetMethod(method); }, compare(what));
   }
-
-  for (int source : { vtkReflectionLinesFilter::MESH_NORMALS, vtkReflectionLinesFilter::FITTED_NORMALS })
+  for (int source :
+    { vtkReflectionLinesFilter::MESH_NORMALS, vtkReflectionLinesFilter::FITTED_NORMALS })
   {
     const std::string what = std::string("reflection lines ") +
       (source == vtkReflectionLinesFilter::MESH_NORMALS ? "MESH_NORMALS" : "FITTED_NORMALS");
-    vtkNew<vtkReflectionLinesFilter> bad, clean;
-    Messages badMessages(bad), cleanMessages(clean);
-    bad->SetNormalSource(source);
-    clean->SetNormalSource(source);
-    bad->SetInputData(m.Bad);
-    clean->SetInputData(m.Clean);
-    bad->Update();
-    clean->Update();
-    ExpectOneWarning(check, what, badMessages, cleanMessages, m.Expected);
-    check.Expect(bad->GetNumberOfInvalidCells() == m.Invalid, what + ": GetNumberOfInvalidCells()");
-    Compare(check, what, bad->GetOutput(), clean->GetOutput());
+    CheckFilter<vtkReflectionLinesFilter>(check, m, what,
+      [source](vtkReflectionLinesFilter* f) { f->SetNormalSource(source); }, compare(what));
   }
 
   // Displacement: the bad mesh as the reference, as the deformed mesh, or both.
