@@ -40,8 +40,11 @@
  * The mesh must be consistently oriented (vtkPolyDataNormals with ConsistencyOn fixes it).
  *
  * Input: vtkPolyData with polygons and/or triangle strips; verts and lines are ignored.
+ * Invalid cells (a point id out of range or negative; polygons and strips of fewer than 3
+ * points) are dropped from the computation and the output, with their cell data, and one
+ * warning counts and names them (GetNumberOfInvalidCells()). The input is never modified.
  *
- * Output: the input's points, cells, point, cell and field data, plus the point arrays
+ * Output: the input's points, valid cells, point, cell and field data, plus the point arrays
  * (vtkDoubleArray unless said otherwise):
  *  - "Mean_Curvature" H (the active scalars);
  *  - "Gauss_Curvature" K;
@@ -78,6 +81,7 @@
 #define vtkMeshCurvatures_h
 
 #include "PolySmoothFiltersModule.h" // for export macro
+#include "vtkPolySmoothSetGet.h"       // for vtkPolySmoothSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 
 class POLYSMOOTHFILTERS_EXPORT vtkMeshCurvatures : public vtkPolyDataAlgorithm
@@ -135,7 +139,7 @@ public:
    * away the very points that carry the curvature. Set it (e.g. 30) to get one-sided
    * curvatures next to sharp edges.
    */
-  vtkSetClampMacro(ErosionAngle, double, 0.0, 180.0);
+  vtkPolySmoothSetClampMacro(ErosionAngle, double, 0.0, 180.0);
   vtkGetMacro(ErosionAngle, double);
   ///@}
 
@@ -163,6 +167,8 @@ public:
    */
   vtkGetMacro(NumberOfBoundaryVertices, vtkIdType);
   vtkGetMacro(NumberOfUndefinedVertices, vtkIdType);
+  /// Input cells dropped as invalid (distributed: those of this rank's piece).
+  vtkGetMacro(NumberOfInvalidCells, vtkIdType);
   ///@}
 
 protected:
@@ -181,6 +187,7 @@ protected:
 
   vtkIdType NumberOfBoundaryVertices = 0;
   vtkIdType NumberOfUndefinedVertices = 0;
+  vtkIdType NumberOfInvalidCells = 0;
 
 private:
   vtkMeshCurvatures(const vtkMeshCurvatures&) = delete;

@@ -39,6 +39,13 @@
  *
  * Input: vtkPolyData with polygons (triangles, quads, any polygon) and/or triangle strips.
  * Strips are used as their triangles; verts and lines are passed through and ignored.
+ * Invalid cells, those with a point id out of range (>= the number of points) or negative and
+ * polygons or strips of fewer than 3 points (verts and lines: their ids only), are dropped: they
+ * take no part in the computation and are not in the output, together with their cell data, so
+ * that downstream code (vtkSTLWriter, bounds, rendering) never reads past the points. One
+ * warning counts them by kind and names the first few (cell id and bad id); the count is in
+ * GetNumberOfInvalidCells() and in the field data "NumberOfInvalidCells". The points they used
+ * stay in the output, and are unmoved when no valid face uses them. The input is never modified.
  * Boundary vertices (on an edge used by one face) and vertices on non-manifold edges (used by
  * more than two faces) stay fixed unless BoundarySmoothing is on. Points used by no face, and
  * points with NaN or Inf coordinates, are never moved; faces that use a non-finite point and
@@ -54,7 +61,8 @@
  *  - "NeighborhoodSize": number of points used by the last fit after erosion, vertex included
  *    (0 where no fit was made).
  * Field data: "NumberOfUnmovedVertices" (vertices left where they were because no fit could be
- * made at any order in the last iteration run) and "MeanEdgeLength" of the input.
+ * made at any order in the last iteration run), "MeanEdgeLength" of the input and
+ * "NumberOfInvalidCells" (input cells dropped, see above).
  *
  * Output port 1: a vtkTable with one row per iteration run (the paper's Fig. 7): "Iteration"
  * (1-based), "Width", "MeanDisplacement" and "MaxDisplacement" from the input, "MeanMove" and
@@ -140,9 +148,11 @@
 #define vtkPolynomialSmoothingFilter_h
 
 #include "PolySmoothFiltersModule.h" // for export macro
+#include "vtkPolySmoothSetGet.h"       // for vtkPolySmoothSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSmartPointer.h" // for the sharp branch
 
+class vtkPolyData;
 class vtkTable;
 
 class POLYSMOOTHFILTERS_EXPORT vtkPolynomialSmoothingFilter : public vtkPolyDataAlgorithm
@@ -170,7 +180,7 @@ public:
    * suits mild scanner noise; at strong noise vertex normals deviate further and erosion
    * leaves too few neighbours, so little moves.
    */
-  vtkSetClampMacro(ErosionAngle, double, 0.0, 180.0);
+  vtkPolySmoothSetClampMacro(ErosionAngle, double, 0.0, 180.0);
   vtkGetMacro(ErosionAngle, double);
   ///@}
 
@@ -213,7 +223,7 @@ public:
    * Stop early when the largest move of an iteration falls below this tolerance, in units of
    * the input's mean edge length, 0 to 1 (default 0: run every iteration).
    */
-  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkPolySmoothSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
   vtkGetMacro(ConvergenceTolerance, double);
   ///@}
 
@@ -314,9 +324,9 @@ public:
   vtkGetMacro(NormalFilteringFirstPasses, int);
   vtkSetClampMacro(NormalFilteringPasses, int, 0, 1000);
   vtkGetMacro(NormalFilteringPasses, int);
-  vtkSetClampMacro(NormalFilteringSpatialSigma, double, 0.01, 100.0);
+  vtkPolySmoothSetClampMacro(NormalFilteringSpatialSigma, double, 0.01, 100.0);
   vtkGetMacro(NormalFilteringSpatialSigma, double);
-  vtkSetClampMacro(NormalFilteringRangeSigma, double, 0.01, 2.0);
+  vtkPolySmoothSetClampMacro(NormalFilteringRangeSigma, double, 0.01, 2.0);
   vtkGetMacro(NormalFilteringRangeSigma, double);
   ///@}
 
@@ -356,11 +366,11 @@ public:
   vtkSetMacro(MultiSurfaceUpdate, vtkTypeBool);
   vtkGetMacro(MultiSurfaceUpdate, vtkTypeBool);
   vtkBooleanMacro(MultiSurfaceUpdate, vtkTypeBool);
-  vtkSetClampMacro(ClusterAngle, double, 1.0, 90.0);
+  vtkPolySmoothSetClampMacro(ClusterAngle, double, 1.0, 90.0);
   vtkGetMacro(ClusterAngle, double);
   vtkSetClampMacro(MinimumClusterFaces, int, 1, 100);
   vtkGetMacro(MinimumClusterFaces, int);
-  vtkSetClampMacro(MaximumSurfaceMove, double, 0.0, 100.0);
+  vtkPolySmoothSetClampMacro(MaximumSurfaceMove, double, 0.0, 100.0);
   vtkGetMacro(MaximumSurfaceMove, double);
   ///@}
 
@@ -373,7 +383,7 @@ public:
    * coarse curved patch pulls the vertex off the surface. A MaximumErosionAngle at or below
    * ErosionAngle disables the widening.
    */
-  vtkSetClampMacro(MaximumErosionAngle, double, 0.0, 180.0);
+  vtkPolySmoothSetClampMacro(MaximumErosionAngle, double, 0.0, 180.0);
   vtkGetMacro(MaximumErosionAngle, double);
   vtkSetClampMacro(MinimumPointsPerCoefficient, int, 1, 100);
   vtkGetMacro(MinimumPointsPerCoefficient, int);
@@ -397,7 +407,7 @@ public:
    */
   vtkSetClampMacro(AlignmentPasses, int, 0, 1000);
   vtkGetMacro(AlignmentPasses, int);
-  vtkSetClampMacro(AlignmentRangeSigma, double, 0.01, 2.0);
+  vtkPolySmoothSetClampMacro(AlignmentRangeSigma, double, 0.01, 2.0);
   vtkGetMacro(AlignmentRangeSigma, double);
   vtkSetMacro(AlignAlongMedianNormal, vtkTypeBool);
   vtkGetMacro(AlignAlongMedianNormal, vtkTypeBool);
@@ -441,7 +451,7 @@ public:
    * Stop early when the mean fit residual of an iteration differs from the previous one's by
    * less than this fraction of it, 0 to 1 (default 0: no such test).
    */
-  vtkSetClampMacro(ResidualTolerance, double, 0.0, 1.0);
+  vtkPolySmoothSetClampMacro(ResidualTolerance, double, 0.0, 1.0);
   vtkGetMacro(ResidualTolerance, double);
   ///@}
 
@@ -462,6 +472,9 @@ public:
   /** Figures of the last execution. */
   vtkGetMacro(NumberOfIterationsRun, int);
   vtkGetMacro(NumberOfUnmovedVertices, vtkIdType);
+  /// Input cells dropped as invalid (a point id out of range or negative, a polygon or strip of
+  /// fewer than 3 points); distributed, those of this rank's piece.
+  vtkGetMacro(NumberOfInvalidCells, vtkIdType);
   ///@}
 
   enum AutoBranches
@@ -533,6 +546,7 @@ protected:
 
   int NumberOfIterationsRun = 0;
   vtkIdType NumberOfUnmovedVertices = 0;
+  vtkIdType NumberOfInvalidCells = 0;
   double ResidualCovariance = 0.0;
   double SmoothBranchCovariance = 0.0;
   double SharpBranchCovariance = 0.0;
@@ -540,7 +554,7 @@ protected:
   int AutoBranch = 0;
 
 private:
-  vtkSmartPointer<vtkPolynomialSmoothingFilter> RunSharpBranch(vtkInformationVector** inputVector);
+  vtkSmartPointer<vtkPolynomialSmoothingFilter> RunSharpBranch(vtkPolyData* input);
 
   vtkPolynomialSmoothingFilter(const vtkPolynomialSmoothingFilter&) = delete;
   void operator=(const vtkPolynomialSmoothingFilter&) = delete;

@@ -57,7 +57,7 @@
  *    whose fit is refused at every order keeps its angle-weighted vertex normal; those are
  *    counted in NumberOfUnfittedPoints.
  *
- * Output: the input, with the point arrays
+ * Output: the input (its valid cells), with the point arrays
  *  - "ReflectionStripe" (double, 0 or 1, the active scalars);
  *  - "ReflectionPhase" (double, in stripes);
  *  - "ReflectedDirection" (double, 3 components, r) when GenerateReflectedDirection is on.
@@ -65,6 +65,9 @@
  * NaN or Inf, when it has no normal (used by no polygon, only degenerate faces, a zero or
  * non-finite input normal), when it sits at the CameraPosition, or when its reflected ray
  * points at the vanishing point; NumberOfUndefinedPoints counts them and a warning says why.
+ * Invalid cells (a point id out of range or negative; polygons and strips of fewer than 3
+ * points) are dropped from the computation and the output, with their cell data, and one
+ * warning counts and names them (GetNumberOfInvalidCells()). The input is never modified.
  * On invalid parameters (a zero or non-finite direction, light lines within 1 degree of the
  * view direction) the filter reports an error and every point has no value.
  *
@@ -87,6 +90,7 @@
 #define vtkReflectionLinesFilter_h
 
 #include "PolySmoothFiltersModule.h" // for export macro
+#include "vtkPolySmoothSetGet.h"       // for vtkPolySmoothSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 
 class POLYSMOOTHFILTERS_EXPORT vtkReflectionLinesFilter : public vtkPolyDataAlgorithm
@@ -199,7 +203,7 @@ public:
    * left out of the fit, so the fit does not reach across a character line; see
    * vtkPolynomialSmoothingFilter::SetErosionAngle. Noise makes vertex normals deviate too.
    */
-  vtkSetClampMacro(FitErosionAngle, double, 0.0, 180.0);
+  vtkPolySmoothSetClampMacro(FitErosionAngle, double, 0.0, 180.0);
   vtkGetMacro(FitErosionAngle, double);
   ///@}
 
@@ -217,6 +221,8 @@ public:
    */
   vtkGetMacro(NumberOfUndefinedPoints, vtkIdType);
   vtkGetMacro(NumberOfUnfittedPoints, vtkIdType);
+  /// Input cells dropped as invalid (distributed: those of this rank's piece).
+  vtkGetMacro(NumberOfInvalidCells, vtkIdType);
   ///@}
 
 protected:
@@ -239,6 +245,7 @@ protected:
 
   vtkIdType NumberOfUndefinedPoints = 0;
   vtkIdType NumberOfUnfittedPoints = 0;
+  vtkIdType NumberOfInvalidCells = 0;
 
 private:
   vtkReflectionLinesFilter(const vtkReflectionLinesFilter&) = delete;
