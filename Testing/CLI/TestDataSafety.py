@@ -10,6 +10,7 @@ import resource
 import shutil
 import signal
 import subprocess
+import sys
 import time
 
 from polysmooth_cli_testing import Checker, arguments, read_mesh, run
@@ -205,6 +206,13 @@ def signals_while_writing(check, args, panel):
     gdb = shutil.which("gdb")
     if not gdb:
         print("NOTE: gdb not found: signals at the write, fsync and rename steps not tested")
+        return
+    # A container may forbid ptrace: then gdb cannot run a program at all.
+    probe = subprocess.run([gdb, "-q", "-batch", "-ex", "run", "--args", sys.executable, "-c", ""],
+                           capture_output=True, text=True, timeout=120)
+    if "exited normally" not in probe.stdout + probe.stderr:
+        print("NOTE: gdb cannot run programs here (no ptrace?): signals at the write, fsync and "
+              "rename steps not tested: " + (probe.stdout + probe.stderr)[-300:])
         return
     folder = os.path.join(args.work, "writing")
     os.makedirs(folder)
