@@ -123,6 +123,34 @@ void PermuteAttributes(
   }
 }
 
+// Cell @p c of @p from, its point ids mapped by @p newId, appended to @p to.
+void AppendMapped(vtkCellArray* from, vtkIdType c, const std::vector<vtkIdType>& newId,
+  vtkCellArray* to, std::vector<vtkIdType>& mapped)
+{
+  vtkIdType npts;
+  const vtkIdType* pts;
+  from->GetCellAtId(c, npts, pts);
+  mapped.resize(static_cast<size_t>(npts));
+  for (vtkIdType k = 0; k < npts; ++k)
+  {
+    mapped[k] = newId[pts[k]];
+  }
+  to->InsertNextCell(npts, mapped.data());
+}
+
+// @p out gets the four cell blocks (verts, lines, polys, strips), the cell data of @p source in
+// @p cellOrder and its field data.
+void SetCells(vtkPolyData* out, vtkSmartPointer<vtkCellArray> blocks[4], vtkPolyData* source,
+  const std::vector<vtkIdType>& cellOrder)
+{
+  out->SetVerts(blocks[0]);
+  out->SetLines(blocks[1]);
+  out->SetPolys(blocks[2]);
+  out->SetStrips(blocks[3]);
+  PermuteAttributes(source->GetCellData(), out->GetCellData(), cellOrder);
+  out->GetFieldData()->ShallowCopy(source->GetFieldData());
+}
+
 // The piece with points in increasing global id and cells in increasing global cell id (by
 // their sorted point global ids without global cell ids), each cell type on its own. Points
 // sharing a global id are merged into one (the owned copy if there is one), cells sharing a
@@ -231,25 +259,12 @@ vtkSmartPointer<vtkPolyData> Renumber(vtkPolyData* input, const std::vector<vtkI
         ++merged;
         continue;
       }
-      vtkIdType npts;
-      const vtkIdType* pts;
-      cells->GetCellAtId(c, npts, pts);
-      mapped.resize(static_cast<size_t>(npts));
-      for (vtkIdType k = 0; k < npts; ++k)
-      {
-        mapped[k] = newId[pts[k]];
-      }
-      renumbered[b]->InsertNextCell(npts, mapped.data());
+      AppendMapped(cells, c, newId, renumbered[b], mapped);
       cellOrder.push_back(first + c);
     }
     first += numCells;
   }
-  out->SetVerts(renumbered[0]);
-  out->SetLines(renumbered[1]);
-  out->SetPolys(renumbered[2]);
-  out->SetStrips(renumbered[3]);
-  PermuteAttributes(input->GetCellData(), out->GetCellData(), cellOrder);
-  out->GetFieldData()->ShallowCopy(input->GetFieldData());
+  SetCells(out, renumbered, input, cellOrder);
   return out;
 }
 // The faces (polygons and strips) of a piece over its distinct global point ids, which
@@ -1022,25 +1037,12 @@ void DistributedMesh::RemoveAddedCells(vtkPolyData* output) const
       {
         continue;
       }
-      vtkIdType npts;
-      const vtkIdType* pts;
-      blocks[b]->GetCellAtId(c, npts, pts);
-      mapped.resize(static_cast<size_t>(npts));
-      for (vtkIdType k = 0; k < npts; ++k)
-      {
-        mapped[k] = newId[pts[k]];
-      }
-      kept[b]->InsertNextCell(npts, mapped.data());
+      AppendMapped(blocks[b], c, newId, kept[b], mapped);
       cellKeep.push_back(first + c);
     }
     first += numCells;
   }
-  result->SetVerts(kept[0]);
-  result->SetLines(kept[1]);
-  result->SetPolys(kept[2]);
-  result->SetStrips(kept[3]);
-  PermuteAttributes(output->GetCellData(), result->GetCellData(), cellKeep);
-  result->GetFieldData()->ShallowCopy(output->GetFieldData());
+  SetCells(result, kept, output, cellKeep);
   output->ShallowCopy(result);
 }
 
