@@ -291,6 +291,12 @@ void AutoIteration::Initialize(const MeshTopology& topology)
   this->Normals.Initialize(topology);
 }
 
+vtkIdType AutoIteration::FilterNormals(
+  const MeshTopology& topology, const double* current, const NormalFilterSettings& filter)
+{
+  return this->Normals.FilteredNormals(topology, current, filter);
+}
+
 vtkIdType AutoIteration::Run(const MeshTopology& topology, const double* input,
   const double* current, double* next, const unsigned char* movable,
   const NormalFilterSettings& filter, const AutoSettings& settings,

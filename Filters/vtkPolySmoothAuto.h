@@ -95,7 +95,11 @@ class AutoIteration
 public:
   void Initialize(const MeshTopology& topology);
 
-  /// Filtered normals of @p current (RobustIteration::FilteredNormals), then Move().
+  /// Filtered normals of @p current (RobustIteration::FilteredNormals); the degenerate faces.
+  vtkIdType FilterNormals(
+    const MeshTopology& topology, const double* current, const NormalFilterSettings& filter);
+
+  /// FilterNormals(), then Move().
   vtkIdType Run(const MeshTopology& topology, const double* input, const double* current,
     double* next, const unsigned char* movable, const NormalFilterSettings& filter,
     const AutoSettings& settings, std::vector<AutoOutcome>& outcomes);

@@ -27,8 +27,11 @@
 #include "vtkVersionMacros.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -80,6 +83,33 @@ double MedianResidual(const polysmooth::DistributedMesh& distributed,
 
 // Fits to the input's positions in the Auto preset's smooth branch.
 constexpr int AutoIterations = 4;
+
+// POLYSMOOTH_AUTO_TIMING set: the Auto preset's phases' wall times on stderr (profiling only).
+class AutoPhaseTimer
+{
+public:
+  AutoPhaseTimer()
+    : Enabled(std::getenv("POLYSMOOTH_AUTO_TIMING") != nullptr)
+    , Start(std::chrono::steady_clock::now())
+  {
+  }
+  // The time since the last call (or the construction), printed as @p phase.
+  void Lap(const char* phase)
+  {
+    if (!this->Enabled)
+    {
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "auto-timing %-28s %8.3f s\n", phase,
+      std::chrono::duration<double>(now - this->Start).count());
+    this->Start = now;
+  }
+
+private:
+  bool Enabled;
+  std::chrono::steady_clock::time_point Start;
+};
 
 // Per-vertex outcome bits.
 enum VertexOutcome : unsigned char
@@ -927,6 +957,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   polysmooth::NormalFilterSettings autoFilter;
   std::vector<polysmooth::AutoOutcome> autoOutcomes;
   std::vector<double> probe(autoPreset ? original.size() : 0);
+  AutoPhaseTimer autoTimer;
   // Auto: AutoIterations fits to the input's positions, then one to the current positions.
   const int iterations = autoPreset ? AutoIterations + 1 : this->NumberOfIterations;
   if (autoPreset)
@@ -975,8 +1006,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
           failed[p] = movable[p] && !autoOutcomes[p].Fitted ? NotFitted : 0;
         }
       };
-      degenerate = autoIteration.Run(topology, original.data(), current.data(), next.data(),
-        movable.data(), autoFilter, autoSettings, autoOutcomes);
+      degenerate = autoIteration.FilterNormals(topology, current.data(), autoFilter);
+      autoTimer.Lap(iteration == 0 ? "normals (10 passes)" : "normals (3 passes)");
+      autoIteration.Move(topology, original.data(), current.data(), next.data(), movable.data(),
+        autoSettings, autoOutcomes);
+      autoTimer.Lap(iteration == AutoIterations ? "polish fit (width 2)"
+          : autoSettings.Width == 9              ? "fit (wide kernel, 9 rings)"
+                                                 : "fit (5 rings)");
       storeAutoOutcomes();
       if (iteration == 0)
       {
@@ -990,8 +1026,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         wide.WeightSigma = 3.0;
         wide.Width = 9;
         std::vector<polysmooth::AutoOutcome> wideOutcomes;
+        autoTimer.Lap("median residual");
         autoIteration.Move(topology, original.data(), current.data(), probe.data(),
           movable.data(), wide, wideOutcomes);
+        autoTimer.Lap("probe (9 rings)");
         const double wider = MedianResidual(distributed, wideOutcomes);
         this->AutoKernelWidth = autoSettings.WeightSigma;
         if (wider <= 1.05 * narrow)
@@ -1113,6 +1151,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       columns[c]->InsertNextValue(row[c]);
     }
+    if (autoPreset)
+    {
+      autoTimer.Lap("probe choice, figures");
+    }
     // Auto: the smooth branch is the first half of the run, the sharp branch the second.
     this->UpdateProgress(
       (autoPreset ? 0.5 : 1.0) * static_cast<double>(iteration + 1) / iterations);
@@ -1201,6 +1243,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       ? (sums[2] / sums[3]) / (meanEdge * meanEdge)
       : 0.0;
   }
+  if (autoPreset)
+  {
+    autoTimer.Lap("volume, output, covariance");
+  }
   const bool aborted = distributed.Anywhere(this->GetAbortExecute() != 0);
   if (autoPreset && this->NumberOfIterationsRun > 0 && !aborted)
   {
@@ -1209,6 +1255,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     this->AutoBranch = SMOOTH_BRANCH;
     this->SmoothBranchCovariance = this->ResidualCovariance;
     vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(inputVector);
+    autoTimer.Lap("sharp branch (Robust)");
     this->SharpBranchCovariance = sharp->GetResidualCovariance();
     if (std::abs(this->SharpBranchCovariance) < std::abs(this->SmoothBranchCovariance))
     {
@@ -1237,6 +1284,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     correlations->SetComponentName(0, "Smooth");
     correlations->SetComponentName(1, "Sharp");
     output->GetFieldData()->AddArray(correlations);
+    autoTimer.Lap("choice, field data");
   }
   if (robust && this->AutomaticParameters)
   {
