@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <functional>
 #include <limits>
 
@@ -26,64 +28,166 @@ double Dot(const double* a, const double* b)
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-// Weighted least-squares fit of the complete polynomial of total order @p order to the points
-// (u, v, h) of @p local (tangential coordinates already divided by the radius). Returns false
-// when the normal equations are singular; @p height is h(0, 0), @p rms the weighted RMS residual.
-bool WeightedFit(int order, const std::vector<double>& local, const std::vector<double>& weights,
-  double& height, double& rms)
+// Normal equations of at most order 3, on the stack: the same (dynamic-size) LDLT as a
+// MatrixXd's, without its heap allocations.
+constexpr int AutoMaximumCoefficients = 10;
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
+  AutoMaximumCoefficients, AutoMaximumCoefficients>;
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, AutoMaximumCoefficients, 1>;
+
+// std::pow(x, 2.0), bitwise, mostly without calling it: x * x is the correctly rounded square,
+// and std::pow (glibc: within 0.52 units in the last place) rounds the same way unless the exact
+// square lies within 0.02 of them of a midpoint between two doubles, 0.08 % of the squares. The
+// rounding error of x * x (Dekker's exact product) says how near it is; within 0.0625 (or
+// outside the range where that test holds) std::pow decides.
+double LibraryPowerOfTwo(double x)
 {
-  const int n = static_cast<int>(weights.size());
-  const int m = NumberOfCoefficients(order);
+  // Not std::pow(x, 2.0): the compiler folds that into x * x.
+  static volatile double two = 2.0;
+  return std::pow(x, two);
+}
+
+inline double Square(double x)
+{
+  const double hi = x * x;
+  const double ax = std::abs(x);
+  if (!(ax < 0x1p400) || !(ax > 0x1p-400))
+  {
+    return x == 0.0 ? hi : LibraryPowerOfTwo(x);
+  }
+  const double c = 134217729.0 * x; // 2^27 + 1: Veltkamp's split
+  const double xh = c - (c - x);
+  const double xl = x - xh;
+  const double lo = ((xh * xh - hi) + 2.0 * xh * xl) + xl * xl; // x^2 = hi + lo exactly
+  std::uint64_t bits;
+  std::memcpy(&bits, &hi, sizeof bits);
+  if ((bits & 0x000fffffffffffffULL) == 0)
+  {
+    return LibraryPowerOfTwo(x); // a power of two: the midpoint below it is nearer
+  }
+  bits &= 0x7ff0000000000000ULL;
+  double scale; // 2^exponent(hi)
+  std::memcpy(&scale, &bits, sizeof scale);
+  const double ulp = scale * 0x1p-52;
+  if (std::abs(std::abs(lo) - 0.5 * ulp) < 0.0625 * ulp)
+  {
+    return LibraryPowerOfTwo(x);
+  }
+  return hi;
+}
+
+// The monomials u^(d-q) v^q of total order d <= Order in the order d, q, as std::pow(u, d - q) *
+// std::pow(v, q) (order 3 keeps std::pow: u * u * u rounds twice, std::pow once).
+template <int Order>
+inline void Basis(double u, double v, double* basis)
+{
+  basis[0] = 1.0;
+  if (Order >= 1)
+  {
+    basis[1] = u;
+    basis[2] = v;
+  }
+  if (Order >= 2)
+  {
+    basis[3] = Square(u);
+    basis[4] = u * v;
+    basis[5] = Square(v);
+  }
+  if (Order >= 3)
+  {
+    int c = 6;
+    for (int q = 0; q <= 3; ++q)
+    {
+      basis[c++] = std::pow(u, 3 - q) * std::pow(v, q);
+    }
+  }
+}
+
+// The polynomial at (u, v), its terms added in the order d, q as
+// coefficient * std::pow(u, d - q) * std::pow(v, q) (left to right).
+template <int Order>
+inline double Evaluate(const double* coefficients, double u, double v)
+{
+  double value = coefficients[0];
+  if (Order >= 1)
+  {
+    value += coefficients[1] * u;
+    value += coefficients[2] * v;
+  }
+  if (Order >= 2)
+  {
+    value += coefficients[3] * Square(u);
+    value += coefficients[4] * u * v;
+    value += coefficients[5] * Square(v);
+  }
+  if (Order >= 3)
+  {
+    int c = 6;
+    for (int q = 0; q <= 3; ++q)
+    {
+      value += coefficients[c++] * std::pow(u, 3 - q) * std::pow(v, q);
+    }
+  }
+  return value;
+}
+
+// Weighted least-squares fit of the complete polynomial of total order Order to the @p n points
+// (u, v, h) of @p local (tangential coordinates already divided by the radius). Returns false
+// when the normal equations are singular; @p height is h(0, 0), @p rms the weighted RMS
+// residual. The sums run point after point into every entry, as a plain loop over the points.
+template <int Order>
+bool WeightedFitOfOrder(
+  const double* local, const double* weights, int n, double& height, double& rms)
+{
+  constexpr int m = (Order + 1) * (Order + 2) / 2;
   if (n < m)
   {
     return false;
   }
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic> ata =
-    Eigen::MatrixXd::Zero(m, m);
-  Eigen::VectorXd atb = Eigen::VectorXd::Zero(m);
-  double basis[MaximumCoefficients];
+  double lower[m * (m + 1) / 2] = {}; // row r, column s <= r at r (r + 1) / 2 + s
+  double rhs[m] = {};
+  double basis[m];
   for (int k = 0; k < n; ++k)
   {
-    const double u = local[3 * k], v = local[3 * k + 1], h = local[3 * k + 2];
-    int c = 0;
-    for (int d = 0; d <= order; ++d)
-    {
-      for (int q = 0; q <= d; ++q)
-      {
-        basis[c++] = std::pow(u, d - q) * std::pow(v, q);
-      }
-    }
+    const double* p = local + 3 * k;
+    Basis<Order>(p[0], p[1], basis);
+    const double h = p[2];
     const double w = weights[k];
+    int e = 0;
     for (int r = 0; r < m; ++r)
     {
       const double wr = w * basis[r];
-      atb[r] += wr * h;
+      rhs[r] += wr * h;
       for (int s = 0; s <= r; ++s)
       {
-        ata(r, s) += wr * basis[s];
+        lower[e++] += wr * basis[s];
       }
     }
   }
+  SmallMatrix ata(m, m);
+  SmallVector atb(m);
   double largest = 0.0;
-  for (int r = 0; r < m; ++r)
+  for (int r = 0, e = 0; r < m; ++r)
   {
-    for (int s = r + 1; s < m; ++s)
+    atb[r] = rhs[r];
+    for (int s = 0; s <= r; ++s, ++e)
     {
-      ata(r, s) = ata(s, r);
+      ata(r, s) = lower[e];
+      ata(s, r) = lower[e];
     }
     largest = std::max(largest, ata(r, r));
   }
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(ata);
+  const Eigen::LDLT<SmallMatrix> ldlt(ata);
   if (ldlt.info() != Eigen::Success || !(largest > 0.0))
   {
     return false;
   }
-  const Eigen::VectorXd d = ldlt.vectorD();
+  const SmallVector d = ldlt.vectorD();
   if (d.minCoeff() <= 1e-10 * largest)
   {
     return false;
   }
-  const Eigen::VectorXd coefficients = ldlt.solve(atb);
+  const SmallVector coefficients = ldlt.solve(atb);
   if (!coefficients.allFinite())
   {
     return false;
@@ -92,21 +196,31 @@ bool WeightedFit(int order, const std::vector<double>& local, const std::vector<
   double sum = 0.0, sumWeights = 0.0;
   for (int k = 0; k < n; ++k)
   {
-    const double u = local[3 * k], v = local[3 * k + 1], h = local[3 * k + 2];
-    double value = 0.0;
-    int c = 0;
-    for (int dd = 0; dd <= order; ++dd)
-    {
-      for (int q = 0; q <= dd; ++q)
-      {
-        value += coefficients[c++] * std::pow(u, dd - q) * std::pow(v, q);
-      }
-    }
-    sum += weights[k] * (h - value) * (h - value);
+    const double* p = local + 3 * k;
+    const double value = Evaluate<Order>(coefficients.data(), p[0], p[1]);
+    const double residual = p[2] - value;
+    sum += weights[k] * residual * residual;
     sumWeights += weights[k];
   }
   rms = sumWeights > 0.0 ? std::sqrt(sum / sumWeights) : 0.0;
   return true;
+}
+
+bool WeightedFit(int order, const std::vector<double>& local, const std::vector<double>& weights,
+  double& height, double& rms)
+{
+  const int n = static_cast<int>(weights.size());
+  switch (order)
+  {
+    case 1:
+      return WeightedFitOfOrder<1>(local.data(), weights.data(), n, height, rms);
+    case 2:
+      return WeightedFitOfOrder<2>(local.data(), weights.data(), n, height, rms);
+    case 3:
+      return WeightedFitOfOrder<3>(local.data(), weights.data(), n, height, rms);
+    default:
+      return false;
+  }
 }
 
 } // namespace
@@ -200,9 +314,14 @@ AutoOutcome AutoVertexUpdater::Update(const MeshTopology& topology, const double
     double radius2 = 0.0;
     for (int k = 0; k < n; ++k)
     {
-      double uvw[3];
-      frame.ToLocal(data + 3 * this->Kept[k], uvw);
-      std::copy(uvw, uvw + 3, this->Local.data() + 3 * k);
+      // frame.ToLocal(), inlined.
+      const double* xk = data + 3 * this->Kept[k];
+      const double d[3] = { xk[0] - frame.Origin[0], xk[1] - frame.Origin[1],
+        xk[2] - frame.Origin[2] };
+      double* uvw = this->Local.data() + 3 * k;
+      uvw[0] = Dot(frame.U, d);
+      uvw[1] = Dot(frame.V, d);
+      uvw[2] = Dot(frame.W, d);
       radius2 = std::max(radius2, uvw[0] * uvw[0] + uvw[1] * uvw[1]);
     }
     if (!(radius2 > 0.0))
