@@ -1254,6 +1254,20 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     // smaller part of its energy shared between neighbours: removed shape, not noise).
     this->AutoBranch = SMOOTH_BRANCH;
     this->SmoothBranchCovariance = this->ResidualCovariance;
+    // The smooth branch is in the output: its working arrays go before the sharp branch
+    // allocates its own (the peak memory is the larger branch's, not their sum).
+    const auto release = [](auto& array) { std::decay_t<decltype(array)>().swap(array); };
+    release(current);
+    release(next);
+    release(probe);
+    release(autoOutcomes);
+    release(residual);
+    release(neighborhoodSize);
+    release(failed);
+    release(movable);
+    release(outcomes);
+    autoIteration = polysmooth::AutoIteration();
+    topology = polysmooth::MeshTopology();
     vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(inputVector);
     autoTimer.Lap("sharp branch (Robust)");
     this->SharpBranchCovariance = sharp->GetResidualCovariance();
