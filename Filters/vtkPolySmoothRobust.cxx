@@ -235,9 +235,14 @@ void RobustVertexUpdater::Gather(const MeshTopology& topology, const double* poi
           settings.FaceBasedErosion);
         if (kept)
         {
-          double uvw[3];
-          frame.ToLocal(points + 3 * j, uvw);
-          this->Local.insert(this->Local.end(), uvw, uvw + 3);
+          // frame.ToLocal(), inlined; push_back, as a range insert of 3 doubles costs a
+          // memmove call.
+          const double* xj = points + 3 * j;
+          const double d[3] = { xj[0] - frame.Origin[0], xj[1] - frame.Origin[1],
+            xj[2] - frame.Origin[2] };
+          this->Local.push_back(Dot(frame.U, d));
+          this->Local.push_back(Dot(frame.V, d));
+          this->Local.push_back(Dot(frame.W, d));
         }
         if (kept || !settings.ConnectedErosion)
         {
