@@ -81,9 +81,34 @@ void FaceAreasAndCentroids(const MeshTopology& topology, const double* points,
 void FaceNeighborhoods::Build(const MeshTopology& topology)
 {
   const vtkIdType numFaces = topology.GetNumberOfFaces();
+  const bool narrow = numFaces <= static_cast<vtkIdType>(UINT32_MAX);
   this->Offsets.assign(static_cast<size_t>(numFaces) + 1, 0);
-  this->Ids.clear();
+  this->Narrow.clear();
+  this->Wide.clear();
+  // Reserved at a bound (the sum of the vertices' face counts, 36 a face where 13 are kept on a
+  // regular mesh) so that the arrays never grow by copying; pages beyond the end are never
+  // touched and take no memory.
+  size_t bound = 0;
+  for (vtkIdType f = 0; f < numFaces; ++f)
+  {
+    const vtkIdType* ids = topology.FaceBegin(f);
+    for (vtkIdType k = 0, n = topology.FaceSize(f); k < n; ++k)
+    {
+      bound += static_cast<size_t>(topology.PointFaceCount(ids[k]));
+    }
+  }
+  if (narrow)
+  {
+    std::vector<std::uint32_t>().swap(this->Narrow);
+    this->Narrow.reserve(bound);
+  }
+  else
+  {
+    std::vector<vtkIdType>().swap(this->Wide);
+    this->Wide.reserve(bound);
+  }
   std::vector<vtkIdType> scratch;
+  size_t size = 0;
   for (vtkIdType f = 0; f < numFaces; ++f)
   {
     scratch.clear();
@@ -95,8 +120,19 @@ void FaceNeighborhoods::Build(const MeshTopology& topology)
     }
     std::sort(scratch.begin(), scratch.end());
     scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
-    this->Ids.insert(this->Ids.end(), scratch.begin(), scratch.end());
-    this->Offsets[f + 1] = static_cast<vtkIdType>(this->Ids.size());
+    if (narrow)
+    {
+      for (const vtkIdType g : scratch)
+      {
+        this->Narrow.push_back(static_cast<std::uint32_t>(g));
+      }
+    }
+    else
+    {
+      this->Wide.insert(this->Wide.end(), scratch.begin(), scratch.end());
+    }
+    size += scratch.size();
+    this->Offsets[f + 1] = static_cast<vtkIdType>(size);
   }
 }
 
@@ -129,23 +165,32 @@ void FilterFaceNormals(const MeshTopology& topology, const FaceNeighborhoods& ne
         }
         const double* cf = centroids.data() + 3 * f;
         double sum[3] = { 0.0, 0.0, 0.0 };
-        const vtkIdType* faces = neighborhoods.Begin(f);
-        for (vtkIdType k = 0, nk = neighborhoods.Count(f); k < nk; ++k)
-        {
-          const vtkIdType g = faces[k];
-          const double* ng = faceNormals.data() + 3 * g;
-          if (!IsDefined(ng))
+        const auto add = [&](const auto* faces) {
+          for (vtkIdType k = 0, nk = neighborhoods.Count(f); k < nk; ++k)
           {
-            continue;
+            const vtkIdType g = static_cast<vtkIdType>(faces[k]);
+            const double* ng = faceNormals.data() + 3 * g;
+            if (!IsDefined(ng))
+            {
+              continue;
+            }
+            const double* cg = centroids.data() + 3 * g;
+            const double dc[3] = { cf[0] - cg[0], cf[1] - cg[1], cf[2] - cg[2] };
+            const double dn[3] = { nf[0] - ng[0], nf[1] - ng[1], nf[2] - ng[2] };
+            const double weight =
+              areas[g] * std::exp(-spatial * Dot(dc, dc) - range * Dot(dn, dn));
+            sum[0] += weight * ng[0];
+            sum[1] += weight * ng[1];
+            sum[2] += weight * ng[2];
           }
-          const double* cg = centroids.data() + 3 * g;
-          const double dc[3] = { cf[0] - cg[0], cf[1] - cg[1], cf[2] - cg[2] };
-          const double dn[3] = { nf[0] - ng[0], nf[1] - ng[1], nf[2] - ng[2] };
-          const double weight =
-            areas[g] * std::exp(-spatial * Dot(dc, dc) - range * Dot(dn, dn));
-          sum[0] += weight * ng[0];
-          sum[1] += weight * ng[1];
-          sum[2] += weight * ng[2];
+        };
+        if (neighborhoods.IsNarrow())
+        {
+          add(neighborhoods.NarrowBegin(f));
+        }
+        else
+        {
+          add(neighborhoods.WideBegin(f));
         }
         if (!Normalize(sum))
         {

@@ -50,22 +50,34 @@
 #include "vtkPolySmoothLocalFit.h"
 #include "vtkPolySmoothTopology.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace polysmooth
 {
 
-/// Faces sharing at least one vertex with each face, the face itself included (CSR, sorted).
+/**
+ * Faces sharing at least one vertex with each face, the face itself included (CSR, sorted).
+ * The ids take 32 bits when the face count allows (13 a face on a regular triangle mesh: the
+ * largest array of the robust and Auto modes), 64 otherwise.
+ */
 class FaceNeighborhoods
 {
 public:
   void Build(const MeshTopology& topology);
-  const vtkIdType* Begin(vtkIdType f) const { return this->Ids.data() + this->Offsets[f]; }
+  /// Whether the ids are NarrowBegin()'s (else WideBegin()'s).
+  bool IsNarrow() const { return this->Wide.empty(); }
+  const std::uint32_t* NarrowBegin(vtkIdType f) const
+  {
+    return this->Narrow.data() + this->Offsets[f];
+  }
+  const vtkIdType* WideBegin(vtkIdType f) const { return this->Wide.data() + this->Offsets[f]; }
   vtkIdType Count(vtkIdType f) const { return this->Offsets[f + 1] - this->Offsets[f]; }
 
 private:
   std::vector<vtkIdType> Offsets;
-  std::vector<vtkIdType> Ids;
+  std::vector<std::uint32_t> Narrow;
+  std::vector<vtkIdType> Wide;
 };
 
 struct NormalFilterSettings
