@@ -41,9 +41,9 @@ struct AutoSettings
 
 struct AutoOutcome
 {
-  bool Fitted = false;
   double Residual = 0.0;
   int NumberOfPoints = 0;
+  bool Fitted = false; // last: 16 bytes, not 24
 };
 
 class AutoVertexUpdater

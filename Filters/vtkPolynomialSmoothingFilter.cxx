@@ -101,12 +101,31 @@ public:
       return;
     }
     const auto now = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "auto-timing %-28s %8.3f s\n", phase,
-      std::chrono::duration<double>(now - this->Start).count());
+    std::fprintf(stderr, "auto-timing %-28s %8.3f s  peak RSS so far %6.0f MB\n", phase,
+      std::chrono::duration<double>(now - this->Start).count(), PeakMegabytes());
     this->Start = now;
   }
 
 private:
+  // VmHWM of /proc/self/status (Linux; 0 elsewhere).
+  static double PeakMegabytes()
+  {
+    double kilobytes = 0.0;
+    if (std::FILE* status = std::fopen("/proc/self/status", "r"))
+    {
+      char line[256];
+      while (std::fgets(line, sizeof line, status))
+      {
+        if (std::sscanf(line, "VmHWM: %lf", &kilobytes) == 1)
+        {
+          break;
+        }
+      }
+      std::fclose(status);
+    }
+    return kilobytes / 1024.0;
+  }
+
   bool Enabled;
   std::chrono::steady_clock::time_point Start;
 };
@@ -958,6 +977,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   std::vector<polysmooth::AutoOutcome> autoOutcomes;
   std::vector<double> probe(autoPreset ? original.size() : 0);
   AutoPhaseTimer autoTimer;
+  if (autoPreset)
+  {
+    autoTimer.Lap("start of the smooth branch");
+  }
   // Auto: AutoIterations fits to the input's positions, then one to the current positions.
   const int iterations = autoPreset ? AutoIterations + 1 : this->NumberOfIterations;
   if (autoPreset)
@@ -1040,6 +1063,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
           storeAutoOutcomes();
           this->AutoKernelWidth = wide.WeightSigma;
         }
+        std::vector<double>().swap(probe); // not needed after the first iteration
         this->EstimatedNoiseLevel = meanEdge > 0.0 ? narrow / meanEdge : 0.0;
         autoSettings.MaximumMove = std::max(2.0, 6.0 * this->EstimatedNoiseLevel);
       }
