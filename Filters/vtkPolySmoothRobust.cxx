@@ -615,6 +615,10 @@ vtkIdType RobustIteration::FilteredNormals(
   const MeshTopology& topology, const double* current, const NormalFilterSettings& filter)
 {
   const vtkIdType degenerate = ComputeFaceNormals(topology, current, this->FaceNormals);
+  // The last call's vertex and median normals are recomputed below: freed while the filter's
+  // own arrays are held (the peak memory of the robust and Auto modes is in this filter).
+  std::vector<double>().swap(this->VertexNormals);
+  std::vector<double>().swap(this->MedianNormals);
   FilterFaceNormals(topology, this->Neighborhoods, current, filter, this->FaceNormals);
   const size_t size = 3 * static_cast<size_t>(topology.GetNumberOfPoints());
   this->VertexNormals.resize(size);

@@ -854,7 +854,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
 
   // Topology once per execution; positions in double whatever the input precision.
-  const std::vector<double> original = polysmooth::CopyPoints(input);
+  std::vector<double> original = polysmooth::CopyPoints(input); // Auto frees it early
   polysmooth::MeshTopology topology;
   const bool built = topology.Build(input, original.data());
   if (!distributed.Anywhere(built))
@@ -1281,6 +1281,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     // The smooth branch is in the output: its working arrays go before the sharp branch
     // allocates its own (the peak memory is the larger branch's, not their sum).
     const auto release = [](auto& array) { std::decay_t<decltype(array)>().swap(array); };
+    release(original);
     release(current);
     release(next);
     release(probe);
