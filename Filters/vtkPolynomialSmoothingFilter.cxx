@@ -27,8 +27,11 @@
 #include "vtkVersionMacros.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <numeric>
@@ -80,6 +83,52 @@ double MedianResidual(const polysmooth::DistributedMesh& distributed,
 
 // Fits to the input's positions in the Auto preset's smooth branch.
 constexpr int AutoIterations = 4;
+
+// POLYSMOOTH_AUTO_TIMING set: the Auto preset's phases' wall times on stderr (profiling only).
+class AutoPhaseTimer
+{
+public:
+  AutoPhaseTimer()
+    : Enabled(std::getenv("POLYSMOOTH_AUTO_TIMING") != nullptr)
+    , Start(std::chrono::steady_clock::now())
+  {
+  }
+  // The time since the last call (or the construction), printed as @p phase.
+  void Lap(const char* phase)
+  {
+    if (!this->Enabled)
+    {
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "auto-timing %-28s %8.3f s  peak RSS so far %6.0f MB\n", phase,
+      std::chrono::duration<double>(now - this->Start).count(), PeakMegabytes());
+    this->Start = now;
+  }
+
+private:
+  // VmHWM of /proc/self/status (Linux; 0 elsewhere).
+  static double PeakMegabytes()
+  {
+    double kilobytes = 0.0;
+    if (std::FILE* status = std::fopen("/proc/self/status", "r"))
+    {
+      char line[256];
+      while (std::fgets(line, sizeof line, status))
+      {
+        if (std::sscanf(line, "VmHWM: %lf", &kilobytes) == 1)
+        {
+          break;
+        }
+      }
+      std::fclose(status);
+    }
+    return kilobytes / 1024.0;
+  }
+
+  bool Enabled;
+  std::chrono::steady_clock::time_point Start;
+};
 
 // Per-vertex outcome bits.
 enum VertexOutcome : unsigned char
@@ -819,7 +868,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
 
   // Topology once per execution; positions in double whatever the input precision.
-  const std::vector<double> original = polysmooth::CopyPoints(input);
+  std::vector<double> original = polysmooth::CopyPoints(input); // Auto frees it early
   polysmooth::MeshTopology topology;
   const bool built = topology.Build(input, original.data());
   if (!distributed.Anywhere(built))
@@ -943,6 +992,11 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   polysmooth::NormalFilterSettings autoFilter;
   std::vector<polysmooth::AutoOutcome> autoOutcomes;
   std::vector<double> probe(autoPreset ? original.size() : 0);
+  AutoPhaseTimer autoTimer;
+  if (autoPreset)
+  {
+    autoTimer.Lap("start of the smooth branch");
+  }
   // Auto: AutoIterations fits to the input's positions, then one to the current positions.
   const int iterations = autoPreset ? AutoIterations + 1 : this->NumberOfIterations;
   if (autoPreset)
@@ -991,8 +1045,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
           failed[p] = movable[p] && !autoOutcomes[p].Fitted ? NotFitted : 0;
         }
       };
-      degenerate = autoIteration.Run(topology, original.data(), current.data(), next.data(),
-        movable.data(), autoFilter, autoSettings, autoOutcomes);
+      degenerate = autoIteration.FilterNormals(topology, current.data(), autoFilter);
+      autoTimer.Lap(iteration == 0 ? "normals (10 passes)" : "normals (3 passes)");
+      autoIteration.Move(topology, original.data(), current.data(), next.data(), movable.data(),
+        autoSettings, autoOutcomes);
+      autoTimer.Lap(iteration == AutoIterations ? "polish fit (width 2)"
+          : autoSettings.Width == 9              ? "fit (wide kernel, 9 rings)"
+                                                 : "fit (5 rings)");
       storeAutoOutcomes();
       if (iteration == 0)
       {
@@ -1006,8 +1065,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         wide.WeightSigma = 3.0;
         wide.Width = 9;
         std::vector<polysmooth::AutoOutcome> wideOutcomes;
+        autoTimer.Lap("median residual");
         autoIteration.Move(topology, original.data(), current.data(), probe.data(),
           movable.data(), wide, wideOutcomes);
+        autoTimer.Lap("probe (9 rings)");
         const double wider = MedianResidual(distributed, wideOutcomes);
         this->AutoKernelWidth = autoSettings.WeightSigma;
         if (wider <= 1.05 * narrow)
@@ -1018,6 +1079,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
           storeAutoOutcomes();
           this->AutoKernelWidth = wide.WeightSigma;
         }
+        std::vector<double>().swap(probe); // not needed after the first iteration
         this->EstimatedNoiseLevel = meanEdge > 0.0 ? narrow / meanEdge : 0.0;
         autoSettings.MaximumMove = std::max(2.0, 6.0 * this->EstimatedNoiseLevel);
       }
@@ -1129,6 +1191,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       columns[c]->InsertNextValue(row[c]);
     }
+    if (autoPreset)
+    {
+      autoTimer.Lap("probe choice, figures");
+    }
     // Auto: the smooth branch is the first half of the run, the sharp branch the second.
     this->UpdateProgress(
       (autoPreset ? 0.5 : 1.0) * static_cast<double>(iteration + 1) / iterations);
@@ -1218,6 +1284,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       : 0.0;
   }
   distributed.RemoveAddedCells(output); // the input piece's points and cells only
+  if (autoPreset)
+  {
+    autoTimer.Lap("volume, output, covariance");
+  }
   const bool aborted = distributed.Anywhere(this->GetAbortExecute() != 0);
   if (autoPreset && this->NumberOfIterationsRun > 0 && !aborted)
   {
@@ -1225,7 +1295,23 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     // smaller part of its energy shared between neighbours: removed shape, not noise).
     this->AutoBranch = SMOOTH_BRANCH;
     this->SmoothBranchCovariance = this->ResidualCovariance;
+    // The smooth branch is in the output: its working arrays go before the sharp branch
+    // allocates its own (the peak memory is the larger branch's, not their sum).
+    const auto release = [](auto& array) { std::decay_t<decltype(array)>().swap(array); };
+    release(original);
+    release(current);
+    release(next);
+    release(probe);
+    release(autoOutcomes);
+    release(residual);
+    release(neighborhoodSize);
+    release(failed);
+    release(movable);
+    release(outcomes);
+    autoIteration = polysmooth::AutoIteration();
+    topology = polysmooth::MeshTopology();
     vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(validInput);
+    autoTimer.Lap("sharp branch (Robust)");
     this->SharpBranchCovariance = sharp->GetResidualCovariance();
     if (std::abs(this->SharpBranchCovariance) < std::abs(this->SmoothBranchCovariance))
     {
@@ -1254,6 +1340,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     correlations->SetComponentName(0, "Smooth");
     correlations->SetComponentName(1, "Sharp");
     output->GetFieldData()->AddArray(correlations);
+    autoTimer.Lap("choice, field data");
   }
   if (robust && this->AutomaticParameters)
   {
