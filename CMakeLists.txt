@@ -51,6 +51,8 @@ if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif ()
 find_package(Python3 COMPONENTS Interpreter Development)
+# POLYSMOOTH_SANITIZE (ASan + UBSan on the project's targets): before any target is made.
+include(cmake/PolySmoothSanitize.cmake)
 
 set(POLYSMOOTH_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
   "Install directory of the polysmooth Python package, relative to the prefix")
@@ -92,7 +94,9 @@ endif ()
 
 add_subdirectory(Utilities/ExpatReparseFix)
 add_subdirectory(Benchmarks)
-add_subdirectory(QualityBenchmark)
+if (NOT POLYSMOOTH_SANITIZE) # a program, not a test: not needed by the sanitizer job
+  add_subdirectory(QualityBenchmark)
+endif ()
 add_subdirectory(Applications)
 include(cmake/PolySmoothPackage.cmake)
 if (POLYSMOOTH_HAS_PARAVIEW)
