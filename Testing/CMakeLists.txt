@@ -44,6 +44,13 @@ set(_polysmooth_cli_environment
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${POLYSMOOTH_PYTHON_DIR}"
   "VTK_SMP_BACKEND_IN_USE=STDThread")
 
+# The sanitizer build runs the command two to three times slower (PolySmooth::CLI::Report takes
+# 170 s there on the 2-core build machine).
+set(_polysmooth_cli_timeout 180)
+if (POLYSMOOTH_SANITIZE)
+  set(_polysmooth_cli_timeout 600)
+endif ()
+
 # polysmooth_cli_test(NAME [DISPLAY] [ARGS ...]): Testing/CLI/TestNAME.py as PolySmooth::CLI::NAME.
 function (polysmooth_cli_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "DISPLAY" "" "ARGS")
@@ -59,7 +66,7 @@ function (polysmooth_cli_test name)
       ${arg_ARGS})
   set_tests_properties("PolySmooth::CLI::${name}" PROPERTIES
     ENVIRONMENT "${_polysmooth_cli_environment}"
-    TIMEOUT 180)
+    TIMEOUT ${_polysmooth_cli_timeout})
 endfunction ()
 
 polysmooth_cli_test(RoundTrip)
@@ -75,6 +82,9 @@ polysmooth_cli_test(DataSafety DISPLAY)
 polysmooth_cli_test(FullDisk)
 set_tests_properties("PolySmooth::CLI::FullDisk" PROPERTIES SKIP_RETURN_CODE 77)
 
+# Not in the sanitizer build: the example it builds against the installed prefix is not
+# instrumented, and the sanitizer runtime must come first in a process (cmake/PolySmoothSanitize.cmake).
+if (NOT POLYSMOOTH_SANITIZE)
 find_program(_polysmooth_pvpython_install pvpython)
 set(_polysmooth_install_pythons "${Python3_EXECUTABLE}")
 if (_polysmooth_pvpython_install)
@@ -86,6 +96,7 @@ add_test(NAME "PolySmooth::CLI::Install"
     "-DWORK=${POLYSMOOTH_TEST_OUTPUT_DIR}/CLI/Install" "-DPYTHONS=${_polysmooth_install_pythons}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestInstall.cmake")
 set_tests_properties("PolySmooth::CLI::Install" PROPERTIES TIMEOUT 180)
+endif ()
 
 # The documentation against the code (Testing/Docs): docs/parameters.md against the filters'
 # headers, the wrapped filters and the plugin's proxies; every block of README.md and docs/

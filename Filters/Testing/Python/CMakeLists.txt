@@ -3,11 +3,17 @@
 set(polysmooth_python_path "${CMAKE_BINARY_DIR}/${POLYSMOOTH_PYTHON_DIR}")
 find_program(POLYSMOOTH_PVPYTHON pvpython)
 find_program(POLYSMOOTH_PVBATCH pvbatch)
-set(interpreters "python3=${Python3_EXECUTABLE}")
-if (POLYSMOOTH_PVPYTHON)
+# The sanitizer build: /usr/bin/python3 with the sanitizer runtimes preloaded, and not ParaView's
+# interpreters (cmake/PolySmoothSanitize.cmake).
+set(python3 "${Python3_EXECUTABLE}")
+if (POLYSMOOTH_SANITIZE)
+  set(python3 "${POLYSMOOTH_SANITIZER_PYTHON}")
+endif ()
+set(interpreters "python3=${python3}")
+if (POLYSMOOTH_PVPYTHON AND NOT POLYSMOOTH_SANITIZE)
   list(APPEND interpreters "pvpython=${POLYSMOOTH_PVPYTHON}")
 endif ()
-if (POLYSMOOTH_PVBATCH)
+if (POLYSMOOTH_PVBATCH AND NOT POLYSMOOTH_SANITIZE)
   list(APPEND interpreters "pvbatch=${POLYSMOOTH_PVBATCH}")
 endif ()
 
@@ -33,7 +39,7 @@ endforeach ()
 
 # The example script of Applications/Python runs as it is documented.
 add_test(NAME "PolySmooth::Python::ExampleSmoothAndInspect"
-  COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/Applications/Python/smooth_and_inspect.py"
+  COMMAND ${python3} "${PROJECT_SOURCE_DIR}/Applications/Python/smooth_and_inspect.py"
           "${POLYSMOOTH_TEST_OUTPUT_DIR}/smooth_and_inspect")
 set_tests_properties("PolySmooth::Python::ExampleSmoothAndInspect" PROPERTIES
   ENVIRONMENT "PYTHONPATH=${polysmooth_python_path};VTK_SMP_BACKEND_IN_USE=STDThread")
