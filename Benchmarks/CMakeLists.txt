@@ -18,4 +18,11 @@ if (BUILD_TESTING)
   set_tests_properties(PolySmooth::Benchmark::SweepOutput PROPERTIES
     ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread"
     TIMEOUT 120)
+  # The sanitizer build: its sweep runs VTK 9.2's vtkSmoothPolyDataFilter, which frees new[]
+  # memory with delete; not suppressible by function with GCC 12's ASan (see
+  # Filters/Testing/Cxx/CMakeLists.txt): that check is off for this test process only.
+  if (POLYSMOOTH_SANITIZE)
+    set_tests_properties(PolySmooth::Benchmark::SweepOutput PROPERTIES
+      ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::alloc_dealloc_mismatch=0")
+  endif ()
 endif ()

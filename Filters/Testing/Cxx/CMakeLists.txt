@@ -23,3 +23,13 @@ foreach (test_file IN LISTS test_files)
   set_tests_properties("PolySmooth::${test_name}" PROPERTIES
     ENVIRONMENT "VTK_SMP_BACKEND_IN_USE=STDThread")
 endforeach ()
+
+# The sanitizer build (cmake/PolySmoothSanitize.cmake): VTK 9.2's vtkSmoothPolyDataFilter, which
+# this test compares against, frees new[] memory with delete. GCC 12's AddressSanitizer cannot
+# suppress that kind of report by function (interceptor_via_fun does not apply to it; the
+# alloc_dealloc_mismatch suppression type came with LLVM 20): the check is off for this one test
+# process only; every other test keeps it (.ci/sanitizer-env.sh).
+if (POLYSMOOTH_SANITIZE AND TEST "PolySmooth::TestPolynomialSmoothingNoise")
+  set_tests_properties("PolySmooth::TestPolynomialSmoothingNoise" PROPERTIES
+    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::alloc_dealloc_mismatch=0")
+endif ()
