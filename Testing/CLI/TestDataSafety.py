@@ -219,7 +219,9 @@ def signals_while_writing(check, args, panel):
         script = ["set pagination off", "handle SIGTERM nostop noprint pass",
                   "handle SIGINT nostop noprint pass", "catch syscall " + syscall]
         if syscall == "write":
-            script.append("condition 1 $rdi > 2")  # not stdout or stderr: the output file
+            # Not stdout or stderr: the output file; not the sanitizers' own writes to a pipe
+            # (UBSan's vptr check probes memory that way) in a POLYSMOOTH_SANITIZE build.
+            script.append('condition 1 $rdi > 2 && !$_any_caller_matches("^__sanitizer::", 3)')
         script += ["run", "delete 1", "signal " + name]
         command = [gdb, "-q", "-batch"]
         for line in script:

@@ -15,7 +15,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import make_hostile_corpus  # noqa: E402
-from polysmooth_cli_testing import Checker, arguments  # noqa: E402
+from polysmooth_cli_testing import Checker, arguments, without_sanitizer_warnings  # noqa: E402
 
 QUICK = ["--iterations", "1", "--width", "2", "--no-report", "-q"]
 
@@ -58,7 +58,8 @@ def main():
         try:
             completed = subprocess.run([args.polysmooth, path, "-o", output] + QUICK, cwd=args.work,
                                        capture_output=True, timeout=120)
-            code, err = completed.returncode, completed.stderr.decode("latin-1")
+            code = completed.returncode
+            err = without_sanitizer_warnings(completed.stderr.decode("latin-1"))
         except subprocess.TimeoutExpired:
             code, err = None, ""
         seconds = time.time() - start

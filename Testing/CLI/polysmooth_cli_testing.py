@@ -7,6 +7,7 @@ called directly, PYTHONPATH=<build>/lib/python3/dist-packages for `import polysm
 """
 import argparse
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -58,6 +59,17 @@ class Checker:
     def finish(self):
         print("%s: %d checks, %d failed" % (self.name, self.checks, self.failures))
         sys.exit(1 if self.failures else 0)
+
+
+# In a POLYSMOOTH_SANITIZE build, ASan lets a malloc too large fail as it does without it
+# (allocator_may_return_null=1, .ci/sanitizer-env.sh), and says so on stderr: not the command's.
+SANITIZER_ALLOCATION_WARNING = re.compile(
+    r"^==\d+==WARNING: AddressSanitizer failed to allocate 0x[0-9a-f]+ bytes\n", re.MULTILINE)
+
+
+def without_sanitizer_warnings(stderr):
+    """The command's stderr without the allocation warnings of a sanitizer build."""
+    return SANITIZER_ALLOCATION_WARNING.sub("", stderr)
 
 
 def run(command, args, cwd, env=None):
