@@ -23,3 +23,20 @@ cmake -S . -B build-vtk -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOLYSMOOTH_USE_PAR
   -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk
 cmake --build build-vtk -j "$JOBS"
 xvfb-run -a -s "$XVFB_SERVER_ARGS" ctest --test-dir build-vtk --output-on-failure -j 1
+
+echo "== Sanitizer build (ASan + UBSan)"
+# The module, the command and the Python package against the plain VTK, built with
+# -DPOLYSMOOTH_SANITIZE=ON (ASan, LeakSanitizer and UBSan at -O1 on the project's own code; VTK is
+# not instrumented); the C++, command and Python tests run with the options of sanitizer-env.sh:
+# any sanitizer report exits 86, which fails the test. Not here: pvpython and pvbatch (ParaView's
+# executables), PolySmooth::CLI::Install (see Testing/CMakeLists.txt).
+sanitizer_start=$SECONDS
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLYSMOOTH_USE_PARAVIEW=OFF \
+  -DVTK_DIR=/usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk -DPOLYSMOOTH_SANITIZE=ON
+cmake --build build-asan -j "$JOBS"
+(
+  # shellcheck source=sanitizer-env.sh
+  . .ci/sanitizer-env.sh
+  xvfb-run -a -s "$XVFB_SERVER_ARGS" ctest --test-dir build-asan --output-on-failure -j 1
+)
+echo "== Sanitizer build and tests: $((SECONDS - sanitizer_start)) s"
