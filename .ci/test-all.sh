@@ -2,7 +2,9 @@
 # The whole test suite, from a fresh checkout on Debian 12: install the packages, build against
 # ParaView (with the plugin) and run every test; build the same module against a plain VTK (here
 # ParaView's bundled VTK config, found through VTK_DIR, with ParaView itself switched off) and run
-# its tests too. Rendering tests need an X server: everything runs under xvfb-run.
+# its tests too; build that once more with ASan + UBSan and run its C++, command and Python tests
+# (about 25 minutes on the 2-core build machine). Rendering tests need an X server: everything runs
+# under xvfb-run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${JOBS:-$(nproc)}
