@@ -210,6 +210,8 @@ def signals_while_writing(check, args, panel):
     os.makedirs(folder)
     shutil.copy(panel, os.path.join(folder, "panel.vtp"))
     old = os.path.join(folder, "out.vtp")
+    with open(args.polysmooth, "rb") as stream:
+        sanitized = b"libasan.so" in stream.read()  # a POLYSMOOTH_SANITIZE build
     for syscall, name in (("write", "SIGTERM"), ("fsync", "SIGINT"),
                           ("rename renameat renameat2", "SIGTERM"),
                           ("rename renameat renameat2", "SIGKILL")):
@@ -219,9 +221,12 @@ def signals_while_writing(check, args, panel):
         script = ["set pagination off", "handle SIGTERM nostop noprint pass",
                   "handle SIGINT nostop noprint pass", "catch syscall " + syscall]
         if syscall == "write":
-            # Not stdout or stderr: the output file; not the sanitizers' own writes to a pipe
-            # (UBSan's vptr check probes memory that way) in a POLYSMOOTH_SANITIZE build.
-            script.append('condition 1 $rdi > 2 && !$_any_caller_matches("^__sanitizer::", 3)')
+            condition = "$rdi > 2"  # not stdout or stderr: the output file
+            if sanitized:
+                # Not the sanitizers' own writes to a pipe either (UBSan's vptr check probes
+                # memory that way). Only there: the function fails on frames without a name.
+                condition += ' && !$_any_caller_matches("^__sanitizer::", 3)'
+            script.append("condition 1 " + condition)
         script += ["run", "delete 1", "signal " + name]
         command = [gdb, "-q", "-batch"]
         for line in script:
