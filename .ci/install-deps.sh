@@ -21,6 +21,7 @@ PACKAGES="
   libutfcpp-dev libdouble-conversion-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libswresample-dev
   xvfb xauth libgl1-mesa-dri
+  gdb
 "
 $SUDO apt-get update -q
 # shellcheck disable=SC2086
