@@ -7,7 +7,7 @@ SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO="sudo"; fi
 
 # ParaView 5.11 with its bundled VTK 9.2, and what its CMake package looks for but paraview-dev
-# does not declare (Qt5 tools, MPI, HDF5, ...); Xvfb and Mesa's software OpenGL for the rendering tests.
+# does not declare (Qt5 tools, MPI, HDF5, ...); Xvfb and Mesa's software OpenGL for the rendering tests; gdb for the data-safety tests.
 PACKAGES="
   build-essential cmake ninja-build pkg-config git ca-certificates
   paraview paraview-dev python3-paraview python3-dev python3-numpy
