@@ -736,6 +736,17 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self,
   vtkPolyData* original = input;
 
   std::vector<vtkIdType> gids(static_cast<size_t>(numPoints), -1);
+  // The piece to work on: @p raw (global ids in gids) canonically numbered; gids then lists the
+  // piece's global ids, one per point, increasing.
+  std::vector<vtkIdType> order, cellOrder;
+  const auto renumber = [&](vtkPolyData* raw) {
+    vtkIdType merged = 0;
+    this->Piece = Renumber(raw, gids, merged, order, cellOrder);
+    input = this->Piece;
+    numPoints = input->GetNumberOfPoints();
+    std::sort(gids.begin(), gids.end());
+    gids.erase(std::unique(gids.begin(), gids.end()), gids.end());
+  };
   vtkDataArray* globalIds = input ? input->GetPointData()->GetGlobalIds() : nullptr;
   if (globalIds && globalIds->GetNumberOfComponents() == 1)
   {
@@ -744,13 +755,7 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self,
       gids[p] = static_cast<vtkIdType>(globalIds->GetTuple1(p));
     }
     // Work on the canonically numbered piece from here on.
-    vtkIdType merged = 0;
-    std::vector<vtkIdType> order, cellOrder;
-    this->Piece = Renumber(input, gids, merged, order, cellOrder);
-    input = this->Piece;
-    numPoints = input->GetNumberOfPoints();
-    std::sort(gids.begin(), gids.end());
-    gids.erase(std::unique(gids.begin(), gids.end()), gids.end());
+    renumber(input);
   }
   else
   {
@@ -833,13 +838,7 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self,
     if (grown)
     {
       gids = readIds(grown);
-      vtkIdType merged = 0;
-      std::vector<vtkIdType> order, cellOrder;
-      this->Piece = Renumber(grown, gids, merged, order, cellOrder);
-      input = this->Piece;
-      numPoints = input->GetNumberOfPoints();
-      std::sort(gids.begin(), gids.end());
-      gids.erase(std::unique(gids.begin(), gids.end()), gids.end());
+      renumber(grown);
       const vtkIdType numOriginal = original->GetNumberOfPoints();
       this->AddedPoints.resize(order.size());
       for (size_t p = 0; p < order.size(); ++p)
