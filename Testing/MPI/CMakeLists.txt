@@ -43,18 +43,12 @@ foreach (mesh IN ITEMS bunny-zipper.ply devset/rocker-arm_g0.2.ply)
       "PolySmooth::MPI::Presets runs without it")
   endif ()
 endforeach ()
-# Two pieces meet along one seam only: the shared meshes run on 3 and 4 ranks, where pieces
-# meet three at a time.
 foreach (ranks IN ITEMS 2 3 4)
   set(test "PolySmooth::MPI::Presets::np${ranks}")
-  set(_meshes ${_polysmooth_mpi_meshes})
-  if (ranks EQUAL 2)
-    set(_meshes)
-  endif ()
   add_test(NAME "${test}"
     COMMAND "${POLYSMOOTH_MPIEXEC}" ${POLYSMOOTH_MPIEXEC_FLAGS} ${_polysmooth_mpi_preload}
       -np ${ranks} "${POLYSMOOTH_PVBATCH}" --symmetric
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedPresets.py" ${_meshes})
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributedPresets.py" ${_polysmooth_mpi_meshes})
   set_tests_properties("${test}" PROPERTIES
     ENVIRONMENT "${_polysmooth_mpi_environment}"
     TIMEOUT 1200
