@@ -60,12 +60,12 @@ message(STATUS "PolySmooth: sanitizers on (ASan + UBSan, -O1); tests run Python 
 # render window opens and dlclose'd when it closes: the blocks its globals point to then look
 # leaked to LeakSanitizer (in the polysmooth command, whose report opens several windows; the
 # frames are in the unloaded driver, so not even a suppression by library name matches them).
-# keep_loaded.c, linked into the command in this build only, opens the driver at start-up with
+# keep_loaded.c, linked into the command and the report's test in this build only, opens the driver at start-up with
 # RTLD_NODELETE: it stays loaded, nothing is reported, no suppression is needed.
 set(POLYSMOOTH_SANITIZER_KEEP_LOADED "/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so" CACHE STRING
   "Libraries the sanitizer build's polysmooth command keeps loaded (a list)")
 function (_polysmooth_sanitize_keep_loaded)
-  if (NOT TARGET polysmooth OR NOT POLYSMOOTH_SANITIZER_KEEP_LOADED)
+  if (NOT POLYSMOOTH_SANITIZER_KEEP_LOADED)
     return ()
   endif ()
   set(list)
@@ -75,9 +75,14 @@ function (_polysmooth_sanitize_keep_loaded)
     set(separator ",")
   endforeach ()
   set(source "${PROJECT_SOURCE_DIR}/cmake/sanitizer/keep_loaded.c")
-  target_sources(polysmooth PRIVATE "${source}")
-  set_source_files_properties("${source}" TARGET_DIRECTORY polysmooth PROPERTIES
-    COMPILE_DEFINITIONS "POLYSMOOTH_SANITIZER_KEEP_LOADED_LIST=${list}")
-  target_link_libraries(polysmooth PRIVATE ${CMAKE_DL_LIBS})
+  # The programs that render the report: the command and the report's own test.
+  foreach (program IN ITEMS polysmooth TestReportInvalidCells)
+    if (TARGET ${program})
+      target_sources(${program} PRIVATE "${source}")
+      set_source_files_properties("${source}" TARGET_DIRECTORY ${program} PROPERTIES
+        COMPILE_DEFINITIONS "POLYSMOOTH_SANITIZER_KEEP_LOADED_LIST=${list}")
+      target_link_libraries(${program} PRIVATE ${CMAKE_DL_LIBS})
+    endif ()
+  endforeach ()
 endfunction ()
 cmake_language(DEFER DIRECTORY "${CMAKE_SOURCE_DIR}" CALL _polysmooth_sanitize_keep_loaded)

@@ -72,12 +72,27 @@ def without_sanitizer_warnings(stderr):
     return SANITIZER_ALLOCATION_WARNING.sub("", stderr)
 
 
+# LeakSanitizer failing to run at all (its tracer thread crashed: no leak is reported, the
+# process exits with the sanitizer code) happens now and then on a loaded machine.
+LSAN_TRACER_FAILURE = "LeakSanitizer has encountered a fatal error"
+
+
 def run(command, args, cwd, env=None):
-    """Runs the command with a list of arguments; returns (exit code, stdout, stderr)."""
+    """Runs the command with a list of arguments; returns (exit code, stdout, stderr). In a
+    sanitizer build, a run whose only sanitizer message is LeakSanitizer's own failure to run
+    is run once more (a leak report, or any other sanitizer report, is never retried)."""
     environment = dict(os.environ)
     environment.update(env or {})
-    completed = subprocess.run([command] + list(args), cwd=cwd, env=environment,
-                               capture_output=True, text=True, timeout=300)
+    for attempt in range(2):
+        completed = subprocess.run([command] + list(args), cwd=cwd, env=environment,
+                                   capture_output=True, text=True, timeout=300)
+        tool_failure = (LSAN_TRACER_FAILURE in completed.stderr and
+                        "ERROR: " not in completed.stderr and
+                        "runtime error" not in completed.stderr)
+        if not tool_failure or attempt == 1:
+            break
+        print("NOTE: LeakSanitizer failed to run (its tracer crashed), once more: %s %s"
+              % (command, " ".join(args)), flush=True)
     return completed.returncode, completed.stdout, completed.stderr
 
 
