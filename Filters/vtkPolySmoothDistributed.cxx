@@ -401,53 +401,50 @@ vtkSmartPointer<vtkPolyData> CompleteLayers(vtkMultiProcessController* controlle
   }
   const vtkIdType numFaces = static_cast<vtkIdType>(shell.Faces.size());
 
-  std::vector<unsigned char> asked(static_cast<size_t>(numDistinct), 0);
+  // Round k asks for the points k - 1 rings from the owned ones: the owned points first, then
+  // those the faces of the points asked last round reach for the first time (their faces are
+  // all there by then, so these rings are the whole surface's).
+  std::vector<unsigned char> reached(static_cast<size_t>(numDistinct), 0);
+  std::vector<vtkIdType> request;
+  for (vtkIdType p = 0; p < numDistinct; ++p)
+  {
+    if (shell.Owned[p])
+    {
+      reached[p] = 1;
+      request.push_back(p);
+    }
+  }
   long long gained = 0;
   for (int round = 1; round <= rounds; ++round)
   {
-    // Rings from the owned points, over the faces the piece has now.
-    const vtkIdType n = static_cast<vtkIdType>(shell.Gid.size());
-    asked.resize(static_cast<size_t>(n), 0);
-    std::vector<int> distance(static_cast<size_t>(n), -1);
-    std::vector<vtkIdType> front;
-    for (vtkIdType p = 0; p < n; ++p)
+    if (round > 1)
     {
-      if (shell.Owned[p])
-      {
-        distance[p] = 0;
-        front.push_back(p);
-      }
-    }
-    for (int ring = 1; ring < round && !front.empty(); ++ring)
-    {
+      reached.resize(shell.Gid.size(), 0);
       std::vector<vtkIdType> next;
-      for (vtkIdType p : front)
+      for (vtkIdType p : request)
       {
         for (vtkIdType f : shell.Incident[p])
         {
           for (vtkIdType q : shell.Faces[f])
           {
-            if (distance[q] < 0)
+            if (!reached[q])
             {
-              distance[q] = ring;
+              reached[q] = 1;
               next.push_back(q);
             }
           }
         }
       }
-      front.swap(next);
+      std::sort(next.begin(), next.end());
+      request.swap(next);
     }
-    std::vector<vtkIdType> request;
-    for (vtkIdType p = 0; p < n; ++p)
+    std::vector<vtkIdType> requestIds(request.size());
+    for (size_t k = 0; k < request.size(); ++k)
     {
-      if (distance[p] >= 0 && !asked[p])
-      {
-        asked[p] = 1;
-        request.push_back(shell.Gid[p]);
-      }
+      requestIds[k] = shell.Gid[request[k]];
     }
     std::vector<vtkIdType> lengths(static_cast<size_t>(size), 0);
-    const vtkIdType myLength = static_cast<vtkIdType>(request.size());
+    const vtkIdType myLength = static_cast<vtkIdType>(requestIds.size());
     controller->AllGather(&myLength, lengths.data(), 1);
     std::vector<vtkIdType> offsets(static_cast<size_t>(size) + 1, 0);
     std::partial_sum(lengths.begin(), lengths.end(), offsets.begin() + 1);
@@ -457,7 +454,7 @@ vtkSmartPointer<vtkPolyData> CompleteLayers(vtkMultiProcessController* controlle
     }
     std::vector<vtkIdType> requests(static_cast<size_t>(std::max<vtkIdType>(offsets[size], 1)));
     controller->AllGatherV(
-      request.data(), requests.data(), myLength, lengths.data(), offsets.data());
+      requestIds.data(), requests.data(), myLength, lengths.data(), offsets.data());
 
     // Answers: the faces this rank owns around the points each other rank asked for, as
     // (block, size, global cell id, global point ids...) and the points' coordinates.
@@ -736,10 +733,11 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self,
   vtkPolyData* original = input;
 
   std::vector<vtkIdType> gids(static_cast<size_t>(numPoints), -1);
-  // The piece to work on: @p raw (global ids in gids) canonically numbered; gids then lists the
-  // piece's global ids, one per point, increasing.
+  // The piece to work on: @p raw, whose points have the global ids @p ids, canonically
+  // numbered; gids then lists the piece's global ids, one per point, increasing.
   std::vector<vtkIdType> order, cellOrder;
-  const auto renumber = [&](vtkPolyData* raw) {
+  const auto renumber = [&](vtkPolyData* raw, const std::vector<vtkIdType>& ids) {
+    gids = ids;
     vtkIdType merged = 0;
     this->Piece = Renumber(raw, gids, merged, order, cellOrder);
     input = this->Piece;
@@ -747,15 +745,22 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self,
     std::sort(gids.begin(), gids.end());
     gids.erase(std::unique(gids.begin(), gids.end()), gids.end());
   };
+  const auto readIds = [](vtkPolyData* data) {
+    vtkDataArray* array = data->GetPointData()->GetGlobalIds();
+    std::vector<vtkIdType> ids(static_cast<size_t>(data->GetNumberOfPoints()));
+    for (size_t p = 0; p < ids.size(); ++p)
+    {
+      ids[p] = static_cast<vtkIdType>(array->GetTuple1(static_cast<vtkIdType>(p)));
+    }
+    return ids;
+  };
+  std::vector<vtkIdType> inputIds; // the global id of each input point
   vtkDataArray* globalIds = input ? input->GetPointData()->GetGlobalIds() : nullptr;
   if (globalIds && globalIds->GetNumberOfComponents() == 1)
   {
-    for (vtkIdType p = 0; p < numPoints; ++p)
-    {
-      gids[p] = static_cast<vtkIdType>(globalIds->GetTuple1(p));
-    }
+    inputIds = readIds(input);
     // Work on the canonically numbered piece from here on.
-    renumber(input);
+    renumber(input, inputIds);
   }
   else
   {
@@ -823,22 +828,12 @@ vtkPolyData* DistributedMesh::Initialize(vtkPolyData* input, vtkAlgorithm* self,
   if (rings > 0)
   {
     // The faces within reach that the ghost layers lack, from the ranks that own them.
-    auto readIds = [](vtkPolyData* data) {
-      vtkDataArray* array = data ? data->GetPointData()->GetGlobalIds() : nullptr;
-      std::vector<vtkIdType> ids(static_cast<size_t>(array ? data->GetNumberOfPoints() : 0));
-      for (size_t p = 0; p < ids.size(); ++p)
-      {
-        ids[p] = static_cast<vtkIdType>(array->GetTuple1(static_cast<vtkIdType>(p)));
-      }
-      return ids;
-    };
     std::vector<unsigned char> addedCells;
     vtkSmartPointer<vtkPolyData> grown =
-      CompleteLayers(controller, original, readIds(original), rings + 1, addedCells);
+      CompleteLayers(controller, original, inputIds, rings + 1, addedCells);
     if (grown)
     {
-      gids = readIds(grown);
-      renumber(grown);
+      renumber(grown, readIds(grown));
       const vtkIdType numOriginal = original->GetNumberOfPoints();
       this->AddedPoints.resize(order.size());
       for (size_t p = 0; p < order.size(); ++p)
