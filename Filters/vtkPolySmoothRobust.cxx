@@ -304,6 +304,28 @@ void RobustVertexUpdater::Gather(const MeshTopology& topology, const double* poi
   }
 }
 
+namespace
+{
+// The normalised sum of the defined vertex normals of the 1-ring of @p i.
+bool NeighboursNormal(
+  const MeshTopology& topology, const double* vertexNormals, vtkIdType i, double n[3])
+{
+  n[0] = n[1] = n[2] = 0.0;
+  const vtkIdType* ids = topology.NeighborsBegin(i);
+  for (vtkIdType k = 0, nk = topology.NeighborCount(i); k < nk; ++k)
+  {
+    const double* nj = vertexNormals + 3 * ids[k];
+    if (IsDefined(nj))
+    {
+      n[0] += nj[0];
+      n[1] += nj[1];
+      n[2] += nj[2];
+    }
+  }
+  return Normalize(n);
+}
+} // namespace
+
 bool RobustVertexUpdater::FitAlong(const MeshTopology& topology, const double* points,
   const double* faceNormals, const double* vertexNormals, vtkIdType i, const double w[3],
   const RobustSettings& settings, LocalFrame& frame, PolynomialFit& fit)
@@ -358,9 +380,50 @@ RobustOutcome RobustVertexUpdater::Update(const MeshTopology& topology, const do
 
   LocalFrame frame;
   PolynomialFit fit;
+  double consensus[3];
   if (!this->FitAlong(topology, points, faceNormals, vertexNormals, i, m, settings, frame, fit))
   {
+    // No fit at any order: usually a vertex in a fold, whose median normal is turned away from
+    // its neighbours' normals, so that erosion and the back-facing test leave it alone. Where
+    // allowed, fit along the mean of the 1-ring's vertex normals instead, eroded as before and
+    // then without erosion.
+    if (!settings.FitWithoutErosionLast ||
+      !NeighboursNormal(topology, vertexNormals, i, consensus))
+    {
+      outcome.CoveredComponent = this->Covered;
+      return outcome;
+    }
+    RobustSettings uneroded = settings;
+    uneroded.Fit.ErosionAngle = 180.0;
+    uneroded.MaximumErosionAngle = 180.0;
+    if (!this->FitAlong(
+          topology, points, faceNormals, vertexNormals, i, consensus, settings, frame, fit) &&
+      !this->FitAlong(
+        topology, points, faceNormals, vertexNormals, i, consensus, uneroded, frame, fit))
+    {
+      outcome.CoveredComponent = this->Covered;
+      return outcome;
+    }
+    // Onto the fit above its 1-ring's centroid: the fit alone would leave the fold folded.
+    double centroid[3] = { 0.0, 0.0, 0.0 };
+    const vtkIdType* ids = topology.NeighborsBegin(i);
+    const vtkIdType nk = topology.NeighborCount(i);
+    for (vtkIdType k = 0; k < nk; ++k)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        centroid[a] += points[3 * ids[k] + a] / static_cast<double>(nk);
+      }
+    }
+    double uvw[3];
+    frame.ToLocal(centroid, uvw);
+    uvw[2] = fit.Evaluate(uvw[0], uvw[1]);
+    frame.ToGlobal(uvw, x);
     outcome.CoveredComponent = this->Covered;
+    outcome.Fitted = true;
+    outcome.NumberOfSurfaces = 1;
+    outcome.Residual = fit.RMSResidual;
+    outcome.NumberOfPoints = fit.NumberOfPoints;
     return outcome;
   }
   outcome.CoveredComponent = this->Covered;

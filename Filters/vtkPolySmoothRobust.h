@@ -107,6 +107,10 @@ struct RobustSettings
   double MeanEdgeLength = 1.0;
   int MinimumPointsFactor = 2;       // widen erosion below this many points per coefficient
   double MaximumErosionAngle = 20.0; // degrees
+  // A vertex that cannot be fitted at any order along its median normal is fitted along the
+  // mean of its 1-ring's vertex normals, eroded as before, then without erosion (Auto's sharp
+  // branch; the Robust preset leaves such a vertex where it was).
+  bool FitWithoutErosionLast = false;
 };
 
 /// What happened at one vertex.

@@ -955,6 +955,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     }
     robustIteration.Initialize(topology);
     ConfigureRobust(this, meanEdge, robustSettings, normalFilter);
+    robustSettings.FitWithoutErosionLast = this->SharpBranchOfAuto;
     if (this->AutomaticParameters && this->NumberOfIterations > 0)
     {
       // A first iteration whose positions are discarded: its residuals measure the noise.
@@ -1365,6 +1366,12 @@ vtkSmartPointer<vtkPolynomialSmoothingFilter> vtkPolynomialSmoothingFilter::RunS
   auto robust = vtkSmartPointer<vtkPolynomialSmoothingFilter>::New();
   robust->SetPresetToRobust();
   robust->SetBoundarySmoothing(true);
+  robust->SharpBranchOfAuto = true;
+  // The first iteration's filtering passes in proportion to the noise the smooth branch
+  // estimated (mean edge lengths): 40 x the level, 4 to 20 (the Robust preset's 20). Fewer
+  // passes keep small features and more are needed where the noise is stronger (docs/design.md).
+  robust->SetNormalFilteringFirstPasses(
+    std::max(4, std::min(20, static_cast<int>(std::lround(40.0 * this->EstimatedNoiseLevel)))));
   robust->SetOutputPointsPrecision(this->OutputPointsPrecision);
   robust->SetGenerateDisplacement(this->GenerateDisplacement);
   robust->SetGenerateFitResidual(this->GenerateFitResidual);

@@ -555,6 +555,9 @@ protected:
 
 private:
   vtkSmartPointer<vtkPolynomialSmoothingFilter> RunSharpBranch(vtkPolyData* input);
+  // Set on the nested filter that runs Auto's sharp branch: a vertex that cannot be fitted at
+  // any order is fitted once more without erosion.
+  bool SharpBranchOfAuto = false;
 
   vtkPolynomialSmoothingFilter(const vtkPolynomialSmoothingFilter&) = delete;
   void operator=(const vtkPolynomialSmoothingFilter&) = delete;

@@ -1,7 +1,7 @@
 // The Auto preset: fixed points (a plane, a quadric patch: the smooth branch is kept where there
 // is no noise), noise removed on a sphere with its volume kept, the sharp branch chosen on a
-// cube, the border of an open patch smoothed along itself without shrinking, every vertex
-// fitted, and the preset's bookkeeping (the other presets' knobs untouched, the choice
+// cube, a folded vertex fitted and put back, the border of an open patch smoothed along itself
+// without shrinking, every vertex fitted, and the preset's bookkeeping (the other presets' knobs untouched, the choice
 // reported in the field data).
 #include "PolySmoothTestUtilities.h"
 
@@ -252,6 +252,56 @@ void TestCube(Checker& check)
   check.Expect(after < 0.25 * before, "the cube's faces are flattened to a quarter");
 }
 
+void TestFold(Checker& check)
+{
+  // The noisy cube with one vertex of a face's interior pushed 1.5 edges along the face, over
+  // its neighbours: faces turn over, and a vertex whose median normal then faces away from its
+  // neighbours' has no neighbour left after erosion. The sharp branch fits such a vertex along
+  // its neighbours' normals instead; before, one vertex was left unfitted here.
+  auto clean = MakeCube(12);
+  const double edge = MeanEdge(clean);
+  auto noisy = Noised(clean, 0.3 * edge, 23, [](const double* x, double* d) {
+    for (int a = 0; a < 3; ++a)
+    {
+      d[a] = std::abs(std::abs(x[a]) - 1.0) < 1e-9 ? (x[a] > 0 ? 1.0 : -1.0) : 0.0;
+    }
+    const double len = vtkMath::Norm(d);
+    for (int a = 0; a < 3; ++a)
+    {
+      d[a] /= len;
+    }
+  });
+  // The vertex nearest the centre of the face z = 1, moved along -z.
+  vtkIdType fold = -1;
+  double nearest = 1e300;
+  for (vtkIdType p = 0; p < clean->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    clean->GetPoint(p, x);
+    const double d = std::abs(x[2] - 1.0) + std::abs(x[0] - 1.0 / 6.0) + std::abs(x[1] - 1.0 / 6.0);
+    if (d < nearest)
+    {
+      nearest = d;
+      fold = p;
+    }
+  }
+  double y[3];
+  noisy->GetPoint(fold, y);
+  y[0] += 1.5 * edge;
+  noisy->GetPoints()->SetPoint(fold, y);
+  const AutoRun run = RunAuto(noisy);
+  double x[3];
+  run.Output->GetPoint(fold, x);
+  const double off = std::abs(x[2] - 1.0) / edge;
+  check.Info(Format("folded cube: branch %g, %g unfitted vertices, the pushed vertex %.4f edges "
+                    "off its face",
+    run.Branch, static_cast<double>(run.Unmoved), off));
+  check.Expect(run.Branch == vtkPolynomialSmoothingFilter::SHARP_BRANCH,
+    "the folded cube takes the sharp branch");
+  check.Expect(run.Unmoved == 0, "folded cube: every vertex fitted");
+  check.Expect(off < 0.2, "the pushed vertex is on its face (within 0.2 edges)");
+}
+
 void TestOpenBorder(Checker& check)
 {
   // A noisy open patch of a paraboloid: the border is smoothed (not a fixed noisy ring) and
@@ -320,6 +370,7 @@ int TestPolynomialSmoothingAuto(int, char*[])
   TestFixedPoints(check);
   TestSphere(check);
   TestCube(check);
+  TestFold(check);
   TestOpenBorder(check);
   TestBookkeeping(check);
   return check.Result();
