@@ -772,15 +772,21 @@ std::string ParameterRows(const Options& o, const ReportData& d)
     row("Estimated noise", Number(d.EstimatedNoiseLevel) + " mean edge lengths (median fit "
         "residual)");
     row("Branch kept",
-      sharp ? "sharp (the robust preset: filtered normals, creases kept, order 2, width 6 to 3 "
-              "rings, 20 iterations, erosion 5 degrees widening to 20)"
+      sharp ? "sharp (the robust preset: filtered normals (" +
+              std::to_string(d.AutoSharpFilteringPasses) +
+              " passes, then 5 an iteration), creases kept, order 2, width 6 to 3 rings, 20 "
+              "iterations, erosion 5 degrees widening to 20)"
             : "smooth (fits to the input: order 2, " +
               std::string(d.AutoKernelWidth > 2.0 ? "9" : "5") + " rings, Gaussian weights of " +
               Number(d.AutoKernelWidth) +
               " mean edge lengths, feature angle 45 degrees, 4 + 1 iterations)");
     row("Residual covariance (smooth, sharp)",
       Number(d.SmoothBranchCovariance) + ", " + Number(d.SharpBranchCovariance) +
-        " square mean edge lengths; the branch nearer 0 is kept");
+        " square mean edge lengths");
+    row("Residual energy (smooth, sharp)",
+      Number(d.SmoothBranchEnergy) + ", " + Number(d.SharpBranchEnergy) +
+        " square mean edge lengths; the smooth branch is kept when its covariance is nearer 0 "
+        "and its energy the smaller");
     row("Iterations run", std::to_string(d.IterationsRun));
     row("Boundary vertices", "smoothed along the border");
     row("Threads", std::to_string(d.Threads) + " (" + d.Backend + " SMP backend)");

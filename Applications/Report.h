@@ -35,6 +35,9 @@ struct ReportData
   double EstimatedNoiseLevel = 0.0; // mean edge lengths
   double SmoothBranchCovariance = 0.0;
   double SharpBranchCovariance = 0.0;
+  double SmoothBranchEnergy = 0.0;
+  double SharpBranchEnergy = 0.0;
+  int AutoSharpFilteringPasses = 0; // the sharp branch's first-iteration filtering passes
   double AutoKernelWidth = 0.0; // the smooth branch's Gaussian sigma, mean edge lengths
   double MeanEdgeLength = 0.0;
   double Seconds = 0.0;

@@ -341,6 +341,9 @@ bool Report(const Options& options, const Plan& plan, vtkPolyData* input, vtkPol
   data.EstimatedNoiseLevel = smoother->GetEstimatedNoiseLevel();
   data.SmoothBranchCovariance = smoother->GetSmoothBranchCovariance();
   data.SharpBranchCovariance = smoother->GetSharpBranchCovariance();
+  data.SmoothBranchEnergy = smoother->GetSmoothBranchEnergy();
+  data.SharpBranchEnergy = smoother->GetSharpBranchEnergy();
+  data.AutoSharpFilteringPasses = smoother->GetAutoSharpFilteringPasses();
   data.AutoKernelWidth = smoother->GetAutoKernelWidth();
   data.MeanEdgeLength = MeanEdgeLength(smoother->GetOutput());
   data.Seconds = seconds;

@@ -819,8 +819,12 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   this->NumberOfIterationsRun = 0;
   this->NumberOfUnmovedVertices = 0;
   this->ResidualCovariance = 0.0;
+  this->ResidualEnergy = 0.0;
   this->SmoothBranchCovariance = 0.0;
   this->SharpBranchCovariance = 0.0;
+  this->SmoothBranchEnergy = 0.0;
+  this->SharpBranchEnergy = 0.0;
+  this->AutoSharpFilteringPasses = 0;
   this->AutoBranch = NO_BRANCH;
   this->EstimatedNoiseLevel = 0.0;
   this->AutoKernelWidth = 0.0;
@@ -1279,10 +1283,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     polysmooth::ResidualCovarianceSums(
       topology, residuals, first[1] > 0.0 ? first[0] / first[1] : 0.0, owned, sums);
     distributed.Sum(sums, 4);
-    // The residual's energy that neighbouring vertices share, in square mean edge lengths.
+    // The residual's energy that neighbouring vertices share, and its whole energy, in square
+    // mean edge lengths.
     this->ResidualCovariance = sums[3] > 0.0 && meanEdge > 0.0
       ? (sums[2] / sums[3]) / (meanEdge * meanEdge)
       : 0.0;
+    this->ResidualEnergy =
+      sums[1] > 0.0 && meanEdge > 0.0 ? (sums[0] / sums[1]) / (meanEdge * meanEdge) : 0.0;
   }
   distributed.RemoveAddedCells(output); // the input piece's points and cells only
   if (autoPreset)
@@ -1292,10 +1299,12 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   const bool aborted = distributed.Anywhere(this->GetAbortExecute() != 0);
   if (autoPreset && this->NumberOfIterationsRun > 0 && !aborted)
   {
-    // The sharp branch, the Robust preset: kept when its residual is the whiter of the two (the
-    // smaller part of its energy shared between neighbours: removed shape, not noise).
+    // The sharp branch, the Robust preset: kept unless the smooth branch's residual is both the
+    // whiter (the smaller part of its energy shared between neighbours: removed shape, not
+    // noise) and the smaller (less removed).
     this->AutoBranch = SMOOTH_BRANCH;
     this->SmoothBranchCovariance = this->ResidualCovariance;
+    this->SmoothBranchEnergy = this->ResidualEnergy;
     // The smooth branch is in the output: its working arrays go before the sharp branch
     // allocates its own (the peak memory is the larger branch's, not their sum).
     const auto release = [](auto& array) { std::decay_t<decltype(array)>().swap(array); };
@@ -1314,13 +1323,19 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(validInput);
     autoTimer.Lap("sharp branch (Robust)");
     this->SharpBranchCovariance = sharp->GetResidualCovariance();
-    if (std::abs(this->SharpBranchCovariance) < std::abs(this->SmoothBranchCovariance))
+    this->SharpBranchEnergy = sharp->GetResidualEnergy();
+    this->AutoSharpFilteringPasses = sharp->GetNormalFilteringFirstPasses();
+    const bool smoothDominates =
+      std::abs(this->SmoothBranchCovariance) <= std::abs(this->SharpBranchCovariance) &&
+      this->SmoothBranchEnergy <= this->SharpBranchEnergy;
+    if (!smoothDominates)
     {
       output->ShallowCopy(sharp->GetOutput());
       table->ShallowCopy(sharp->GetConvergenceTable());
       this->NumberOfIterationsRun = sharp->GetNumberOfIterationsRun();
       this->NumberOfUnmovedVertices = sharp->GetNumberOfUnmovedVertices();
       this->ResidualCovariance = this->SharpBranchCovariance;
+      this->ResidualEnergy = this->SharpBranchEnergy;
       this->AutoBranch = SHARP_BRANCH;
     }
   }
@@ -1341,6 +1356,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     correlations->SetComponentName(0, "Smooth");
     correlations->SetComponentName(1, "Sharp");
     output->GetFieldData()->AddArray(correlations);
+    vtkNew<vtkDoubleArray> energies;
+    energies->SetName("ResidualEnergy");
+    energies->SetNumberOfComponents(2);
+    energies->InsertNextTuple2(this->SmoothBranchEnergy, this->SharpBranchEnergy);
+    energies->SetComponentName(0, "Smooth");
+    energies->SetComponentName(1, "Sharp");
+    output->GetFieldData()->AddArray(energies);
     autoTimer.Lap("choice, field data");
   }
   if (robust && this->AutomaticParameters)

@@ -485,18 +485,27 @@ public:
   };
   ///@{
   /**
-   * What the Auto preset chose in the last execution: the branch, and for each branch the
-   * lag-one covariance of its residual r = (input - output) . n along the output's vertex normals,
-   * the mean of r_i r_j over neighbouring vertices in square mean edge lengths. Noise is white:
-   * a smoothing that removed the noise and nothing else leaves a residual whose neighbours do not
-   * covary; one that also removed shape (a crease rounded off) or kept noise as shape (spurious
-   * creases) leaves a residual that covaries along them. Auto keeps the branch whose covariance
-   * is nearer 0. GetResidualCovariance() is that of the output, for every preset.
+   * What the Auto preset chose in the last execution: the branch, and for each branch two
+   * figures of its residual r = (input - output) . n along the output's vertex normals, in
+   * square mean edge lengths: its lag-one covariance, the mean of r_i r_j over neighbouring
+   * vertices, and its energy, the mean of r_i^2. Noise is white: a smoothing that removed the
+   * noise and nothing else leaves a residual whose neighbours do not covary; one that also
+   * removed shape (a crease rounded off) or kept noise as shape (spurious creases) leaves a
+   * residual that covaries along them, and removing shape adds its energy. Auto keeps the smooth
+   * branch when its residual is both the whiter (covariance nearer 0) and the smaller, and the
+   * sharp branch otherwise. GetResidualCovariance() and GetResidualEnergy() are those of the
+   * output, for every preset.
    */
   vtkGetMacro(AutoBranch, int);
   vtkGetMacro(ResidualCovariance, double);
+  vtkGetMacro(ResidualEnergy, double);
   vtkGetMacro(SmoothBranchCovariance, double);
   vtkGetMacro(SharpBranchCovariance, double);
+  vtkGetMacro(SmoothBranchEnergy, double);
+  vtkGetMacro(SharpBranchEnergy, double);
+  /// The sharp branch's normal filtering passes in its first iteration: 40 x the estimated
+  /// noise level, 4 to 20 (then 5 an iteration, as the Robust preset).
+  vtkGetMacro(AutoSharpFilteringPasses, int);
   /// The smooth branch's kernel width (Gaussian sigma) in mean edge lengths: 1.5 or 3.
   vtkGetMacro(AutoKernelWidth, double);
   ///@}
@@ -548,8 +557,12 @@ protected:
   vtkIdType NumberOfUnmovedVertices = 0;
   vtkIdType NumberOfInvalidCells = 0;
   double ResidualCovariance = 0.0;
+  double ResidualEnergy = 0.0;
   double SmoothBranchCovariance = 0.0;
   double SharpBranchCovariance = 0.0;
+  double SmoothBranchEnergy = 0.0;
+  double SharpBranchEnergy = 0.0;
+  int AutoSharpFilteringPasses = 0;
   double AutoKernelWidth = 0.0;
   int AutoBranch = 0;
 
