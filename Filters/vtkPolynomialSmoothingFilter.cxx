@@ -8,7 +8,10 @@
 #include "vtkPolySmoothTopology.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -24,6 +27,7 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVersionMacros.h"
 
 #include <algorithm>
@@ -654,6 +658,140 @@ double MeanResidual(const polysmooth::DistributedMesh& distributed,
   }
   distributed.Sum(sums, 2);
   return sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
+}
+
+// Auto: @p kept's points (and its Displacement, when both have one) become (1 - weight) x its
+// own plus weight x @p other's, point by point (the two branches' outputs list the same points
+// in the same order). New arrays: the ones @p kept shares with a nested filter stay as they are.
+void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight)
+{
+  const auto blend = [weight](vtkDataArray* a, vtkDataArray* b) {
+    vtkSmartPointer<vtkDataArray> mixed = vtk::TakeSmartPointer(a->NewInstance());
+    mixed->DeepCopy(a);
+    const vtkIdType n = a->GetNumberOfTuples();
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          mixed->SetComponent(p, c,
+            (1.0 - weight) * a->GetComponent(p, c) + weight * b->GetComponent(p, c));
+        }
+      }
+    });
+    return mixed;
+  };
+  if (!kept->GetPoints() || !other->GetPoints() ||
+    kept->GetNumberOfPoints() != other->GetNumberOfPoints())
+  {
+    return;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(blend(kept->GetPoints()->GetData(), other->GetPoints()->GetData()));
+  kept->SetPoints(points);
+  vtkDataArray* a = kept->GetPointData()->GetArray("Displacement");
+  vtkDataArray* b = other->GetPointData()->GetArray("Displacement");
+  if (a && b && a->GetNumberOfComponents() == 3 && b->GetNumberOfComponents() == 3 &&
+    a->GetNumberOfTuples() == b->GetNumberOfTuples())
+  {
+    vtkSmartPointer<vtkDataArray> mixed = blend(a, b);
+    kept->GetPointData()->AddArray(mixed); // replaces the array of that name
+  }
+}
+
+// Collective: the volume enclosed by @p mesh's polygons and strips (fans of triangles, tetrahedra
+// from @p origin), over the cells that are no ghosts and over all ranks.
+double EnclosedVolumeOf(
+  vtkPolyData* mesh, const double origin[3], const polysmooth::DistributedMesh& distributed)
+{
+  auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
+    mesh->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  const auto tetrahedron = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+    double x[3][3];
+    mesh->GetPoint(a, x[0]);
+    mesh->GetPoint(b, x[1]);
+    mesh->GetPoint(c, x[2]);
+    for (auto& p : x)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] -= origin[k];
+      }
+    }
+    return (x[0][0] * (x[1][1] * x[2][2] - x[1][2] * x[2][1]) -
+             x[0][1] * (x[1][0] * x[2][2] - x[1][2] * x[2][0]) +
+             x[0][2] * (x[1][0] * x[2][1] - x[1][1] * x[2][0])) /
+      6.0;
+  };
+  double volume = 0.0;
+  vtkIdType cellId = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+  const auto sum = [&](vtkCellArray* cells, bool strips) {
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cellId)
+    {
+      if (ghosts && (ghosts->GetValue(cellId) & vtkDataSetAttributes::DUPLICATECELL))
+      {
+        continue;
+      }
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      for (vtkIdType k = 0; k + 2 < n; ++k)
+      {
+        volume += strips ? (k % 2 == 0 ? tetrahedron(ids[k], ids[k + 1], ids[k + 2])
+                                       : tetrahedron(ids[k + 1], ids[k], ids[k + 2]))
+                         : tetrahedron(ids[0], ids[k + 1], ids[k + 2]);
+      }
+    }
+  };
+  sum(mesh->GetPolys(), false);
+  sum(mesh->GetStrips(), true);
+  distributed.Sum(&volume, 1);
+  return volume;
+}
+
+// Collective: scale @p mesh about the centre of its bounding box (over all ranks) so that it
+// encloses @p target again (its Displacement array follows); false, leaving it alone, when the
+// volume has not the target's sign.
+bool ScaleToVolume(
+  vtkPolyData* mesh, double target, const polysmooth::DistributedMesh& distributed)
+{
+  double bounds[6];
+  mesh->GetPoints()->GetBounds(bounds);
+  double maxima[6] = { bounds[1], -bounds[0], bounds[3], -bounds[2], bounds[5], -bounds[4] };
+  distributed.Reduce({}, { maxima, maxima + 1, maxima + 2, maxima + 3, maxima + 4, maxima + 5 });
+  const double center[3] = { 0.5 * (maxima[0] - maxima[1]), 0.5 * (maxima[2] - maxima[3]),
+    0.5 * (maxima[4] - maxima[5]) };
+  const double volume = EnclosedVolumeOf(mesh, center, distributed);
+  if (!(volume * target > 0.0) || !std::isfinite(volume))
+  {
+    return false;
+  }
+  const double s = std::cbrt(target / volume);
+  vtkDataArray* points = mesh->GetPoints()->GetData();
+  vtkDataArray* displacement = mesh->GetPointData()->GetArray("Displacement");
+  if (displacement && (displacement->GetNumberOfComponents() != 3 ||
+                        displacement->GetNumberOfTuples() != points->GetNumberOfTuples()))
+  {
+    displacement = nullptr;
+  }
+  vtkSMPTools::For(0, points->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double x = points->GetComponent(p, c);
+        const double moved = center[c] + s * (x - center[c]);
+        points->SetComponent(p, c, moved);
+        if (displacement)
+        {
+          displacement->SetComponent(p, c, displacement->GetComponent(p, c) + (moved - x));
+        }
+      }
+    }
+  });
+  mesh->GetPoints()->Modified();
+  return true;
 }
 
 // PreserveVolume, collective: move the points of @p current by t d_i along their offset
@@ -1328,9 +1466,30 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     const bool smoothDominates =
       std::abs(this->SmoothBranchCovariance) <= std::abs(this->SharpBranchCovariance) &&
       this->SmoothBranchEnergy <= this->SharpBranchEnergy;
-    if (!smoothDominates)
+    // Either way one sixteenth of the other branch's positions is mixed in: the two branches'
+    // errors are partly independent, so their combination is nearer the surface than the kept
+    // branch alone (docs/design.md: 9 of the 13 development files and the real scan gain).
+    // Both branches enclose the input's volume; their mixture, to second order, does not, and
+    // a closed surface is scaled back to it about its centre (by a few 1e-4 at most).
+    constexpr double otherBranchWeight = 1.0 / 16.0;
+    if (smoothDominates)
     {
+      BlendBranches(output, sharp->GetOutput(), otherBranchWeight);
+      if (closed)
+      {
+        ScaleToVolume(output, inputVolume, distributed);
+      }
+    }
+    else
+    {
+      vtkNew<vtkPolyData> smooth;
+      smooth->ShallowCopy(output);
       output->ShallowCopy(sharp->GetOutput());
+      BlendBranches(output, smooth, otherBranchWeight);
+      if (closed)
+      {
+        ScaleToVolume(output, inputVolume, distributed);
+      }
       table->ShallowCopy(sharp->GetConvergenceTable());
       this->NumberOfIterationsRun = sharp->GetNumberOfIterationsRun();
       this->NumberOfUnmovedVertices = sharp->GetNumberOfUnmovedVertices();
