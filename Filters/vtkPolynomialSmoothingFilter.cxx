@@ -19,6 +19,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -696,6 +697,49 @@ void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight)
   {
     vtkSmartPointer<vtkDataArray> mixed = blend(a, b);
     kept->GetPointData()->AddArray(mixed); // replaces the array of that name
+  }
+}
+
+// Collective: the mean and largest distance between @p output's points and @p input's (the same
+// points in the same order), over the finite points that are no ghosts and over all ranks, as
+// the MeanDisplacement and MaxDisplacement of @p table's last row.
+void SetLastDisplacement(vtkTable* table, vtkPolyData* output, vtkPolyData* input,
+  const polysmooth::DistributedMesh& distributed)
+{
+  const vtkIdType rows = table->GetNumberOfRows();
+  auto* mean = vtkDoubleArray::SafeDownCast(table->GetColumnByName("MeanDisplacement"));
+  auto* largest = vtkDoubleArray::SafeDownCast(table->GetColumnByName("MaxDisplacement"));
+  if (rows == 0 || !mean || !largest || !input->GetPoints() ||
+    input->GetNumberOfPoints() != output->GetNumberOfPoints())
+  {
+    return;
+  }
+  auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
+    output->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+  double sums[2] = { 0.0, 0.0 }; // distances, points
+  double maximum = 0.0;
+  for (vtkIdType p = 0; p < output->GetNumberOfPoints(); ++p)
+  {
+    if (ghosts && (ghosts->GetValue(p) & vtkDataSetAttributes::DUPLICATEPOINT))
+    {
+      continue;
+    }
+    double a[3], b[3];
+    input->GetPoint(p, a);
+    output->GetPoint(p, b);
+    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    if (std::isfinite(d))
+    {
+      sums[0] += d;
+      sums[1] += 1.0;
+      maximum = std::max(maximum, d);
+    }
+  }
+  distributed.Reduce({ sums, sums + 1 }, { &maximum });
+  if (sums[1] > 0.0)
+  {
+    mean->SetValue(rows - 1, sums[0] / sums[1]);
+    largest->SetValue(rows - 1, maximum);
   }
 }
 
@@ -1429,6 +1473,20 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     this->ResidualEnergy =
       sums[1] > 0.0 && meanEdge > 0.0 ? (sums[0] / sums[1]) / (meanEdge * meanEdge) : 0.0;
   }
+  // Auto: the input's positions in the output's order, for the displacement of the mixture.
+  vtkNew<vtkPolyData> inputInOutputOrder;
+  if (autoPreset)
+  {
+    inputInOutputOrder->CopyStructure(output);
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(numPoints);
+    std::copy(original.begin(), original.end(),
+      vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0));
+    inputInOutputOrder->SetPoints(points);
+    inputInOutputOrder->GetPointData()->PassData(output->GetPointData()); // the ghost flags
+    distributed.RemoveAddedCells(inputInOutputOrder);
+  }
   distributed.RemoveAddedCells(output); // the input piece's points and cells only
   if (autoPreset)
   {
@@ -1497,6 +1555,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       this->ResidualEnergy = this->SharpBranchEnergy;
       this->AutoBranch = SHARP_BRANCH;
     }
+    // The convergence table's last row describes the output: the mixture's displacement.
+    SetLastDisplacement(table, output, inputInOutputOrder, distributed);
   }
   if (autoPreset)
   {

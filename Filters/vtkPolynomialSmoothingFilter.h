@@ -118,11 +118,16 @@
  *    median residual stays within 5 % of the narrow one's (GetAutoKernelWidth()). Boundary
  *    vertices are fitted too; the noise level (GetEstimatedNoiseLevel(), the median fit
  *    residual) bounds the moves; closed surfaces get their volume back;
- *  - sharp: the Robust preset with boundary smoothing;
- *  - the branch whose residual (input - output along the output's normals) is the whiter, with
- *    the smaller lag-one covariance between neighbouring vertices, is kept (GetAutoBranch(),
- *    GetSmoothBranchCovariance(), GetSharpBranchCovariance(); field data "AutoBranch",
- *    "EstimatedNoiseLevel", "ResidualCovariance").
+ *  - sharp: the Robust preset with boundary smoothing, its first iteration's normal filtering
+ *    passes set by the noise level (GetAutoSharpFilteringPasses()), and a vertex in a fold fitted
+ *    along its neighbours' normals instead of left where it was;
+ *  - the smooth branch is kept when its residual (input - output along the output's normals)
+ *    is both the whiter, with the lag-one covariance between neighbouring vertices nearer 0, and
+ *    the smaller, and the sharp branch otherwise (GetAutoBranch(), GetSmoothBranchCovariance(),
+ *    GetSharpBranchCovariance(), GetSmoothBranchEnergy(), GetSharpBranchEnergy(); field data
+ *    "AutoBranch", "EstimatedNoiseLevel", "ResidualCovariance", "ResidualEnergy");
+ *  - the output is the kept branch with one sixteenth of the other mixed in, point by point,
+ *    and a closed surface scaled back to the input's volume.
  * docs/design.md ("The Auto preset") gives the measurements behind each choice.
  *
  * The vertex loop runs with vtkSMPTools; Jacobi results do not depend on the number of threads.

@@ -98,7 +98,8 @@ def check_default_run(check, args):
         check.expect('src="%s"' % name in html or 'href="%s"' % name in html,
                      "report.html does not show " + name)
     # The default run is the Auto preset's: the report names what it chose.
-    for name in ("Estimated noise", "Branch kept", "Residual covariance (smooth, sharp)"):
+    for name in ("Estimated noise", "Branch kept", "Residual covariance (smooth, sharp)",
+                 "Residual energy (smooth, sharp)"):
         check.expect("<th>%s</th>" % name in html, "report.html does not give " + name)
     check.expect("<th>Preset</th><td>auto" in html, "report.html does not name the auto preset")
     check.expect("<th>Branch kept</th><td>smooth" in html,
