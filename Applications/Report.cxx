@@ -772,14 +772,15 @@ std::string ParameterRows(const Options& o, const ReportData& d)
     row("Estimated noise", Number(d.EstimatedNoiseLevel) + " mean edge lengths (median fit "
         "residual)");
     row("Branch kept",
-      sharp ? "sharp (the robust preset: filtered normals (" +
+      (sharp ? "sharp (the robust preset: filtered normals (" +
               std::to_string(d.AutoSharpFilteringPasses) +
               " passes, then 5 an iteration), creases kept, order 2, width 6 to 3 rings, 20 "
               "iterations, erosion 5 degrees widening to 20)"
             : "smooth (fits to the input: order 2, " +
               std::string(d.AutoKernelWidth > 2.0 ? "9" : "5") + " rings, Gaussian weights of " +
               Number(d.AutoKernelWidth) +
-              " mean edge lengths, feature angle 45 degrees, 4 + 1 iterations)");
+              " mean edge lengths, feature angle 45 degrees, 4 + 1 iterations)") +
+        "; one sixteenth of the other branch mixed in");
     row("Residual covariance (smooth, sharp)",
       Number(d.SmoothBranchCovariance) + ", " + Number(d.SharpBranchCovariance) +
         " square mean edge lengths");

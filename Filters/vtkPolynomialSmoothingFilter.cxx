@@ -466,7 +466,7 @@ void ReportTopology(vtkPolynomialSmoothingFilter* self, const polysmooth::MeshTo
 void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPolyData* output,
   const polysmooth::MeshTopology& topology, const std::vector<double>& original,
   const std::vector<double>& current, const std::vector<double>& residual,
-  const std::vector<int>& neighborhoodSize)
+  const std::vector<int>& neighborhoodSize, bool displacementAnyway)
 {
   const vtkIdType numPoints = input->GetNumberOfPoints();
   vtkNew<vtkPoints> points;
@@ -511,7 +511,7 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
   output->SetPoints(points);
 
   vtkPointData* pd = output->GetPointData();
-  if (self->GetGenerateDisplacement())
+  if (self->GetGenerateDisplacement() || displacementAnyway)
   {
     vtkNew<vtkDoubleArray> displacement;
     displacement->SetName("Displacement");
@@ -700,34 +700,33 @@ void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight)
   }
 }
 
-// Collective: the mean and largest distance between @p output's points and @p input's (the same
-// points in the same order), over the finite points that are no ghosts and over all ranks, as
-// the MeanDisplacement and MaxDisplacement of @p table's last row.
-void SetLastDisplacement(vtkTable* table, vtkPolyData* output, vtkPolyData* input,
-  const polysmooth::DistributedMesh& distributed)
+// Collective: the mean and largest length of @p output's Displacement, over the finite points
+// that are no ghosts and over all ranks, as the MeanDisplacement and MaxDisplacement of @p
+// table's last row.
+void SetLastDisplacement(
+  vtkTable* table, vtkPolyData* output, const polysmooth::DistributedMesh& distributed)
 {
   const vtkIdType rows = table->GetNumberOfRows();
   auto* mean = vtkDoubleArray::SafeDownCast(table->GetColumnByName("MeanDisplacement"));
   auto* largest = vtkDoubleArray::SafeDownCast(table->GetColumnByName("MaxDisplacement"));
-  if (rows == 0 || !mean || !largest || !input->GetPoints() ||
-    input->GetNumberOfPoints() != output->GetNumberOfPoints())
-  {
-    return;
-  }
+  vtkDataArray* displacement = output->GetPointData()->GetArray("Displacement");
+  // Every rank takes part in the reductions, whatever it holds.
+  const bool usable = rows > 0 && mean && largest && displacement &&
+    displacement->GetNumberOfComponents() == 3 &&
+    displacement->GetNumberOfTuples() == output->GetNumberOfPoints();
   auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
     output->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
   double sums[2] = { 0.0, 0.0 }; // distances, points
   double maximum = 0.0;
-  for (vtkIdType p = 0; p < output->GetNumberOfPoints(); ++p)
+  for (vtkIdType p = 0; usable && p < output->GetNumberOfPoints(); ++p)
   {
     if (ghosts && (ghosts->GetValue(p) & vtkDataSetAttributes::DUPLICATEPOINT))
     {
       continue;
     }
-    double a[3], b[3];
-    input->GetPoint(p, a);
-    output->GetPoint(p, b);
-    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    double d3[3];
+    displacement->GetTuple(p, d3);
+    const double d = vtkMath::Norm(d3);
     if (std::isfinite(d))
     {
       sums[0] += d;
@@ -736,7 +735,7 @@ void SetLastDisplacement(vtkTable* table, vtkPolyData* output, vtkPolyData* inpu
     }
   }
   distributed.Reduce({ sums, sums + 1 }, { &maximum });
-  if (sums[1] > 0.0)
+  if (usable && sums[1] > 0.0)
   {
     mean->SetValue(rows - 1, sums[0] / sums[1]);
     largest->SetValue(rows - 1, maximum);
@@ -1445,7 +1444,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
   distributed.UpdateGhosts(residual.data(), 1);
   distributed.UpdateGhosts(neighborhoodSize.data(), 1);
-  WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize);
+  // Auto: the Displacement always, for the mixture's figures (dropped at the end when not asked).
+  WriteOutput(
+    this, input, output, topology, original, current, residual, neighborhoodSize, autoPreset);
   {
     // The whiteness of the residual along the normals: its lag-one covariance.
     std::vector<double> residuals;
@@ -1472,20 +1473,6 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       : 0.0;
     this->ResidualEnergy =
       sums[1] > 0.0 && meanEdge > 0.0 ? (sums[0] / sums[1]) / (meanEdge * meanEdge) : 0.0;
-  }
-  // Auto: the input's positions in the output's order, for the displacement of the mixture.
-  vtkNew<vtkPolyData> inputInOutputOrder;
-  if (autoPreset)
-  {
-    inputInOutputOrder->CopyStructure(output);
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(numPoints);
-    std::copy(original.begin(), original.end(),
-      vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0));
-    inputInOutputOrder->SetPoints(points);
-    inputInOutputOrder->GetPointData()->PassData(output->GetPointData()); // the ghost flags
-    distributed.RemoveAddedCells(inputInOutputOrder);
   }
   distributed.RemoveAddedCells(output); // the input piece's points and cells only
   if (autoPreset)
@@ -1556,10 +1543,14 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       this->AutoBranch = SHARP_BRANCH;
     }
     // The convergence table's last row describes the output: the mixture's displacement.
-    SetLastDisplacement(table, output, inputInOutputOrder, distributed);
+    SetLastDisplacement(table, output, distributed);
   }
   if (autoPreset)
   {
+    if (!this->GenerateDisplacement)
+    {
+      output->GetPointData()->RemoveArray("Displacement");
+    }
     vtkNew<vtkDoubleArray> level;
     level->SetName("EstimatedNoiseLevel");
     level->InsertNextValue(this->EstimatedNoiseLevel);
@@ -1614,7 +1605,7 @@ vtkSmartPointer<vtkPolynomialSmoothingFilter> vtkPolynomialSmoothingFilter::RunS
   robust->SetNormalFilteringFirstPasses(
     std::max(4, std::min(20, static_cast<int>(std::lround(40.0 * this->EstimatedNoiseLevel)))));
   robust->SetOutputPointsPrecision(this->OutputPointsPrecision);
-  robust->SetGenerateDisplacement(this->GenerateDisplacement);
+  robust->SetGenerateDisplacement(true); // for the mixture's figures (RequestData)
   robust->SetGenerateFitResidual(this->GenerateFitResidual);
   robust->SetGenerateNeighborhoodSize(this->GenerateNeighborhoodSize);
   robust->SetInputData(input);

@@ -13,9 +13,11 @@
 #include "vtkMassProperties.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
+#include "vtkTable.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
@@ -302,6 +304,66 @@ void TestFold(Checker& check)
   check.Expect(off < 0.2, "the pushed vertex is on its face (within 0.2 edges)");
 }
 
+void TestMixtureFigures(Checker& check)
+{
+  // The output mixes the two branches: its Displacement, the convergence table's last row and
+  // the volume describe the mixture, and Displacement is dropped when it was not asked for.
+  auto sphere = Sphere(32);
+  const double edge = MeanEdge(sphere);
+  auto noisy = Noised(sphere, 0.3 * edge, 31, [](const double* x, double* d) {
+    const double r = vtkMath::Norm(x);
+    for (int a = 0; a < 3; ++a)
+    {
+      d[a] = x[a] / r;
+    }
+  });
+  for (const bool generate : { true, false })
+  {
+    vtkNew<vtkPolynomialSmoothingFilter> filter;
+    filter->SetPresetToAuto();
+    filter->SetGenerateDisplacement(generate);
+    filter->SetInputData(noisy);
+    filter->Update();
+    vtkPolyData* out = filter->GetOutput();
+    double sum = 0.0, largest = 0.0, worst = 0.0;
+    vtkDataArray* displacement = out->GetPointData()->GetArray("Displacement");
+    for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+    {
+      double x[3], y[3];
+      noisy->GetPoint(p, x);
+      out->GetPoint(p, y);
+      const double d = std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+      sum += d;
+      largest = std::max(largest, d);
+      if (displacement)
+      {
+        double v[3];
+        displacement->GetTuple(p, v);
+        for (int a = 0; a < 3; ++a)
+        {
+          worst = std::max(worst, std::abs(v[a] - (y[a] - x[a])));
+        }
+      }
+    }
+    const double mean = sum / out->GetNumberOfPoints();
+    vtkTable* table = filter->GetConvergenceTable();
+    const vtkIdType last = table->GetNumberOfRows() - 1;
+    const std::string label = generate ? "with Displacement" : "without Displacement";
+    check.Expect(generate == (displacement != nullptr),
+      label + ": the Displacement array is there exactly when asked for");
+    if (displacement)
+    {
+      check.Expect(worst < 1e-12 * edge, label + ": Displacement is output - input");
+    }
+    check.Near(table->GetValueByName(last, "MeanDisplacement").ToDouble(), mean, 1e-12 * edge,
+      label + ": the table's last mean displacement is the output's");
+    check.Near(table->GetValueByName(last, "MaxDisplacement").ToDouble(), largest, 1e-12 * edge,
+      label + ": the table's last largest displacement is the output's");
+    check.Near(Volume(out), Volume(noisy), 1e-9 * Volume(noisy),
+      label + ": the mixture keeps the input's volume");
+  }
+}
+
 void TestOpenBorder(Checker& check)
 {
   // A noisy open patch of a paraboloid: the border is smoothed (not a fixed noisy ring) and
@@ -371,6 +433,7 @@ int TestPolynomialSmoothingAuto(int, char*[])
   TestSphere(check);
   TestCube(check);
   TestFold(check);
+  TestMixtureFigures(check);
   TestOpenBorder(check);
   TestBookkeeping(check);
   return check.Result();
