@@ -450,25 +450,16 @@ void AutoIteration::Move(const MeshTopology& topology, const double* input,
       for (vtkIdType i = begin; i < end; ++i)
       {
         const double* n = vn + 3 * i;
-        const vtkIdType count = topology.NeighborCount(i);
+        double d[3];
         if (!movable[i] || topology.IsBoundary(i) || topology.IsNonManifold(i) ||
-          !IsDefined(n) || count == 0)
+          !IsDefined(n) || !topology.NeighborCentroid(i, fitted, d))
         {
           continue;
-        }
-        double d[3] = { 0.0, 0.0, 0.0 };
-        const vtkIdType* ids = topology.NeighborsBegin(i);
-        for (vtkIdType k = 0; k < count; ++k)
-        {
-          for (int a = 0; a < 3; ++a)
-          {
-            d[a] += fitted[3 * ids[k] + a];
-          }
         }
         const double* xi = fitted + 3 * i;
         for (int a = 0; a < 3; ++a)
         {
-          d[a] = d[a] / count - xi[a];
+          d[a] -= xi[a];
         }
         const double along = Dot(d, n);
         for (int a = 0; a < 3; ++a)

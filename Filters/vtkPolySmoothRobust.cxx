@@ -381,6 +381,7 @@ RobustOutcome RobustVertexUpdater::Update(const MeshTopology& topology, const do
   LocalFrame frame;
   PolynomialFit fit;
   double consensus[3];
+  bool folded = false;
   if (!this->FitAlong(topology, points, faceNormals, vertexNormals, i, m, settings, frame, fit))
   {
     // No fit at any order: usually a vertex in a fold, whose median normal is turned away from
@@ -404,33 +405,26 @@ RobustOutcome RobustVertexUpdater::Update(const MeshTopology& topology, const do
       outcome.CoveredComponent = this->Covered;
       return outcome;
     }
-    // Onto the fit above its 1-ring's centroid: the fit alone would leave the fold folded.
-    double centroid[3] = { 0.0, 0.0, 0.0 };
-    const vtkIdType* ids = topology.NeighborsBegin(i);
-    const vtkIdType nk = topology.NeighborCount(i);
-    for (vtkIdType k = 0; k < nk; ++k)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        centroid[a] += points[3 * ids[k] + a] / static_cast<double>(nk);
-      }
-    }
-    double uvw[3];
-    frame.ToLocal(centroid, uvw);
-    uvw[2] = fit.Evaluate(uvw[0], uvw[1]);
-    frame.ToGlobal(uvw, x);
-    outcome.CoveredComponent = this->Covered;
-    outcome.Fitted = true;
-    outcome.NumberOfSurfaces = 1;
-    outcome.Residual = fit.RMSResidual;
-    outcome.NumberOfPoints = fit.NumberOfPoints;
-    return outcome;
+    folded = true;
   }
   outcome.CoveredComponent = this->Covered;
   outcome.Fitted = true;
   outcome.NumberOfSurfaces = 1;
   outcome.Residual = fit.RMSResidual;
   outcome.NumberOfPoints = fit.NumberOfPoints;
+  if (folded)
+  {
+    // Onto the fit above its 1-ring's centroid: the fit alone would leave the fold folded (the
+    // 1-ring is not empty: its normals gave the direction).
+    double centroid[3], uvw[3];
+    if (topology.NeighborCentroid(i, points, centroid))
+    {
+      frame.ToLocal(centroid, uvw);
+      uvw[2] = fit.Evaluate(uvw[0], uvw[1]);
+      frame.ToGlobal(uvw, x);
+    }
+    return outcome;
+  }
   const double a00 = fit.Height();
   double single[3] = { xi[0] + a00 * m[0], xi[1] + a00 * m[1], xi[2] + a00 * m[2] };
   std::copy(single, single + 3, x);

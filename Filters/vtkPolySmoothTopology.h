@@ -241,6 +241,30 @@ public:
     return this->PointNeighbors.data() + this->PointNeighborOffsets[p];
   }
   vtkIdType NeighborCount(vtkIdType p) const { return this->PointNeighborCounts[p]; }
+  /// The centroid of point p's 1-ring in @p points (3 doubles a point): the positions summed in
+  /// ring order, then divided by their count. False, @p c untouched, when p has no neighbour.
+  bool NeighborCentroid(vtkIdType p, const double* points, double c[3]) const
+  {
+    const vtkIdType count = this->NeighborCount(p);
+    if (count == 0)
+    {
+      return false;
+    }
+    double sum[3] = { 0.0, 0.0, 0.0 };
+    const vtkIdType* ids = this->NeighborsBegin(p);
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        sum[a] += points[3 * ids[k] + a];
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] = sum[a] / count;
+    }
+    return true;
+  }
 
   unsigned char Flags(vtkIdType p) const { return this->PointFlags[p]; }
   bool IsBoundary(vtkIdType p) const { return (this->PointFlags[p] & OnBoundary) != 0; }

@@ -668,8 +668,10 @@ void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight)
 {
   const auto blend = [weight](vtkDataArray* a, vtkDataArray* b) {
     vtkSmartPointer<vtkDataArray> mixed = vtk::TakeSmartPointer(a->NewInstance());
-    mixed->DeepCopy(a);
+    mixed->SetName(a->GetName());
+    mixed->SetNumberOfComponents(3);
     const vtkIdType n = a->GetNumberOfTuples();
+    mixed->SetNumberOfTuples(n);
     vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType p = begin; p < end; ++p)
       {
@@ -799,9 +801,17 @@ double EnclosedVolumeOf(
 bool ScaleToVolume(
   vtkPolyData* mesh, double target, const polysmooth::DistributedMesh& distributed)
 {
-  double bounds[6];
-  mesh->GetPoints()->GetBounds(bounds);
-  double maxima[6] = { bounds[1], -bounds[0], bounds[3], -bounds[2], bounds[5], -bounds[4] };
+  // A rank without points adds nothing (its GetBounds would be the uninitialised 1, -1).
+  double maxima[6];
+  std::fill(maxima, maxima + 6, -std::numeric_limits<double>::max());
+  if (mesh->GetNumberOfPoints() > 0)
+  {
+    double bounds[6];
+    mesh->GetPoints()->GetBounds(bounds);
+    const double local[6] = { bounds[1], -bounds[0], bounds[3], -bounds[2], bounds[5],
+      -bounds[4] };
+    std::copy(local, local + 6, maxima);
+  }
   distributed.Reduce({}, { maxima, maxima + 1, maxima + 2, maxima + 3, maxima + 4, maxima + 5 });
   const double center[3] = { 0.5 * (maxima[0] - maxima[1]), 0.5 * (maxima[2] - maxima[3]),
     0.5 * (maxima[4] - maxima[5]) };
@@ -1520,10 +1530,6 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     if (smoothDominates)
     {
       BlendBranches(output, sharp->GetOutput(), otherBranchWeight);
-      if (closed)
-      {
-        ScaleToVolume(output, inputVolume, distributed);
-      }
     }
     else
     {
@@ -1531,16 +1537,16 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       smooth->ShallowCopy(output);
       output->ShallowCopy(sharp->GetOutput());
       BlendBranches(output, smooth, otherBranchWeight);
-      if (closed)
-      {
-        ScaleToVolume(output, inputVolume, distributed);
-      }
       table->ShallowCopy(sharp->GetConvergenceTable());
       this->NumberOfIterationsRun = sharp->GetNumberOfIterationsRun();
       this->NumberOfUnmovedVertices = sharp->GetNumberOfUnmovedVertices();
       this->ResidualCovariance = this->SharpBranchCovariance;
       this->ResidualEnergy = this->SharpBranchEnergy;
       this->AutoBranch = SHARP_BRANCH;
+    }
+    if (closed)
+    {
+      ScaleToVolume(output, inputVolume, distributed);
     }
     // The convergence table's last row describes the output: the mixture's displacement.
     SetLastDisplacement(table, output, distributed);
@@ -1559,20 +1565,19 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     branch->SetName("AutoBranch");
     branch->InsertNextValue(this->AutoBranch);
     output->GetFieldData()->AddArray(branch);
-    vtkNew<vtkDoubleArray> correlations;
-    correlations->SetName("ResidualCovariance");
-    correlations->SetNumberOfComponents(2);
-    correlations->InsertNextTuple2(this->SmoothBranchCovariance, this->SharpBranchCovariance);
-    correlations->SetComponentName(0, "Smooth");
-    correlations->SetComponentName(1, "Sharp");
-    output->GetFieldData()->AddArray(correlations);
-    vtkNew<vtkDoubleArray> energies;
-    energies->SetName("ResidualEnergy");
-    energies->SetNumberOfComponents(2);
-    energies->InsertNextTuple2(this->SmoothBranchEnergy, this->SharpBranchEnergy);
-    energies->SetComponentName(0, "Smooth");
-    energies->SetComponentName(1, "Sharp");
-    output->GetFieldData()->AddArray(energies);
+    // One figure of each branch: components Smooth and Sharp.
+    const auto addBranchFigures = [output](const char* name, double smooth, double sharp) {
+      vtkNew<vtkDoubleArray> figures;
+      figures->SetName(name);
+      figures->SetNumberOfComponents(2);
+      figures->InsertNextTuple2(smooth, sharp);
+      figures->SetComponentName(0, "Smooth");
+      figures->SetComponentName(1, "Sharp");
+      output->GetFieldData()->AddArray(figures);
+    };
+    addBranchFigures(
+      "ResidualCovariance", this->SmoothBranchCovariance, this->SharpBranchCovariance);
+    addBranchFigures("ResidualEnergy", this->SmoothBranchEnergy, this->SharpBranchEnergy);
     autoTimer.Lap("choice, field data");
   }
   if (robust && this->AutomaticParameters)
