@@ -9,3 +9,8 @@
 # the command refuses the file: TestHostileInput's huge declared sizes) instead of aborting.
 export ASAN_OPTIONS="exitcode=86:detect_leaks=1:allocator_may_return_null=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
 export UBSAN_OPTIONS="exitcode=86:halt_on_error=1:print_stacktrace=1"
+# LP_NUM_THREADS=0: Mesa's software renderer (llvmpipe) draws on the calling thread. Otherwise its
+# rasterizer threads are still alive when LeakSanitizer checks at exit, and its tracer, which
+# suspends every thread, now and then crashes on them (CI: "Tracer caught signal 11", twice in a
+# row on the report's command). The images are the same.
+export LP_NUM_THREADS=0

@@ -73,25 +73,27 @@ def without_sanitizer_warnings(stderr):
 
 
 # LeakSanitizer failing to run at all (its tracer thread crashed: no leak is reported, the
-# process exits with the sanitizer code) happens now and then on a loaded machine.
+# process exits with the sanitizer code) happens now and then on a loaded machine; such a run is
+# run again, up to LSAN_TRACER_ATTEMPTS times in all.
 LSAN_TRACER_FAILURE = "LeakSanitizer has encountered a fatal error"
+LSAN_TRACER_ATTEMPTS = 4
 
 
 def run(command, args, cwd, env=None):
     """Runs the command with a list of arguments; returns (exit code, stdout, stderr). In a
     sanitizer build, a run whose only sanitizer message is LeakSanitizer's own failure to run
-    is run once more (a leak report, or any other sanitizer report, is never retried)."""
+    is run again (a leak report, or any other sanitizer report, is never retried)."""
     environment = dict(os.environ)
     environment.update(env or {})
-    for attempt in range(2):
+    for attempt in range(LSAN_TRACER_ATTEMPTS):
         completed = subprocess.run([command] + list(args), cwd=cwd, env=environment,
                                    capture_output=True, text=True, timeout=300)
         tool_failure = (LSAN_TRACER_FAILURE in completed.stderr and
                         "ERROR: " not in completed.stderr and
                         "runtime error" not in completed.stderr)
-        if not tool_failure or attempt == 1:
+        if not tool_failure or attempt == LSAN_TRACER_ATTEMPTS - 1:
             break
-        print("NOTE: LeakSanitizer failed to run (its tracer crashed), once more: %s %s"
+        print("NOTE: LeakSanitizer failed to run (its tracer crashed), again: %s %s"
               % (command, " ".join(args)), flush=True)
     return completed.returncode, completed.stdout, completed.stderr
 
