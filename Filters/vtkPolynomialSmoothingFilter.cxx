@@ -466,7 +466,7 @@ void ReportTopology(vtkPolynomialSmoothingFilter* self, const polysmooth::MeshTo
 void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPolyData* output,
   const polysmooth::MeshTopology& topology, const std::vector<double>& original,
   const std::vector<double>& current, const std::vector<double>& residual,
-  const std::vector<int>& neighborhoodSize, bool displacementAnyway)
+  const std::vector<int>& neighborhoodSize)
 {
   const vtkIdType numPoints = input->GetNumberOfPoints();
   vtkNew<vtkPoints> points;
@@ -511,7 +511,7 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
   output->SetPoints(points);
 
   vtkPointData* pd = output->GetPointData();
-  if (self->GetGenerateDisplacement() || displacementAnyway)
+  if (self->GetGenerateDisplacement())
   {
     vtkNew<vtkDoubleArray> displacement;
     displacement->SetName("Displacement");
@@ -661,61 +661,78 @@ double MeanResidual(const polysmooth::DistributedMesh& distributed,
   return sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
 }
 
-// Auto: @p kept's points (and its Displacement, when both have one) become (1 - weight) x its
-// own plus weight x @p other's, point by point (the two branches' outputs list the same points
-// in the same order). New arrays: the ones @p kept shares with a nested filter stay as they are.
+// Auto: @p kept's points become (1 - weight) x its own plus weight x @p other's, point by point
+// (the two branches' outputs list the same points in the same order). A new array: the one
+// @p kept may share with a nested filter stays as it is.
 void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight)
 {
-  const auto blend = [weight](vtkDataArray* a, vtkDataArray* b) {
-    vtkSmartPointer<vtkDataArray> mixed = vtk::TakeSmartPointer(a->NewInstance());
-    mixed->SetName(a->GetName());
-    mixed->SetNumberOfComponents(3);
-    const vtkIdType n = a->GetNumberOfTuples();
-    mixed->SetNumberOfTuples(n);
-    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType p = begin; p < end; ++p)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          mixed->SetComponent(p, c,
-            (1.0 - weight) * a->GetComponent(p, c) + weight * b->GetComponent(p, c));
-        }
-      }
-    });
-    return mixed;
-  };
   if (!kept->GetPoints() || !other->GetPoints() ||
     kept->GetNumberOfPoints() != other->GetNumberOfPoints())
   {
     return;
   }
+  vtkDataArray* a = kept->GetPoints()->GetData();
+  vtkDataArray* b = other->GetPoints()->GetData();
+  vtkSmartPointer<vtkDataArray> mixed = vtk::TakeSmartPointer(a->NewInstance());
+  mixed->SetNumberOfComponents(3);
+  const vtkIdType n = a->GetNumberOfTuples();
+  mixed->SetNumberOfTuples(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        mixed->SetComponent(
+          p, c, (1.0 - weight) * a->GetComponent(p, c) + weight * b->GetComponent(p, c));
+      }
+    }
+  });
   vtkNew<vtkPoints> points;
-  points->SetData(blend(kept->GetPoints()->GetData(), other->GetPoints()->GetData()));
+  points->SetData(mixed);
   kept->SetPoints(points);
-  vtkDataArray* a = kept->GetPointData()->GetArray("Displacement");
-  vtkDataArray* b = other->GetPointData()->GetArray("Displacement");
-  if (a && b && a->GetNumberOfComponents() == 3 && b->GetNumberOfComponents() == 3 &&
-    a->GetNumberOfTuples() == b->GetNumberOfTuples())
-  {
-    vtkSmartPointer<vtkDataArray> mixed = blend(a, b);
-    kept->GetPointData()->AddArray(mixed); // replaces the array of that name
-  }
 }
 
-// Collective: the mean and largest length of @p output's Displacement, over the finite points
-// that are no ghosts and over all ranks, as the MeanDisplacement and MaxDisplacement of @p
-// table's last row.
-void SetLastDisplacement(
-  vtkTable* table, vtkPolyData* output, const polysmooth::DistributedMesh& distributed)
+// Auto: @p output's Displacement, its points less @p reference's (the same points in the same
+// order), made once at the end rather than carried through both branches (1M points: 24 MB
+// less at the peak, each).
+void WriteDisplacement(vtkPolyData* output, vtkPolyData* reference)
+{
+  const vtkIdType n = output->GetNumberOfPoints();
+  if (!output->GetPoints() || !reference->GetPoints() || reference->GetNumberOfPoints() != n)
+  {
+    return;
+  }
+  vtkDataArray* moved = output->GetPoints()->GetData();
+  vtkDataArray* original = reference->GetPoints()->GetData();
+  vtkNew<vtkDoubleArray> displacement;
+  displacement->SetName("Displacement");
+  displacement->SetNumberOfComponents(3);
+  displacement->SetNumberOfTuples(n);
+  double* d = displacement->GetPointer(0);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        d[3 * p + c] = moved->GetComponent(p, c) - original->GetComponent(p, c);
+      }
+    }
+  });
+  output->GetPointData()->AddArray(displacement); // replaces the array of that name
+}
+
+// Collective: the mean and largest distance from @p output's points to @p reference's (the
+// same points in the same order), over the finite points that are no ghosts and over all
+// ranks, as the MeanDisplacement and MaxDisplacement of @p table's last row.
+void SetLastDisplacement(vtkTable* table, vtkPolyData* output, vtkPolyData* reference,
+  const polysmooth::DistributedMesh& distributed)
 {
   const vtkIdType rows = table->GetNumberOfRows();
   auto* mean = vtkDoubleArray::SafeDownCast(table->GetColumnByName("MeanDisplacement"));
   auto* largest = vtkDoubleArray::SafeDownCast(table->GetColumnByName("MaxDisplacement"));
-  vtkDataArray* displacement = output->GetPointData()->GetArray("Displacement");
   // Every rank takes part in the reductions, whatever it holds.
-  const bool usable = rows > 0 && mean && largest && displacement &&
-    displacement->GetNumberOfComponents() == 3 &&
-    displacement->GetNumberOfTuples() == output->GetNumberOfPoints();
+  const bool usable = rows > 0 && mean && largest && output->GetPoints() &&
+    reference->GetPoints() && reference->GetNumberOfPoints() == output->GetNumberOfPoints();
   auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
     output->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
   double sums[2] = { 0.0, 0.0 }; // distances, points
@@ -726,9 +743,10 @@ void SetLastDisplacement(
     {
       continue;
     }
-    double d3[3];
-    displacement->GetTuple(p, d3);
-    const double d = vtkMath::Norm(d3);
+    double moved[3], original[3];
+    output->GetPoint(p, moved);
+    reference->GetPoint(p, original);
+    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(moved, original));
     if (std::isfinite(d))
     {
       sums[0] += d;
@@ -796,7 +814,7 @@ double EnclosedVolumeOf(
 }
 
 // Collective: scale @p mesh about the centre of its bounding box (over all ranks) so that it
-// encloses @p target again (its Displacement array follows); false, leaving it alone, when the
+// encloses @p target again; false, leaving it alone, when the
 // volume has not the target's sign.
 bool ScaleToVolume(
   vtkPolyData* mesh, double target, const polysmooth::DistributedMesh& distributed)
@@ -822,24 +840,12 @@ bool ScaleToVolume(
   }
   const double s = std::cbrt(target / volume);
   vtkDataArray* points = mesh->GetPoints()->GetData();
-  vtkDataArray* displacement = mesh->GetPointData()->GetArray("Displacement");
-  if (displacement && (displacement->GetNumberOfComponents() != 3 ||
-                        displacement->GetNumberOfTuples() != points->GetNumberOfTuples()))
-  {
-    displacement = nullptr;
-  }
   vtkSMPTools::For(0, points->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType p = begin; p < end; ++p)
     {
       for (int c = 0; c < 3; ++c)
       {
-        const double x = points->GetComponent(p, c);
-        const double moved = center[c] + s * (x - center[c]);
-        points->SetComponent(p, c, moved);
-        if (displacement)
-        {
-          displacement->SetComponent(p, c, displacement->GetComponent(p, c) + (moved - x));
-        }
+        points->SetComponent(p, c, center[c] + s * (points->GetComponent(p, c) - center[c]));
       }
     }
   });
@@ -1454,9 +1460,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
   distributed.UpdateGhosts(residual.data(), 1);
   distributed.UpdateGhosts(neighborhoodSize.data(), 1);
-  // Auto: the Displacement always, for the mixture's figures (dropped at the end when not asked).
-  WriteOutput(
-    this, input, output, topology, original, current, residual, neighborhoodSize, autoPreset);
+  WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize);
   {
     // The whiteness of the residual along the normals: its lag-one covariance.
     std::vector<double> residuals;
@@ -1548,15 +1552,16 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       ScaleToVolume(output, inputVolume, distributed);
     }
+    sharp = nullptr; // its output, and the other branch's points, are not needed any more
     // The convergence table's last row describes the output: the mixture's displacement.
-    SetLastDisplacement(table, output, distributed);
+    SetLastDisplacement(table, output, validInput, distributed);
+    if (this->GenerateDisplacement)
+    {
+      WriteDisplacement(output, validInput);
+    }
   }
   if (autoPreset)
   {
-    if (!this->GenerateDisplacement)
-    {
-      output->GetPointData()->RemoveArray("Displacement");
-    }
     vtkNew<vtkDoubleArray> level;
     level->SetName("EstimatedNoiseLevel");
     level->InsertNextValue(this->EstimatedNoiseLevel);
@@ -1610,7 +1615,7 @@ vtkSmartPointer<vtkPolynomialSmoothingFilter> vtkPolynomialSmoothingFilter::RunS
   robust->SetNormalFilteringFirstPasses(
     std::max(4, std::min(20, static_cast<int>(std::lround(40.0 * this->EstimatedNoiseLevel)))));
   robust->SetOutputPointsPrecision(this->OutputPointsPrecision);
-  robust->SetGenerateDisplacement(true); // for the mixture's figures (RequestData)
+  robust->SetGenerateDisplacement(false); // made from the mixture at the end (RequestData)
   robust->SetGenerateFitResidual(this->GenerateFitResidual);
   robust->SetGenerateNeighborhoodSize(this->GenerateNeighborhoodSize);
   robust->SetInputData(input);
