@@ -307,7 +307,7 @@ void TestFold(Checker& check)
 void TestMixtureFigures(Checker& check)
 {
   // The output mixes the two branches: its Displacement, the convergence table's last row and
-  // the volume describe the mixture, and Displacement is dropped when it was not asked for.
+  // the volume describe the mixture, and Displacement is there only when it was asked for.
   auto sphere = Sphere(32);
   const double edge = MeanEdge(sphere);
   auto noisy = Noised(sphere, 0.3 * edge, 31, [](const double* x, double* d) {
