@@ -38,6 +38,7 @@ struct ReportData
   double SmoothBranchEnergy = 0.0;
   double SharpBranchEnergy = 0.0;
   int AutoSharpFilteringPasses = 0; // the sharp branch's first-iteration filtering passes
+  double AutoOtherBranchWeight = 0.0; // the share of the other branch mixed in
   double AutoKernelWidth = 0.0; // the smooth branch's Gaussian sigma, mean edge lengths
   double MeanEdgeLength = 0.0;
   double Seconds = 0.0;

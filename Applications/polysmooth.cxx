@@ -344,6 +344,7 @@ bool Report(const Options& options, const Plan& plan, vtkPolyData* input, vtkPol
   data.SmoothBranchEnergy = smoother->GetSmoothBranchEnergy();
   data.SharpBranchEnergy = smoother->GetSharpBranchEnergy();
   data.AutoSharpFilteringPasses = smoother->GetAutoSharpFilteringPasses();
+  data.AutoOtherBranchWeight = smoother->GetAutoOtherBranchWeight();
   data.AutoKernelWidth = smoother->GetAutoKernelWidth();
   data.MeanEdgeLength = MeanEdgeLength(smoother->GetOutput());
   data.Seconds = seconds;

@@ -1022,6 +1022,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   this->SmoothBranchEnergy = 0.0;
   this->SharpBranchEnergy = 0.0;
   this->AutoSharpFilteringPasses = 0;
+  this->AutoOtherBranchWeight = 0.0;
   this->AutoBranch = NO_BRANCH;
   this->EstimatedNoiseLevel = 0.0;
   this->AutoKernelWidth = 0.0;
@@ -1522,15 +1523,19 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     this->SharpBranchCovariance = sharp->GetResidualCovariance();
     this->SharpBranchEnergy = sharp->GetResidualEnergy();
     this->AutoSharpFilteringPasses = sharp->GetNormalFilteringFirstPasses();
-    const bool smoothDominates =
-      std::abs(this->SmoothBranchCovariance) <= std::abs(this->SharpBranchCovariance) &&
-      this->SmoothBranchEnergy <= this->SharpBranchEnergy;
-    // Either way one sixteenth of the other branch's positions is mixed in: the two branches'
-    // errors are partly independent, so their combination is nearer the surface than the kept
-    // branch alone (docs/design.md: 9 of the 13 development files and the real scan gain).
-    // Both branches enclose the input's volume; their mixture, to second order, does not, and
-    // a closed surface is scaled back to it about its centre (by a few 1e-4 at most).
-    constexpr double otherBranchWeight = 1.0 / 16.0;
+    const bool smoothWhiter =
+      std::abs(this->SmoothBranchCovariance) <= std::abs(this->SharpBranchCovariance);
+    const bool smoothSmaller = this->SmoothBranchEnergy <= this->SharpBranchEnergy;
+    const bool smoothDominates = smoothWhiter && smoothSmaller;
+    // Either way some of the other branch's positions is mixed in: the two branches' errors
+    // are partly independent, so their combination is nearer the surface than the kept branch
+    // alone. One sixteenth; a quarter when the smooth branch's residual is the whiter but not
+    // the smaller, so that only the energy test kept the sharp branch: whiteness is the test
+    // that tells removed shape from noise, and there it favours the other branch
+    // (docs/design.md). Both branches enclose the input's volume; their mixture, to second
+    // order, does not, and a closed surface is scaled back to it about its centre.
+    const double otherBranchWeight = smoothWhiter && !smoothSmaller ? 1.0 / 4.0 : 1.0 / 16.0;
+    this->AutoOtherBranchWeight = otherBranchWeight;
     if (smoothDominates)
     {
       BlendBranches(output, sharp->GetOutput(), otherBranchWeight);
@@ -1583,6 +1588,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     addBranchFigures(
       "ResidualCovariance", this->SmoothBranchCovariance, this->SharpBranchCovariance);
     addBranchFigures("ResidualEnergy", this->SmoothBranchEnergy, this->SharpBranchEnergy);
+    vtkNew<vtkDoubleArray> weight;
+    weight->SetName("AutoOtherBranchWeight");
+    weight->InsertNextValue(this->AutoOtherBranchWeight);
+    output->GetFieldData()->AddArray(weight);
     autoTimer.Lap("choice, field data");
   }
   if (robust && this->AutomaticParameters)

@@ -127,7 +127,9 @@
  *    GetSharpBranchCovariance(), GetSmoothBranchEnergy(), GetSharpBranchEnergy(); field data
  *    "AutoBranch", "EstimatedNoiseLevel", "ResidualCovariance", "ResidualEnergy");
  *  - the output is the kept branch with one sixteenth of the other mixed in, point by point,
- *    and a closed surface scaled back to the input's volume.
+ *    a quarter when the smooth branch's residual is the whiter but not the smaller (only the
+ *    energy kept the sharp branch; GetAutoOtherBranchWeight(), field data
+ *    "AutoOtherBranchWeight"), and a closed surface scaled back to the input's volume.
  * docs/design.md ("The Auto preset") gives the measurements behind each choice.
  *
  * The vertex loop runs with vtkSMPTools; Jacobi results do not depend on the number of threads.
@@ -513,6 +515,9 @@ public:
   vtkGetMacro(AutoSharpFilteringPasses, int);
   /// The smooth branch's kernel width (Gaussian sigma) in mean edge lengths: 1.5 or 3.
   vtkGetMacro(AutoKernelWidth, double);
+  /// The share of the other branch's positions mixed into the kept branch's: 1/16, or 1/4 when
+  /// the smooth branch's residual is the whiter but not the smaller (0 before a run).
+  vtkGetMacro(AutoOtherBranchWeight, double);
   ///@}
 
 protected:
@@ -568,6 +573,7 @@ protected:
   double SmoothBranchEnergy = 0.0;
   double SharpBranchEnergy = 0.0;
   int AutoSharpFilteringPasses = 0;
+  double AutoOtherBranchWeight = 0.0;
   double AutoKernelWidth = 0.0;
   int AutoBranch = 0;
 

@@ -361,6 +361,18 @@ void TestMixtureFigures(Checker& check)
       label + ": the table's last largest displacement is the output's");
     check.Near(Volume(out), Volume(noisy), 1e-9 * Volume(noisy),
       label + ": the mixture keeps the input's volume");
+    // The share of the other branch: a quarter only when the smooth branch's residual is the
+    // whiter but not the smaller.
+    const bool smoothWhiter =
+      std::abs(filter->GetSmoothBranchCovariance()) <= std::abs(filter->GetSharpBranchCovariance());
+    const bool smoothSmaller = filter->GetSmoothBranchEnergy() <= filter->GetSharpBranchEnergy();
+    check.Near(filter->GetAutoOtherBranchWeight(),
+      smoothWhiter && !smoothSmaller ? 0.25 : 1.0 / 16.0, 0.0,
+      label + ": the other branch's share follows the residual tests");
+    vtkDataArray* weight = out->GetFieldData()->GetArray("AutoOtherBranchWeight");
+    check.Expect(weight && weight->GetNumberOfTuples() == 1 &&
+        weight->GetTuple1(0) == filter->GetAutoOtherBranchWeight(),
+      label + ": field data AutoOtherBranchWeight gives the share");
   }
 }
 
