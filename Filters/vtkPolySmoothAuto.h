@@ -34,7 +34,7 @@ struct AutoSettings
   double ErosionAngle = 45.0; // degrees, face-based, on the filtered face normals
   double WeightSigma = 1.5;   // Gaussian weight of the tangential distance, mean edge lengths
   bool FitToInput = true;
-  double Tangential = 0.5;    // tangential relaxation towards the 1-ring centroid, 0 to 1
+  double Tangential = 0.3;    // tangential relaxation towards the 1-ring centroid, 0 to 1
   double MeanEdgeLength = 1.0;
   double MaximumMove = 2.0;   // mean edge lengths: a larger height is a bad fit
 };
