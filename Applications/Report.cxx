@@ -777,7 +777,7 @@ std::string ParameterRows(const Options& o, const ReportData& d)
               " passes, then 5 an iteration), creases kept, order 2, width 6 to 3 rings, 20 "
               "iterations, erosion 5 degrees widening to 20)"
             : "smooth (fits to the input: order 2, " +
-              std::string(d.AutoKernelWidth > 2.0 ? "9" : "5") + " rings, Gaussian weights of " +
+              std::string(d.AutoKernelWidth > 2.75 ? "9" : "5") + " rings, Gaussian weights of " +
               Number(d.AutoKernelWidth) +
               " mean edge lengths, feature angle 45 degrees, 4 + 1 iterations)") +
         "; " + (d.AutoOtherBranchWeight > 0.125 ? std::string("a quarter") : "one sixteenth") +

@@ -1285,6 +1285,17 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         std::vector<double>().swap(probe); // not needed after the first iteration
         this->EstimatedNoiseLevel = meanEdge > 0.0 ? narrow / meanEdge : 0.0;
         autoSettings.MaximumMove = std::max(2.0, 6.0 * this->EstimatedNoiseLevel);
+        if (this->AutoKernelWidth < wide.WeightSigma)
+        {
+          // The narrow kernel follows the noise from the next iteration on (each fits the
+          // input again): 5.5 noise levels, at least 1.3 mean edge lengths (a Gaussian of that
+          // width weighs about 12 vertices, twice the 6 coefficients of an order-2 fit) and at
+          // most 2.5 (two sigmas within the 5 rings gathered). Stronger noise needs the wider
+          // average, weaker noise keeps more of the shape (docs/design.md).
+          autoSettings.WeightSigma =
+            std::max(1.3, std::min(2.5, 5.5 * this->EstimatedNoiseLevel));
+          this->AutoKernelWidth = autoSettings.WeightSigma;
+        }
       }
     }
     else if (robust)

@@ -114,8 +114,9 @@
  *    positions of their eroded (45 degrees, face-based, connected) neighbourhoods, then one
  *    narrow fit to the current positions. Fitting the input every iteration is what keeps a
  *    wide fit from drifting: iterating a fit to its own output repeats the smoothing. The
- *    kernel is 1.5 mean edge lengths over 5 rings, or 3 over 9 rings when that wider kernel's
- *    median residual stays within 5 % of the narrow one's (GetAutoKernelWidth()). Boundary
+ *    kernel is 3 mean edge lengths over 9 rings when that wide kernel's median residual stays
+ *    within 5 % of the 1.5-wide one's over 5 rings; otherwise it spans 5.5 noise levels, 1.3
+ *    to 2.5 mean edge lengths over 5 rings (GetAutoKernelWidth()). Boundary
  *    vertices are fitted too; the noise level (GetEstimatedNoiseLevel(), the median fit
  *    residual) bounds the moves; closed surfaces get their volume back;
  *  - sharp: the Robust preset with boundary smoothing, its first iteration's normal filtering
@@ -513,7 +514,8 @@ public:
   /// The sharp branch's normal filtering passes in its first iteration: 40 x the estimated
   /// noise level, 4 to 20 (then 5 an iteration, as the Robust preset).
   vtkGetMacro(AutoSharpFilteringPasses, int);
-  /// The smooth branch's kernel width (Gaussian sigma) in mean edge lengths: 1.5 or 3.
+  /// The smooth branch's kernel width (Gaussian sigma) in mean edge lengths: 3 over 9 rings,
+  /// or 5.5 x the estimated noise level, 1.3 to 2.5, over 5 rings.
   vtkGetMacro(AutoKernelWidth, double);
   /// The share of the other branch's positions mixed into the kept branch's: 1/16, or 1/4 when
   /// the smooth branch's residual is the whiter but not the smaller (0 before a run).
