@@ -57,9 +57,11 @@
           The method's preset. Auto (default here; the C++ class defaults to Paper): every
           setting chosen from the input. It runs a smooth branch (fits to the input's positions
           with Gaussian weights, boundary smoothed, tangential relaxation) and a sharp branch
-          (the Robust preset with boundary smoothing) and keeps the one whose residual is the
-          whiter; the order, widths, iterations, erosion angle and the robust properties below
-          are not used. Paper: the paper's method and settings. Robust:
+          (the Robust preset with boundary smoothing), keeps the smooth one when its residual
+          is both the whiter and the smaller and the sharp one otherwise, and mixes in a
+          sixteenth of the other (a quarter when the smooth residual is the whiter but not the
+          smaller); the order, widths, iterations, erosion angle and the robust properties
+          below are not used. Paper: the paper's method and settings. Robust:
           beyond the paper, for strong noise (normals tens of degrees off): bilateral
           normal filtering, face-based connected erosion with widening, the multi-surface
           update at creases and corners, and a final alignment of the faces to their
