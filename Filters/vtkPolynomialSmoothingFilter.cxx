@@ -1569,11 +1569,20 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       ScaleToVolume(output, inputVolume, distributed);
     }
     sharp = nullptr; // its output, and the other branch's points, are not needed any more
+    // The input's points in the output's order: on several processes the output lists the
+    // piece renumbered canonically, less the points fetched from other ranks.
+    vtkSmartPointer<vtkPolyData> reference = validInput;
+    if (distributed.IsParallel())
+    {
+      reference = vtkSmartPointer<vtkPolyData>::New();
+      reference->ShallowCopy(input);
+      distributed.RemoveAddedCells(reference);
+    }
     // The convergence table's last row describes the output: the mixture's displacement.
-    SetLastDisplacement(table, output, validInput, distributed);
+    SetLastDisplacement(table, output, reference, distributed);
     if (this->GenerateDisplacement)
     {
-      WriteDisplacement(output, validInput);
+      WriteDisplacement(output, reference);
     }
   }
   if (autoPreset)

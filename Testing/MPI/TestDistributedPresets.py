@@ -9,7 +9,9 @@ mesh is split by RedistributeDataSet and by D3 with one ghost level upstream (wh
 asks for); where three or more pieces meet, VTK 9.2's ghost cells generator leaves ghost points
 without some of their faces, and the filter fetches the faces it reads from the ranks that own
 them. Every owned point must equal the serial result to 1e-9 of the mean edge length, for the
-Paper, Robust and Auto presets, and the filter must not warn about short ghost layers.
+Paper, Robust and Auto presets, and the filter must not warn about short ghost layers. The
+Displacement array (asked for) must be each owned point's output less its input, as in the
+serial run, whatever the order the split gave the piece's points.
 """
 import sys
 
@@ -91,6 +93,7 @@ def smoother(preset, warnings):
     def make():
         f = new_smoother()
         getattr(f, "SetPresetTo" + preset)()
+        f.SetGenerateDisplacement(True)
 
         @calldata_type(VTK_STRING)
         def on_warning(obj, event, message):
@@ -108,7 +111,7 @@ def run(name, mesh):
             case = "%s-%s-%s" % (name, preset, how)
             warnings = []
             par = run_parallel(smoother(preset, warnings), distribute(mesh, how))
-            mine = owned_arrays(par.GetOutput(), [])
+            mine = owned_arrays(par.GetOutput(), ["Displacement"])
             mine["short"] = np.array([any("faces are on no rank" in w for w in warnings)])
             pieces = gather(case, mine)
             if RANK != 0:
@@ -116,7 +119,7 @@ def run(name, mesh):
             if serial is None:
                 ser = run_serial(smoother(preset, []), mesh)
                 out = ser.GetOutput()
-                serial = owned_arrays(out, [])
+                serial = owned_arrays(out, ["Displacement"])
                 edge = out.GetFieldData().GetArray("MeanEdgeLength").GetValue(0)
                 moved = np.max(np.linalg.norm(
                     serial["xyz"] - vtk_to_numpy(mesh.GetPoints().GetData()), axis=1)) / edge
@@ -132,6 +135,10 @@ def run(name, mesh):
             xyz = np.concatenate([p["xyz"] for p in pieces])
             worst = float(np.max(np.abs(xyz - reference["xyz"][gid]))) / edge
             check(worst <= TOLERANCE, "%s: differs from serial by %.3g edges" % (case, worst))
+            moved = np.concatenate([p["Displacement"].reshape(-1, 3) for p in pieces])
+            off = float(np.max(np.abs(moved - serial["Displacement"].reshape(-1, 3)[gid]))) / edge
+            check(off <= TOLERANCE, "%s: Displacement differs from serial by %.3g edges"
+                  % (case, off))
             short = [bool(p["short"][0]) for p in pieces]
             check(not any(short), "%s: warned about short ghost layers on ranks %s"
                   % (case, [r for r, s in enumerate(short) if s]))
