@@ -780,8 +780,10 @@ std::string ParameterRows(const Options& o, const ReportData& d)
               std::string(d.AutoKernelWidth > 2.75 ? "9" : "5") + " rings, Gaussian weights of " +
               Number(d.AutoKernelWidth) +
               " mean edge lengths, feature angle 45 degrees, 4 + 1 iterations)") +
-        "; " + (d.AutoOtherBranchWeight > 0.125 ? std::string("a quarter") : "one sixteenth") +
-        " of the other branch mixed in");
+        (d.AutoOtherBranchWeight <= 0.0 ? std::string()
+            : "; " +
+              std::string(d.AutoOtherBranchWeight > 0.125 ? "a quarter" : "one sixteenth") +
+              " of the other branch mixed in"));
     row("Residual covariance (smooth, sharp)",
       Number(d.SmoothBranchCovariance) + ", " + Number(d.SharpBranchCovariance) +
         " square mean edge lengths");

@@ -488,4 +488,23 @@ void AutoIteration::Move(const MeshTopology& topology, const double* input,
   });
 }
 
+//------------------------------------------------------------------------------
+double AutoKernelSigma(double noiseLevel)
+{
+  return std::max(1.3, std::min(2.5, 5.5 * noiseLevel));
+}
+
+bool AutoKeepsSmoothBranch(
+  double smoothCovariance, double sharpCovariance, double smoothEnergy, double sharpEnergy)
+{
+  return std::abs(smoothCovariance) <= std::abs(sharpCovariance) && smoothEnergy <= sharpEnergy;
+}
+
+double AutoOtherBranchWeight(
+  double smoothCovariance, double sharpCovariance, double smoothEnergy, double sharpEnergy)
+{
+  const bool smoothWhiter = std::abs(smoothCovariance) <= std::abs(sharpCovariance);
+  return smoothWhiter && !(smoothEnergy <= sharpEnergy) ? 1.0 / 4.0 : 1.0 / 16.0;
+}
+
 } // namespace polysmooth

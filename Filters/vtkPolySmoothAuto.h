@@ -33,6 +33,7 @@ struct AutoSettings
   int Width = 5;              // rings gathered
   double ErosionAngle = 45.0; // degrees, face-based, on the filtered face normals
   double WeightSigma = 1.5;   // Gaussian weight of the tangential distance, mean edge lengths
+                              // (the first iteration's; then AutoKernelSigma())
   bool FitToInput = true;
   double Tangential = 0.3;    // tangential relaxation towards the 1-ring centroid, 0 to 1
   double MeanEdgeLength = 1.0;
@@ -116,6 +117,29 @@ private:
   RobustIteration Normals; // the filtered normals, as in the robust mode
   std::vector<double> Scratch;
 };
+
+/**
+ * The smooth branch's Gaussian sigma after the first iteration, in mean edge lengths, for the
+ * estimated noise level @p noiseLevel (mean edge lengths): 5.5 noise levels, at least 1.3 (a
+ * Gaussian of that width weighs about 12 vertices, twice the 6 coefficients of an order-2 fit)
+ * and at most 2.5 (two sigmas within the 5 rings gathered).
+ */
+double AutoKernelSigma(double noiseLevel);
+
+/**
+ * Auto's choice from the two branches' residual figures (lag-one covariances and energies):
+ * the smooth branch is kept when its residual is both the whiter (covariance nearer 0) and the
+ * smaller.
+ */
+bool AutoKeepsSmoothBranch(
+  double smoothCovariance, double sharpCovariance, double smoothEnergy, double sharpEnergy);
+
+/**
+ * The share of the other branch mixed into the kept one: 1/4 when the smooth branch's residual
+ * is the whiter but not the smaller (only the energy kept the sharp branch), 1/16 otherwise.
+ */
+double AutoOtherBranchWeight(
+  double smoothCovariance, double sharpCovariance, double smoothEnergy, double sharpEnergy);
 
 } // namespace polysmooth
 

@@ -466,7 +466,7 @@ void ReportTopology(vtkPolynomialSmoothingFilter* self, const polysmooth::MeshTo
 void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPolyData* output,
   const polysmooth::MeshTopology& topology, const std::vector<double>& original,
   const std::vector<double>& current, const std::vector<double>& residual,
-  const std::vector<int>& neighborhoodSize)
+  const std::vector<int>& neighborhoodSize, bool displacement)
 {
   const vtkIdType numPoints = input->GetNumberOfPoints();
   vtkNew<vtkPoints> points;
@@ -511,20 +511,20 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
   output->SetPoints(points);
 
   vtkPointData* pd = output->GetPointData();
-  if (self->GetGenerateDisplacement())
+  if (displacement)
   {
-    vtkNew<vtkDoubleArray> displacement;
-    displacement->SetName("Displacement");
-    displacement->SetNumberOfComponents(3);
-    displacement->SetNumberOfTuples(numPoints);
-    double* d = displacement->GetPointer(0);
+    vtkNew<vtkDoubleArray> moved;
+    moved->SetName("Displacement");
+    moved->SetNumberOfComponents(3);
+    moved->SetNumberOfTuples(numPoints);
+    double* d = moved->GetPointer(0);
     vtkSMPTools::For(0, 3 * numPoints, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType k = begin; k < end; ++k)
       {
         d[k] = current[k] - original[k];
       }
     });
-    pd->AddArray(displacement);
+    pd->AddArray(moved);
   }
   if (self->GetGenerateFitResidual())
   {
@@ -693,21 +693,26 @@ void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight)
 }
 
 // Auto: @p output's Displacement, its points less @p reference's (the same points in the same
-// order), made once at the end rather than carried through both branches (1M points: 24 MB
-// less at the peak, each).
+// order; an empty array for a piece without points), made once at the end rather than carried
+// through both branches (1M points: 24 MB a branch less at the peak).
 void WriteDisplacement(vtkPolyData* output, vtkPolyData* reference)
 {
   const vtkIdType n = output->GetNumberOfPoints();
-  if (!output->GetPoints() || !reference->GetPoints() || reference->GetNumberOfPoints() != n)
+  if (reference->GetNumberOfPoints() != n)
+  {
+    return;
+  }
+  vtkNew<vtkDoubleArray> displacement;
+  displacement->SetName("Displacement");
+  displacement->SetNumberOfComponents(3);
+  displacement->SetNumberOfTuples(n);
+  output->GetPointData()->AddArray(displacement); // replaces the array of that name
+  if (n == 0)
   {
     return;
   }
   vtkDataArray* moved = output->GetPoints()->GetData();
   vtkDataArray* original = reference->GetPoints()->GetData();
-  vtkNew<vtkDoubleArray> displacement;
-  displacement->SetName("Displacement");
-  displacement->SetNumberOfComponents(3);
-  displacement->SetNumberOfTuples(n);
   double* d = displacement->GetPointer(0);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType p = begin; p < end; ++p)
@@ -718,7 +723,6 @@ void WriteDisplacement(vtkPolyData* output, vtkPolyData* reference)
       }
     }
   });
-  output->GetPointData()->AddArray(displacement); // replaces the array of that name
 }
 
 // Collective: the mean and largest distance from @p output's points to @p reference's (the
@@ -1288,12 +1292,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         if (this->AutoKernelWidth < wide.WeightSigma)
         {
           // The narrow kernel follows the noise from the next iteration on (each fits the
-          // input again): 5.5 noise levels, at least 1.3 mean edge lengths (a Gaussian of that
-          // width weighs about 12 vertices, twice the 6 coefficients of an order-2 fit) and at
-          // most 2.5 (two sigmas within the 5 rings gathered). Stronger noise needs the wider
-          // average, weaker noise keeps more of the shape (docs/design.md).
-          autoSettings.WeightSigma =
-            std::max(1.3, std::min(2.5, 5.5 * this->EstimatedNoiseLevel));
+          // input again): stronger noise needs the wider average, weaker noise keeps more of
+          // the shape (polysmooth::AutoKernelSigma, docs/design.md).
+          autoSettings.WeightSigma = polysmooth::AutoKernelSigma(this->EstimatedNoiseLevel);
           this->AutoKernelWidth = autoSettings.WeightSigma;
         }
       }
@@ -1472,7 +1473,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
   distributed.UpdateGhosts(residual.data(), 1);
   distributed.UpdateGhosts(neighborhoodSize.data(), 1);
-  WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize);
+  // Auto makes its Displacement at the end, from the output (WriteDisplacement).
+  WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize,
+    this->GenerateDisplacement && !autoPreset);
   {
     // The whiteness of the residual along the normals: its lag-one covariance.
     std::vector<double> residuals;
@@ -1534,10 +1537,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     this->SharpBranchCovariance = sharp->GetResidualCovariance();
     this->SharpBranchEnergy = sharp->GetResidualEnergy();
     this->AutoSharpFilteringPasses = sharp->GetNormalFilteringFirstPasses();
-    const bool smoothWhiter =
-      std::abs(this->SmoothBranchCovariance) <= std::abs(this->SharpBranchCovariance);
-    const bool smoothSmaller = this->SmoothBranchEnergy <= this->SharpBranchEnergy;
-    const bool smoothDominates = smoothWhiter && smoothSmaller;
+    const bool smoothDominates = polysmooth::AutoKeepsSmoothBranch(this->SmoothBranchCovariance,
+      this->SharpBranchCovariance, this->SmoothBranchEnergy, this->SharpBranchEnergy);
     // Either way some of the other branch's positions is mixed in: the two branches' errors
     // are partly independent, so their combination is nearer the surface than the kept branch
     // alone. One sixteenth; a quarter when the smooth branch's residual is the whiter but not
@@ -1545,7 +1546,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     // that tells removed shape from noise, and there it favours the other branch
     // (docs/design.md). Both branches enclose the input's volume; their mixture, to second
     // order, does not, and a closed surface is scaled back to it about its centre.
-    const double otherBranchWeight = smoothWhiter && !smoothSmaller ? 1.0 / 4.0 : 1.0 / 16.0;
+    const double otherBranchWeight =
+      polysmooth::AutoOtherBranchWeight(this->SmoothBranchCovariance,
+        this->SharpBranchCovariance, this->SmoothBranchEnergy, this->SharpBranchEnergy);
     this->AutoOtherBranchWeight = otherBranchWeight;
     if (smoothDominates)
     {
@@ -1569,6 +1572,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       ScaleToVolume(output, inputVolume, distributed);
     }
     sharp = nullptr; // its output, and the other branch's points, are not needed any more
+  }
+  if (autoPreset)
+  {
     // The input's points in the output's order: on several processes the output lists the
     // piece renumbered canonically, less the points fetched from other ranks.
     vtkSmartPointer<vtkPolyData> reference = validInput;
@@ -1578,15 +1584,12 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       reference->ShallowCopy(input);
       distributed.RemoveAddedCells(reference);
     }
-    // The convergence table's last row describes the output: the mixture's displacement.
+    // The convergence table's last row describes the output (the mixture's displacement).
     SetLastDisplacement(table, output, reference, distributed);
     if (this->GenerateDisplacement)
     {
       WriteDisplacement(output, reference);
     }
-  }
-  if (autoPreset)
-  {
     vtkNew<vtkDoubleArray> level;
     level->SetName("EstimatedNoiseLevel");
     level->InsertNextValue(this->EstimatedNoiseLevel);

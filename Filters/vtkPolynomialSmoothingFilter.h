@@ -518,7 +518,8 @@ public:
   /// or 5.5 x the estimated noise level, 1.3 to 2.5, over 5 rings.
   vtkGetMacro(AutoKernelWidth, double);
   /// The share of the other branch's positions mixed into the kept branch's: 1/16, or 1/4 when
-  /// the smooth branch's residual is the whiter but not the smaller (0 before a run).
+  /// the smooth branch's residual is the whiter but not the smaller (0 before a run, and when
+  /// the sharp branch did not run: an aborted run or no iteration).
   vtkGetMacro(AutoOtherBranchWeight, double);
   ///@}
 

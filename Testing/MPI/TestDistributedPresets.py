@@ -11,7 +11,9 @@ without some of their faces, and the filter fetches the faces it reads from the 
 them. Every owned point must equal the serial result to 1e-9 of the mean edge length, for the
 Paper, Robust and Auto presets, and the filter must not warn about short ghost layers. The
 Displacement array (asked for) must be each owned point's output less its input, as in the
-serial run, whatever the order the split gave the piece's points.
+serial run, whatever the order the split gave the piece's points, and so must the convergence
+table's last row (the mean and largest displacement, global figures; the mean where every
+point is used by a polygon).
 """
 import sys
 
@@ -120,6 +122,7 @@ def run(name, mesh):
                 ser = run_serial(smoother(preset, []), mesh)
                 out = ser.GetOutput()
                 serial = owned_arrays(out, ["Displacement"])
+                serial_table = ser.GetConvergenceTable()
                 edge = out.GetFieldData().GetArray("MeanEdgeLength").GetValue(0)
                 moved = np.max(np.linalg.norm(
                     serial["xyz"] - vtk_to_numpy(mesh.GetPoints().GetData()), axis=1)) / edge
@@ -139,6 +142,16 @@ def run(name, mesh):
             off = float(np.max(np.abs(moved - serial["Displacement"].reshape(-1, 3)[gid]))) / edge
             check(off <= TOLERANCE, "%s: Displacement differs from serial by %.3g edges"
                   % (case, off))
+            # The serial mean counts the points used by no polygon (they stay, 0 moved), which
+            # the pieces do not have: the tables agree where every point is used.
+            table = par.GetConvergenceTable()
+            columns = (("MeanDisplacement", "MaxDisplacement")
+                       if len(used) == mesh.GetNumberOfPoints() else ("MaxDisplacement",))
+            for column in columns:
+                last = [t.GetValueByName(t.GetNumberOfRows() - 1, column).ToDouble()
+                        for t in (table, serial_table)]
+                check(abs(last[0] - last[1]) <= TOLERANCE * edge,
+                      "%s: the table's last %s is %.9g, serial %.9g" % (case, column, *last))
             short = [bool(p["short"][0]) for p in pieces]
             check(not any(short), "%s: warned about short ghost layers on ranks %s"
                   % (case, [r for r, s in enumerate(short) if s]))

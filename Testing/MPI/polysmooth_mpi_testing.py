@@ -182,7 +182,11 @@ def owned_arrays(data, names):
     out = {"gid": vtk_to_numpy(data.GetPointData().GetGlobalIds())[owned].astype(np.int64),
            "xyz": vtk_to_numpy(data.GetPoints().GetData())[owned].astype(float)}
     for name in names:
-        out[name] = vtk_to_numpy(data.GetPointData().GetArray(name))[owned].astype(float)
+        # A missing array gives NaNs (the check fails on rank 0) rather than an exception that
+        # would leave the other ranks waiting at the next barrier.
+        array = data.GetPointData().GetArray(name)
+        out[name] = (np.full(int(np.count_nonzero(owned)), np.nan) if array is None
+                     else vtk_to_numpy(array)[owned].astype(float))
     return out
 
 

@@ -5,6 +5,7 @@
 // reported in the field data).
 #include "PolySmoothTestUtilities.h"
 
+#include "vtkPolySmoothAuto.h"
 #include "vtkPolynomialSmoothingFilter.h"
 
 #include "vtkCellArray.h"
@@ -304,6 +305,44 @@ void TestFold(Checker& check)
   check.Expect(off < 0.2, "the pushed vertex is on its face (within 0.2 edges)");
 }
 
+void TestChoiceRules(Checker& check)
+{
+  // The branch choice and the mixture's share from the residual figures (covariance smooth,
+  // sharp; energy smooth, sharp), on the four ways the two tests can fall; the figures are
+  // those of the development files named.
+  struct Case
+  {
+    const char* Name;
+    double Figures[4];
+    bool Smooth;
+    double Share;
+  };
+  const Case cases[] = {
+    { "both favour the smooth branch (rocker-arm_g0.2)", { 0.0020, 0.0238, 0.0392, 0.0659 },
+      true, 1.0 / 16.0 },
+    { "a negative covariance nearer 0 is the whiter (bunny_g0.4)",
+      { -0.0060, 0.0293, 0.1135, 0.1548 }, true, 1.0 / 16.0 },
+    { "both favour the sharp branch (fandisk_g0.3)", { 0.0095, 0.0004, 0.0931, 0.0767 }, false,
+      1.0 / 16.0 },
+    { "smooth whiter, sharp smaller (casting_g0.3)", { 0.0143, 0.0167, 0.0963, 0.0898 }, false,
+      0.25 },
+    { "sharp whiter, smooth smaller (the panel at 0.2)", { 0.0150, 0.0050, 0.0359, 0.0374 },
+      false, 1.0 / 16.0 },
+  };
+  for (const Case& c : cases)
+  {
+    const double* f = c.Figures;
+    check.Expect(polysmooth::AutoKeepsSmoothBranch(f[0], f[1], f[2], f[3]) == c.Smooth,
+      std::string(c.Name) + ": the branch kept");
+    check.Near(polysmooth::AutoOtherBranchWeight(f[0], f[1], f[2], f[3]), c.Share, 0.0,
+      std::string(c.Name) + ": the other branch's share");
+  }
+  // The kernel: 5.5 noise levels within 1.3 and 2.5 mean edge lengths.
+  check.Near(polysmooth::AutoKernelSigma(0.07), 1.3, 0.0, "kernel at noise 0.07: the lower bound");
+  check.Near(polysmooth::AutoKernelSigma(0.3), 1.65, 1e-12, "kernel at noise 0.3: 5.5 levels");
+  check.Near(polysmooth::AutoKernelSigma(0.6), 2.5, 0.0, "kernel at noise 0.6: the upper bound");
+}
+
 void TestMixtureFigures(Checker& check)
 {
   // The output mixes the two branches: its Displacement, the convergence table's last row and
@@ -361,14 +400,19 @@ void TestMixtureFigures(Checker& check)
       label + ": the table's last largest displacement is the output's");
     check.Near(Volume(out), Volume(noisy), 1e-9 * Volume(noisy),
       label + ": the mixture keeps the input's volume");
-    // The share of the other branch: a quarter only when the smooth branch's residual is the
-    // whiter but not the smaller.
-    const bool smoothWhiter =
-      std::abs(filter->GetSmoothBranchCovariance()) <= std::abs(filter->GetSharpBranchCovariance());
-    const bool smoothSmaller = filter->GetSmoothBranchEnergy() <= filter->GetSharpBranchEnergy();
+    // The getters give what the rules make of the figures (TestChoiceRules); on the noisy
+    // sphere one branch wins both tests, and a sixteenth of the other is mixed in.
     check.Near(filter->GetAutoOtherBranchWeight(),
-      smoothWhiter && !smoothSmaller ? 0.25 : 1.0 / 16.0, 0.0,
-      label + ": the other branch's share follows the residual tests");
+      polysmooth::AutoOtherBranchWeight(filter->GetSmoothBranchCovariance(),
+        filter->GetSharpBranchCovariance(), filter->GetSmoothBranchEnergy(),
+        filter->GetSharpBranchEnergy()),
+      0.0, label + ": the other branch's share follows the residual figures");
+    check.Near(filter->GetAutoOtherBranchWeight(), 1.0 / 16.0, 0.0,
+      label + ": the sphere mixes in a sixteenth");
+    check.Near(filter->GetAutoKernelWidth(),
+      filter->GetAutoKernelWidth() > 2.75 ? 3.0
+                                          : polysmooth::AutoKernelSigma(filter->GetEstimatedNoiseLevel()),
+      0.0, label + ": the kernel width follows the noise (or is the wide 3)");
     vtkDataArray* weight = out->GetFieldData()->GetArray("AutoOtherBranchWeight");
     check.Expect(weight && weight->GetNumberOfTuples() == 1 &&
         weight->GetTuple1(0) == filter->GetAutoOtherBranchWeight(),
@@ -445,6 +489,7 @@ int TestPolynomialSmoothingAuto(int, char*[])
   TestSphere(check);
   TestCube(check);
   TestFold(check);
+  TestChoiceRules(check);
   TestMixtureFigures(check);
   TestOpenBorder(check);
   TestBookkeeping(check);
