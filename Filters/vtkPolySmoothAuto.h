@@ -113,6 +113,9 @@ public:
     double* next, const unsigned char* movable, const AutoSettings& settings,
     std::vector<AutoOutcome>& outcomes);
 
+  /// The vertex normals of the last FilterNormals() or Run().
+  const std::vector<double>& GetVertexNormals() const { return this->Normals.GetVertexNormals(); }
+
 private:
   RobustIteration Normals; // the filtered normals, as in the robust mode
   std::vector<double> Scratch;

@@ -661,10 +661,47 @@ double MeanResidual(const polysmooth::DistributedMesh& distributed,
   return sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
 }
 
+constexpr const char* BiasCorrectionName = "PolySmoothAutoBiasCorrection";
+constexpr const char* UnfittedName = "PolySmoothAutoUnfitted";
+
+// Adds the smooth branch's bias correction (point data BiasCorrectionName, if any) to the points
+// of @p output, and removes the array.
+void ApplyBiasCorrection(vtkPolyData* output)
+{
+  vtkDataArray* correction = output->GetPointData()->GetArray(BiasCorrectionName);
+  if (!correction || !output->GetPoints() ||
+    correction->GetNumberOfTuples() != output->GetNumberOfPoints())
+  {
+    output->GetPointData()->RemoveArray(BiasCorrectionName);
+    return;
+  }
+  vtkDataArray* a = output->GetPoints()->GetData();
+  vtkSmartPointer<vtkDataArray> moved = vtk::TakeSmartPointer(a->NewInstance());
+  moved->SetNumberOfComponents(3);
+  const vtkIdType n = a->GetNumberOfTuples();
+  moved->SetNumberOfTuples(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        moved->SetComponent(p, c, a->GetComponent(p, c) + correction->GetComponent(p, c));
+      }
+    }
+  });
+  vtkNew<vtkPoints> points;
+  points->SetData(moved);
+  output->SetPoints(points);
+  output->GetPointData()->RemoveArray(BiasCorrectionName);
+}
+
 // Auto: @p kept's points become (1 - weight) x its own plus weight x @p other's, point by point
-// (the two branches' outputs list the same points in the same order). A new array: the one
-// @p kept may share with a nested filter stays as it is.
-void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight)
+// (the two branches' outputs list the same points in the same order); where @p smoothUnfitted
+// (the smooth branch's points it could not fit, may be null) is set, the sharp branch's point
+// alone: @p other's if @p smoothKept, else @p kept's. A new array: the one @p kept may share
+// with a nested filter stays as it is.
+void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight,
+  vtkDataArray* smoothUnfitted = nullptr, bool smoothKept = false)
 {
   if (!kept->GetPoints() || !other->GetPoints() ||
     kept->GetNumberOfPoints() != other->GetNumberOfPoints())
@@ -682,8 +719,10 @@ void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight)
     {
       for (int c = 0; c < 3; ++c)
       {
-        mixed->SetComponent(
-          p, c, (1.0 - weight) * a->GetComponent(p, c) + weight * b->GetComponent(p, c));
+        const double w = smoothUnfitted && smoothUnfitted->GetComponent(p, 0) != 0.0
+          ? (smoothKept ? 1.0 : 0.0)
+          : weight;
+        mixed->SetComponent(p, c, (1.0 - w) * a->GetComponent(p, c) + w * b->GetComponent(p, c));
       }
     }
   });
@@ -1195,7 +1234,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
   double previousResidual = -1.0;
   polysmooth::AutoIteration autoIteration;
-  polysmooth::AutoSettings autoSettings;
+  polysmooth::AutoSettings autoSettings, biasSettings;
+  bool narrowKernel = false;
   polysmooth::NormalFilterSettings autoFilter;
   std::vector<polysmooth::AutoOutcome> autoOutcomes;
   std::vector<double> probe(autoPreset ? original.size() : 0);
@@ -1237,6 +1277,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       autoFilter.Passes = iteration == 0 ? 10 : 3;
       if (iteration == AutoIterations)
       {
+        biasSettings = autoSettings;
         // A last, narrow fit to the current positions: neighbouring fits of the input differ a
         // little, and thin faces turn by that difference.
         autoSettings.FitToInput = false;
@@ -1286,6 +1327,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
           storeAutoOutcomes();
           this->AutoKernelWidth = wide.WeightSigma;
         }
+        narrowKernel = this->AutoKernelWidth < wide.WeightSigma;
         std::vector<double>().swap(probe); // not needed after the first iteration
         this->EstimatedNoiseLevel = meanEdge > 0.0 ? narrow / meanEdge : 0.0;
         autoSettings.MaximumMove = std::max(2.0, 6.0 * this->EstimatedNoiseLevel);
@@ -1457,6 +1499,122 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
                     "surface along its vertex normals (every vertex on a sliver or a degenerate "
                     "face?); it was not restored.");
   }
+  // Auto, the narrow kernel: the smooth branch's bias, to be taken off if that branch is kept.
+  // A fit flattens whatever its order cannot follow (tight blends, ridges): the output lies
+  // inside convex parts and outside concave ones, by a share of the curvature. One more fit of
+  // the same kernel to the output moves it by about that bias again; its move along the normal,
+  // low-passed over the mesh so that it carries no noise back, is subtracted
+  // (docs/design.md).
+  std::vector<float> biasCorrection;
+  if (autoPreset && narrowKernel && this->NumberOfIterationsRun > AutoIterations &&
+    !distributed.Anywhere(this->GetAbortExecute() != 0))
+  {
+    biasSettings.FitToInput = false;
+    biasSettings.Tangential = 0.0;
+    autoFilter.Passes = 3;
+    autoIteration.FilterNormals(topology, current.data(), autoFilter);
+    autoIteration.Move(topology, original.data(), current.data(), next.data(), movable.data(),
+      biasSettings, autoOutcomes);
+    // Each pass averages a vertex with its 1-ring, a variance of 3/7 square edge lengths along
+    // each axis on a regular mesh; 7 sigma^2 / 3 passes low-pass the correction with the fit's
+    // own Gaussian.
+    const double sigma = biasSettings.WeightSigma;
+    const int passes = static_cast<int>(std::lround(7.0 * sigma * sigma / 3.0));
+    const double* vn = autoIteration.GetVertexNormals().data();
+    std::vector<double> delta(static_cast<size_t>(numPoints), 0.0), smoothed(delta.size(), 0.0);
+    vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        double d = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          d += (next[3 * i + c] - current[3 * i + c]) * vn[3 * i + c];
+        }
+        delta[i] = movable[i] && autoOutcomes[i].Fitted && std::isfinite(d) ? d : 0.0;
+      }
+    });
+    for (int pass = 0; pass < passes; ++pass)
+    {
+      distributed.UpdateGhosts(delta.data(), 1);
+      vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          double sum = delta[i];
+          const vtkIdType* ids = topology.NeighborsBegin(i);
+          const vtkIdType nk = topology.NeighborCount(i);
+          for (vtkIdType k = 0; k < nk; ++k)
+          {
+            sum += delta[ids[k]];
+          }
+          smoothed[i] = sum / static_cast<double>(nk + 1);
+        }
+      });
+      delta.swap(smoothed);
+    }
+    if (closed)
+    {
+      // Of no volume to first order: a closed surface's volume is restored already, and the
+      // correction is to move its shape, not its size (the scaling back to the volume after
+      // the mixture is exact for that size but would push a torus's inner side in).
+      double sums[2] = { 0.0, 0.0 };
+      for (vtkIdType f = 0, nf = topology.GetNumberOfFaces(); f < nf; ++f)
+      {
+        const vtkIdType* ids = topology.FaceBegin(f);
+        const vtkIdType size = topology.FaceSize(f);
+        double area[3] = { 0.0, 0.0, 0.0 };
+        for (vtkIdType k = 1; k + 1 < size; ++k)
+        {
+          const double* a = current.data() + 3 * ids[0];
+          const double* b = current.data() + 3 * ids[k];
+          const double* c = current.data() + 3 * ids[k + 1];
+          const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+          const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+          double w[3];
+          vtkMath::Cross(u, v, w);
+          for (int q = 0; q < 3; ++q)
+          {
+            area[q] += 0.5 * w[q];
+          }
+        }
+        const double share = vtkMath::Norm(area) / static_cast<double>(size);
+        for (vtkIdType k = 0; k < size; ++k)
+        {
+          if (distributed.IsOwned(ids[k]) && std::isfinite(share))
+          {
+            sums[0] += share * delta[ids[k]];
+            sums[1] += share;
+          }
+        }
+      }
+      distributed.Sum(sums, 2);
+      const double mean = sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
+      for (vtkIdType i = 0; i < numPoints; ++i)
+      {
+        if (movable[i])
+        {
+          delta[i] -= mean;
+        }
+      }
+    }
+    distributed.UpdateGhosts(delta.data(), 1);
+    // Ghost points take the owner's correction: the volume after the mixture counts them.
+    std::vector<double> correction(3 * static_cast<size_t>(numPoints), 0.0);
+    vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const double* n = vn + 3 * i;
+        if (movable[i] && std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]))
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            correction[3 * i + c] = -delta[i] * n[c];
+          }
+        }
+      }
+    });
+    distributed.UpdateGhosts(correction.data(), 3);
+    biasCorrection.assign(correction.begin(), correction.end());
+  }
   if (covered > 0)
   {
     vtkWarningMacro(<< covered
@@ -1464,18 +1622,51 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
                        "the width is larger than the part. On a small closed part the fit then "
                        "sees it from one side only; lower the width.");
   }
-  if (this->NumberOfUnmovedVertices > 0)
+  const auto warnUnmoved = [this]() {
+    if (this->NumberOfUnmovedVertices > 0)
+    {
+      vtkWarningMacro(<< this->NumberOfUnmovedVertices
+                      << " vertices could not be fitted at any order (too few neighbours left "
+                         "after erosion, or a degenerate neighbourhood) and were left where "
+                         "they were. A larger ErosionAngle or width, or a lower "
+                         "PolynomialOrder, helps.");
+    }
+  };
+  // Auto: the sharp branch places the vertices the smooth one could not fit; the warning
+  // waits for the choice.
+  const bool unmovedWait = autoPreset && this->NumberOfIterationsRun > 0 &&
+    !distributed.Anywhere(this->GetAbortExecute() != 0);
+  if (!unmovedWait)
   {
-    vtkWarningMacro(<< this->NumberOfUnmovedVertices
-                    << " vertices could not be fitted at any order (too few neighbours left "
-                       "after erosion, or a degenerate neighbourhood) and were left where they "
-                       "were. A larger ErosionAngle or width, or a lower PolynomialOrder, helps.");
+    warnUnmoved();
   }
   distributed.UpdateGhosts(residual.data(), 1);
   distributed.UpdateGhosts(neighborhoodSize.data(), 1);
   // Auto makes its Displacement at the end, from the output (WriteDisplacement).
   WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize,
     this->GenerateDisplacement && !autoPreset);
+  if (!biasCorrection.empty())
+  {
+    // Carried as point data so that it follows the points through RemoveAddedCells().
+    vtkNew<vtkFloatArray> correction;
+    correction->SetName(BiasCorrectionName);
+    correction->SetNumberOfComponents(3);
+    correction->SetNumberOfTuples(numPoints);
+    std::copy(biasCorrection.begin(), biasCorrection.end(), correction->GetPointer(0));
+    output->GetPointData()->AddArray(correction);
+    std::vector<float>().swap(biasCorrection);
+  }
+  if (unmovedWait && this->NumberOfUnmovedVertices > 0)
+  {
+    vtkNew<vtkUnsignedCharArray> unfitted;
+    unfitted->SetName(UnfittedName);
+    unfitted->SetNumberOfTuples(numPoints);
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      unfitted->SetValue(p, (failed[p] & NotFitted) ? 1 : 0);
+    }
+    output->GetPointData()->AddArray(unfitted);
+  }
   {
     // The whiteness of the residual along the normals: its lag-one covariance.
     std::vector<double> residuals;
@@ -1550,16 +1741,34 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       polysmooth::AutoOtherBranchWeight(this->SmoothBranchCovariance,
         this->SharpBranchCovariance, this->SmoothBranchEnergy, this->SharpBranchEnergy);
     this->AutoOtherBranchWeight = otherBranchWeight;
+    vtkSmartPointer<vtkDataArray> unfitted = output->GetPointData()->GetArray(UnfittedName);
+    output->GetPointData()->RemoveArray(UnfittedName);
+    if (unfitted && unfitted->GetNumberOfTuples() != output->GetNumberOfPoints())
+    {
+      unfitted = nullptr;
+    }
     if (smoothDominates)
     {
-      BlendBranches(output, sharp->GetOutput(), otherBranchWeight);
+      ApplyBiasCorrection(output);
+      BlendBranches(output, sharp->GetOutput(), otherBranchWeight, unfitted, true);
+      if (this->NumberOfUnmovedVertices > 0)
+      {
+        // At most the sharp branch's own unfitted vertices are left where they were.
+        this->NumberOfUnmovedVertices =
+          std::min(this->NumberOfUnmovedVertices, sharp->GetNumberOfUnmovedVertices());
+        vtkNew<vtkIdTypeArray> unmoved;
+        unmoved->SetName("NumberOfUnmovedVertices");
+        unmoved->InsertNextValue(this->NumberOfUnmovedVertices);
+        output->GetFieldData()->AddArray(unmoved);
+        warnUnmoved();
+      }
     }
     else
     {
       vtkNew<vtkPolyData> smooth;
       smooth->ShallowCopy(output);
       output->ShallowCopy(sharp->GetOutput());
-      BlendBranches(output, smooth, otherBranchWeight);
+      BlendBranches(output, smooth, otherBranchWeight, unfitted, false);
       table->ShallowCopy(sharp->GetConvergenceTable());
       this->NumberOfIterationsRun = sharp->GetNumberOfIterationsRun();
       this->NumberOfUnmovedVertices = sharp->GetNumberOfUnmovedVertices();
@@ -1573,6 +1782,12 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     }
     sharp = nullptr; // its output, and the other branch's points, are not needed any more
   }
+  else if (unmovedWait)
+  {
+    warnUnmoved();
+  }
+  output->GetPointData()->RemoveArray(BiasCorrectionName);
+  output->GetPointData()->RemoveArray(UnfittedName);
   if (autoPreset)
   {
     // The input's points in the output's order: on several processes the output lists the

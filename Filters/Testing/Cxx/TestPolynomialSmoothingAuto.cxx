@@ -1,5 +1,6 @@
 // The Auto preset: fixed points (a plane, a quadric patch: the smooth branch is kept where there
-// is no noise), noise removed on a sphere with its volume kept, the sharp branch chosen on a
+// is no noise), noise removed on a sphere with its volume kept, the bias of the fits at a blend
+// taken off, the sharp branch chosen on a
 // cube, a folded vertex fitted and put back, the border of an open patch smoothed along itself
 // without shrinking, every vertex fitted, and the preset's bookkeeping (the other presets' knobs untouched, the choice
 // reported in the field data).
@@ -31,6 +32,10 @@
 #include <vector>
 
 using namespace polysmooth_test;
+// The blend tube (TestBlendBias), measured: without the bias correction the corners lie 0.117
+// edges inside and the noise falls to 0.44 of the input's; with it, 0.079 and 0.37.
+constexpr double BiasTolerance = 0.095;
+constexpr double ErrorTolerance = 0.4;
 
 namespace
 {
@@ -40,6 +45,7 @@ struct AutoRun
   int Branch = 0;
   vtkIdType Unmoved = -1;
   double Noise = 0.0;
+  double KernelWidth = 0.0;
 };
 
 AutoRun RunAuto(vtkPolyData* input)
@@ -54,6 +60,7 @@ AutoRun RunAuto(vtkPolyData* input)
   run.Branch = filter->GetAutoBranch();
   run.Unmoved = filter->GetNumberOfUnmovedVertices();
   run.Noise = filter->GetEstimatedNoiseLevel();
+  run.KernelWidth = filter->GetAutoKernelWidth();
   return run;
 }
 
@@ -161,6 +168,134 @@ void TestFixedPoints(Checker& check)
     check.Expect(run.Branch == vtkPolynomialSmoothingFilter::SMOOTH_BRANCH,
       std::string(name) + ": the smooth branch, which leaves it in place, is kept");
   }
+}
+
+// The rounded square of half-side A + R (flat sides 2 A long, corners of radius R) at
+// parameter t in [0, 1) of its perimeter: the point @p x (z = 0) and the outward normal @p n.
+constexpr double TubeA = 3.0, TubeR = 2.0; // in edge lengths
+void RoundedSquare(double t, double* x, double* n)
+{
+  const double quarter = 2.0 * TubeA + 0.5 * vtkMath::Pi() * TubeR;
+  double s = std::fmod(t, 1.0) * 4.0 * quarter;
+  const int side = static_cast<int>(s / quarter);
+  s -= side * quarter;
+  // Side 0 runs along x = A + R upwards from y = -A, then the corner into side 1.
+  double px, py, nx, ny;
+  if (s < 2.0 * TubeA)
+  {
+    px = TubeA + TubeR;
+    py = -TubeA + s;
+    nx = 1.0;
+    ny = 0.0;
+  }
+  else
+  {
+    const double phi = (s - 2.0 * TubeA) / TubeR;
+    nx = std::cos(phi);
+    ny = std::sin(phi);
+    px = TubeA + TubeR * nx;
+    py = TubeA + TubeR * ny;
+  }
+  const double angle = 0.5 * vtkMath::Pi() * side, c = std::cos(angle), sn = std::sin(angle);
+  x[0] = c * px - sn * py;
+  x[1] = sn * px + c * py;
+  x[2] = 0.0;
+  n[0] = c * nx - sn * ny;
+  n[1] = sn * nx + c * ny;
+  n[2] = 0.0;
+}
+
+// Signed distance of (x, y) from that rounded square (positive outside), and whether the
+// nearest point is on a corner.
+double RoundedSquareOffset(const double* x, bool* corner = nullptr)
+{
+  const double qx = std::abs(x[0]) - TubeA, qy = std::abs(x[1]) - TubeA;
+  if (corner)
+  {
+    *corner = qx > 0.0 && qy > 0.0;
+  }
+  const double ox = std::max(qx, 0.0), oy = std::max(qy, 0.0);
+  return std::sqrt(ox * ox + oy * oy) + std::min(std::max(qx, qy), 0.0) - TubeR;
+}
+
+void TestBlendBias(Checker& check)
+{
+  // An open tube of rounded-square section, edge length 1: flat sides 6 edges wide meet in
+  // corners of radius 2 edges, where the curvature steps from 0 to 1/2. An order-2 fit across
+  // the step rounds it off: the smoothed corner lies inside, the flats beside it outside.
+  // Auto takes that bias off (the correction after its fits).
+  const int around = 36, rows = 28;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> cells;
+  std::vector<std::array<double, 3>> normals;
+  const double dz = 0.5 * std::sqrt(3.0);
+  for (int i = 0; i < rows; ++i)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      double x[3], n[3];
+      RoundedSquare((j + 0.5 * (i % 2)) / around, x, n);
+      x[2] = i * dz;
+      points->InsertNextPoint(x);
+      normals.push_back({ n[0], n[1], n[2] });
+    }
+  }
+  const auto id = [&](int i, int j) { return static_cast<vtkIdType>(i * around + j % around); };
+  for (int i = 0; i + 1 < rows; ++i)
+  {
+    const int k = i % 2;
+    for (int j = 0; j < around; ++j)
+    {
+      const vtkIdType a[3] = { id(i, j), id(i, j + 1), id(i + 1, j + 1 - k) };
+      const vtkIdType b[3] = { id(i, j + k), id(i + 1, j + 1), id(i + 1, j) };
+      cells->InsertNextCell(3, a);
+      cells->InsertNextCell(3, b);
+    }
+  }
+  vtkNew<vtkPolyData> tube;
+  tube->SetPoints(points);
+  tube->SetPolys(cells);
+  const double edge = MeanEdge(tube);
+  vtkIdType index = 0;
+  auto noisy = Noised(tube, 0.2 * edge, 9, [&](const double*, double* d) {
+    std::copy(normals[index].begin(), normals[index].end(), d);
+    ++index;
+  });
+  const AutoRun run = RunAuto(noisy);
+  double corner = 0.0, flat = 0.0, error = 0.0, before = 0.0;
+  int nCorner = 0, nFlat = 0, n = 0;
+  for (vtkIdType p = 0; p < noisy->GetNumberOfPoints(); ++p)
+  {
+    const int row = static_cast<int>(p / around);
+    if (row < 7 || row >= rows - 7)
+    {
+      continue; // 6 edges from the open ends
+    }
+    double x[3];
+    noisy->GetPoint(p, x);
+    before += std::abs(RoundedSquareOffset(x));
+    run.Output->GetPoint(p, x);
+    bool onCorner = false;
+    const double d = RoundedSquareOffset(x, &onCorner);
+    error += std::abs(d);
+    ++n;
+    (onCorner ? corner : flat) += d;
+    ++(onCorner ? nCorner : nFlat);
+  }
+  corner /= nCorner * edge;
+  flat /= nFlat * edge;
+  check.Info(Format("blend tube at 0.2 edges: mean distance from the section %.4f -> %.4f edges",
+    before / (n * edge), error / (n * edge)));
+  check.Info(Format("blend tube: mean offset on the corners %+.4f, on the flats %+.4f edges; "
+                    "kernel sigma %.2f edges",
+    corner, flat, run.KernelWidth));
+  check.Expect(run.Branch == vtkPolynomialSmoothingFilter::SMOOTH_BRANCH,
+    "blend tube: the smooth branch is kept");
+  check.Expect(run.Unmoved == 0, "blend tube: every vertex fitted");
+  check.Expect(std::abs(corner) < BiasTolerance,
+    "blend tube: the corners are not flattened (no curvature bias)");
+  check.Expect(error < ErrorTolerance * before, "blend tube: the noise is removed");
 }
 
 void TestSphere(Checker& check)
@@ -487,6 +622,7 @@ int TestPolynomialSmoothingAuto(int, char*[])
   Checker check("TestPolynomialSmoothingAuto");
   TestFixedPoints(check);
   TestSphere(check);
+  TestBlendBias(check);
   TestCube(check);
   TestFold(check);
   TestChoiceRules(check);
