@@ -1596,6 +1596,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         }
       }
     }
+    std::vector<double>().swap(smoothed);
     distributed.UpdateGhosts(delta.data(), 1);
     // Ghost points take the owner's correction: the volume after the mixture counts them.
     std::vector<double> correction(3 * static_cast<size_t>(numPoints), 0.0);

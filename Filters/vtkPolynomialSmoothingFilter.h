@@ -127,10 +127,14 @@
  *    the smaller, and the sharp branch otherwise (GetAutoBranch(), GetSmoothBranchCovariance(),
  *    GetSharpBranchCovariance(), GetSmoothBranchEnergy(), GetSharpBranchEnergy(); field data
  *    "AutoBranch", "EstimatedNoiseLevel", "ResidualCovariance", "ResidualEnergy");
+ *  - a smooth branch kept with the narrow kernel first loses its curvature bias (an order-2 fit
+ *    flattens tight blends): one more fit of the same kernel to its output, its move low-passed
+ *    over the fit's width (and of no volume on a closed surface), is subtracted;
  *  - the output is the kept branch with one sixteenth of the other mixed in, point by point,
  *    a quarter when the smooth branch's residual is the whiter but not the smaller (only the
  *    energy kept the sharp branch; GetAutoOtherBranchWeight(), field data
- *    "AutoOtherBranchWeight"), and a closed surface scaled back to the input's volume.
+ *    "AutoOtherBranchWeight"), and a closed surface scaled back to the input's volume. A vertex
+ *    the smooth branch could not fit takes the sharp branch's position.
  * docs/design.md ("The Auto preset") gives the measurements behind each choice.
  *
  * The vertex loop runs with vtkSMPTools; Jacobi results do not depend on the number of threads.
