@@ -661,45 +661,55 @@ double MeanResidual(const polysmooth::DistributedMesh& distributed,
   return sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
 }
 
+// Auto: point data that carry the smooth branch's bias correction and its unfitted vertices
+// through RemoveAddedCells() to the choice, and are removed there.
 constexpr const char* BiasCorrectionName = "PolySmoothAutoBiasCorrection";
 constexpr const char* UnfittedName = "PolySmoothAutoUnfitted";
+
+// Replaces @p mesh's points by a new array of the same type holding value(p, c, x) for
+// coordinate c of point p, x its old value. A new array: the old one, which a nested filter may
+// share, stays as it is.
+template <class Value>
+void ReplacePoints(vtkPolyData* mesh, const Value& value)
+{
+  vtkDataArray* a = mesh->GetPoints()->GetData();
+  vtkSmartPointer<vtkDataArray> replaced = vtk::TakeSmartPointer(a->NewInstance());
+  replaced->SetNumberOfComponents(3);
+  const vtkIdType n = a->GetNumberOfTuples();
+  replaced->SetNumberOfTuples(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        replaced->SetComponent(p, c, value(p, c, a->GetComponent(p, c)));
+      }
+    }
+  });
+  vtkNew<vtkPoints> points;
+  points->SetData(replaced);
+  mesh->SetPoints(points);
+}
 
 // Adds the smooth branch's bias correction (point data BiasCorrectionName, if any) to the points
 // of @p output, and removes the array.
 void ApplyBiasCorrection(vtkPolyData* output)
 {
   vtkDataArray* correction = output->GetPointData()->GetArray(BiasCorrectionName);
-  if (!correction || !output->GetPoints() ||
-    correction->GetNumberOfTuples() != output->GetNumberOfPoints())
+  if (correction && output->GetPoints() &&
+    correction->GetNumberOfTuples() == output->GetNumberOfPoints())
   {
-    output->GetPointData()->RemoveArray(BiasCorrectionName);
-    return;
+    ReplacePoints(output, [&](vtkIdType p, int c, double x) {
+      return x + correction->GetComponent(p, c);
+    });
   }
-  vtkDataArray* a = output->GetPoints()->GetData();
-  vtkSmartPointer<vtkDataArray> moved = vtk::TakeSmartPointer(a->NewInstance());
-  moved->SetNumberOfComponents(3);
-  const vtkIdType n = a->GetNumberOfTuples();
-  moved->SetNumberOfTuples(n);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType p = begin; p < end; ++p)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        moved->SetComponent(p, c, a->GetComponent(p, c) + correction->GetComponent(p, c));
-      }
-    }
-  });
-  vtkNew<vtkPoints> points;
-  points->SetData(moved);
-  output->SetPoints(points);
   output->GetPointData()->RemoveArray(BiasCorrectionName);
 }
 
 // Auto: @p kept's points become (1 - weight) x its own plus weight x @p other's, point by point
 // (the two branches' outputs list the same points in the same order); where @p smoothUnfitted
 // (the smooth branch's points it could not fit, may be null) is set, the sharp branch's point
-// alone: @p other's if @p smoothKept, else @p kept's. A new array: the one @p kept may share
-// with a nested filter stays as it is.
+// alone: @p other's if @p smoothKept, else @p kept's.
 void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight,
   vtkDataArray* smoothUnfitted = nullptr, bool smoothKept = false)
 {
@@ -708,27 +718,13 @@ void BlendBranches(vtkPolyData* kept, vtkPolyData* other, double weight,
   {
     return;
   }
-  vtkDataArray* a = kept->GetPoints()->GetData();
   vtkDataArray* b = other->GetPoints()->GetData();
-  vtkSmartPointer<vtkDataArray> mixed = vtk::TakeSmartPointer(a->NewInstance());
-  mixed->SetNumberOfComponents(3);
-  const vtkIdType n = a->GetNumberOfTuples();
-  mixed->SetNumberOfTuples(n);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType p = begin; p < end; ++p)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const double w = smoothUnfitted && smoothUnfitted->GetComponent(p, 0) != 0.0
-          ? (smoothKept ? 1.0 : 0.0)
-          : weight;
-        mixed->SetComponent(p, c, (1.0 - w) * a->GetComponent(p, c) + w * b->GetComponent(p, c));
-      }
-    }
+  ReplacePoints(kept, [&](vtkIdType p, int c, double x) {
+    const double w = smoothUnfitted && smoothUnfitted->GetComponent(p, 0) != 0.0
+      ? (smoothKept ? 1.0 : 0.0)
+      : weight;
+    return (1.0 - w) * x + w * b->GetComponent(p, c);
   });
-  vtkNew<vtkPoints> points;
-  points->SetData(mixed);
-  kept->SetPoints(points);
 }
 
 // Auto: @p output's Displacement, its points less @p reference's (the same points in the same
