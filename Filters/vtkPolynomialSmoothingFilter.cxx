@@ -1495,7 +1495,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
                     "surface along its vertex normals (every vertex on a sliver or a degenerate "
                     "face?); it was not restored.");
   }
-  // Auto, the narrow kernel: the smooth branch's bias, to be taken off if that branch is kept.
+  // Auto, the narrow kernel: the smooth branch's bias, taken off its positions after the choice
+  // (kept, or the share mixed into the sharp branch), which is made on the uncorrected branch.
   // A fit flattens whatever its order cannot follow (tight blends, ridges): the output lies
   // inside convex parts and outside concave ones, by a share of the curvature. One more fit of
   // the same kernel to the output moves it by about that bias again; its move along the normal,
@@ -1764,6 +1765,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       vtkNew<vtkPolyData> smooth;
       smooth->ShallowCopy(output);
+      ApplyBiasCorrection(smooth); // the share of it mixed in is the corrected branch too
       output->ShallowCopy(sharp->GetOutput());
       BlendBranches(output, smooth, otherBranchWeight, unfitted, false);
       table->ShallowCopy(sharp->GetConvergenceTable());

@@ -127,9 +127,10 @@
  *    the smaller, and the sharp branch otherwise (GetAutoBranch(), GetSmoothBranchCovariance(),
  *    GetSharpBranchCovariance(), GetSmoothBranchEnergy(), GetSharpBranchEnergy(); field data
  *    "AutoBranch", "EstimatedNoiseLevel", "ResidualCovariance", "ResidualEnergy");
- *  - a smooth branch kept with the narrow kernel first loses its curvature bias (an order-2 fit
- *    flattens tight blends): one more fit of the same kernel to its output, its move low-passed
- *    over the fit's width (and of no volume on a closed surface), is subtracted;
+ *  - after the choice, a smooth branch run with the narrow kernel loses its curvature bias (an
+ *    order-2 fit flattens tight blends): one more fit of the same kernel to its output, its
+ *    move low-passed over the fit's width (and of no volume on a closed surface), is
+ *    subtracted, whether the branch is kept or mixed in;
  *  - the output is the kept branch with one sixteenth of the other mixed in, point by point,
  *    a quarter when the smooth branch's residual is the whiter but not the smaller (only the
  *    energy kept the sharp branch; GetAutoOtherBranchWeight(), field data
