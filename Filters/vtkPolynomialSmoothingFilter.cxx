@@ -463,6 +463,87 @@ void ReportTopology(vtkPolynomialSmoothingFilter* self, const polysmooth::MeshTo
   }
 }
 
+// Normals of @p input describe its positions: @p output gets them recomputed for @p points
+// (3 a point of @p topology, which was built from @p input's cells), the point normals angle-
+// weighted, each cell's from its faces.
+void WriteNormals(vtkPolyData* input, vtkPolyData* output,
+  const polysmooth::MeshTopology& topology, const double* points)
+{
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  vtkDataArray* inputPointNormals = input->GetPointData()->GetNormals();
+  vtkDataArray* inputCellNormals = input->GetCellData()->GetNormals();
+  std::vector<double> faceNormals, vertexNormals;
+  if (inputPointNormals || inputCellNormals)
+  {
+    polysmooth::ComputeFaceNormals(topology, points, faceNormals);
+  }
+  if (vtkDataArray* inputNormals = inputPointNormals)
+  {
+    polysmooth::ComputeVertexNormals(topology, points, faceNormals.data(), vertexNormals);
+    vtkSmartPointer<vtkDataArray> normals = MakeNormalsLike(inputNormals, numPoints);
+    for (vtkIdType p = 0; p < numPoints; ++p)
+    {
+      if (topology.IsReferenced(p))
+      {
+        normals->SetTuple(p, vertexNormals.data() + 3 * p);
+      }
+      else
+      {
+        normals->SetTuple(p, inputNormals->GetTuple(p));
+      }
+    }
+    output->GetPointData()->SetNormals(normals);
+  }
+  if (vtkDataArray* inputNormals = inputCellNormals)
+  {
+    const vtkIdType numCells = input->GetNumberOfCells();
+    std::vector<double> sums(3 * static_cast<size_t>(numCells), 0.0);
+    for (vtkIdType f = 0; f < topology.GetNumberOfFaces(); ++f)
+    {
+      const vtkIdType cell = topology.FaceCell(f);
+      for (int c = 0; c < 3; ++c)
+      {
+        sums[3 * cell + c] += faceNormals[3 * f + c];
+      }
+    }
+    vtkSmartPointer<vtkDataArray> normals = MakeNormalsLike(inputNormals, numCells);
+    for (vtkIdType cell = 0; cell < numCells; ++cell)
+    {
+      double* n = sums.data() + 3 * cell;
+      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (len > 0.0)
+      {
+        const double unit[3] = { n[0] / len, n[1] / len, n[2] / len };
+        normals->SetTuple(cell, unit);
+      }
+      else
+      {
+        normals->SetTuple(cell, inputNormals->GetTuple(cell));
+      }
+    }
+    output->GetCellData()->SetNormals(normals);
+  }
+
+}
+
+// @p output's normals (point, cell) recomputed for its own points, as WriteNormals() does.
+void RefreshNormals(vtkPolyData* output)
+{
+  const vtkIdType n = output->GetNumberOfPoints();
+  std::vector<double> points(3 * static_cast<size_t>(n));
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    output->GetPoint(p, points.data() + 3 * p);
+  }
+  polysmooth::MeshTopology topology;
+  if (topology.Build(output, points.data()))
+  {
+    vtkNew<vtkPolyData> before;
+    before->ShallowCopy(output);
+    WriteNormals(before, output, topology, points.data());
+  }
+}
+
 void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPolyData* output,
   const polysmooth::MeshTopology& topology, const std::vector<double>& original,
   const std::vector<double>& current, const std::vector<double>& residual,
@@ -543,60 +624,7 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
     pd->AddArray(array);
   }
 
-  // Normals of the input describe the input's positions: recompute them for the new ones.
-  vtkDataArray* inputPointNormals = input->GetPointData()->GetNormals();
-  vtkDataArray* inputCellNormals = input->GetCellData()->GetNormals();
-  std::vector<double> faceNormals, vertexNormals;
-  if (inputPointNormals || inputCellNormals)
-  {
-    polysmooth::ComputeFaceNormals(topology, current.data(), faceNormals);
-  }
-  if (vtkDataArray* inputNormals = inputPointNormals)
-  {
-    polysmooth::ComputeVertexNormals(topology, current.data(), faceNormals.data(), vertexNormals);
-    vtkSmartPointer<vtkDataArray> normals = MakeNormalsLike(inputNormals, numPoints);
-    for (vtkIdType p = 0; p < numPoints; ++p)
-    {
-      if (topology.IsReferenced(p))
-      {
-        normals->SetTuple(p, vertexNormals.data() + 3 * p);
-      }
-      else
-      {
-        normals->SetTuple(p, inputNormals->GetTuple(p));
-      }
-    }
-    pd->SetNormals(normals);
-  }
-  if (vtkDataArray* inputNormals = inputCellNormals)
-  {
-    const vtkIdType numCells = input->GetNumberOfCells();
-    std::vector<double> sums(3 * static_cast<size_t>(numCells), 0.0);
-    for (vtkIdType f = 0; f < topology.GetNumberOfFaces(); ++f)
-    {
-      const vtkIdType cell = topology.FaceCell(f);
-      for (int c = 0; c < 3; ++c)
-      {
-        sums[3 * cell + c] += faceNormals[3 * f + c];
-      }
-    }
-    vtkSmartPointer<vtkDataArray> normals = MakeNormalsLike(inputNormals, numCells);
-    for (vtkIdType cell = 0; cell < numCells; ++cell)
-    {
-      double* n = sums.data() + 3 * cell;
-      const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      if (len > 0.0)
-      {
-        const double unit[3] = { n[0] / len, n[1] / len, n[2] / len };
-        normals->SetTuple(cell, unit);
-      }
-      else
-      {
-        normals->SetTuple(cell, inputNormals->GetTuple(cell));
-      }
-    }
-    output->GetCellData()->SetNormals(normals);
-  }
+  WriteNormals(input, output, topology, current.data());
 
   vtkNew<vtkIdTypeArray> unmoved;
   unmoved->SetName("NumberOfUnmovedVertices");
@@ -1780,6 +1808,11 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       ScaleToVolume(output, inputVolume, distributed);
     }
     sharp = nullptr; // its output, and the other branch's points, are not needed any more
+    if (input->GetPointData()->GetNormals() || input->GetCellData()->GetNormals())
+    {
+      // The normals describe the mixture's positions, not the kept branch's.
+      RefreshNormals(output);
+    }
   }
   else if (unmovedWait)
   {

@@ -7,6 +7,7 @@
 #include "PolySmoothTestUtilities.h"
 
 #include "vtkPolySmoothAuto.h"
+#include "vtkPolySmoothNormals.h"
 #include "vtkPolynomialSmoothingFilter.h"
 
 #include "vtkCellArray.h"
@@ -331,6 +332,37 @@ void TestSphere(Checker& check)
   check.Near(v1, v0, 1e-9 * v0, "the sphere keeps the input's volume");
   check.Near(run.Noise, 0.3, 0.1, "the estimated noise level is near the true 0.3 edges");
   check.Expect(run.Unmoved == 0, "sphere: every vertex fitted");
+  // The input has point normals: the output's describe its own positions (the mixture, after
+  // the bias correction and the volume), not those of the branch kept.
+  vtkDataArray* outNormals = run.Output->GetPointData()->GetNormals();
+  check.Expect(noisy->GetPointData()->GetNormals() && outNormals,
+    "sphere: the input's point normals are in the output");
+  if (outNormals)
+  {
+    const vtkIdType np = run.Output->GetNumberOfPoints();
+    std::vector<double> xyz(3 * static_cast<size_t>(np));
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      run.Output->GetPoint(p, xyz.data() + 3 * p);
+    }
+    polysmooth::MeshTopology topology;
+    topology.Build(run.Output, xyz.data());
+    std::vector<double> faceNormals, vertexNormals;
+    polysmooth::ComputeFaceNormals(topology, xyz.data(), faceNormals);
+    polysmooth::ComputeVertexNormals(topology, xyz.data(), faceNormals.data(), vertexNormals);
+    double worst = 0.0;
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      double n[3];
+      outNormals->GetTuple(p, n);
+      worst = std::max(worst, 1.0 - vtkMath::Dot(n, vertexNormals.data() + 3 * p));
+    }
+    check.Info(Format("sphere: largest 1 - cos between the output's normals and its positions' "
+                      "%.3g", worst));
+    // Float normals of float points: 4e-8 measured; the normals of the branch kept, or the
+    // input's passed through, are off by up to 0.95.
+    check.Expect(worst < 1e-6, "sphere: the output's normals are its positions' normals");
+  }
   vtkDataArray* branch = run.Output->GetFieldData()->GetArray("AutoBranch");
   check.Expect(branch && branch->GetComponent(0, 0) == run.Branch,
     "the branch is in the field data AutoBranch");
