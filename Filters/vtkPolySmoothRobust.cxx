@@ -43,39 +43,6 @@ bool Normalize(double* v)
   return true;
 }
 
-// Area and centroid of every face (Newell's normal length for the area).
-void FaceAreasAndCentroids(const MeshTopology& topology, const double* points,
-  std::vector<double>& areas, std::vector<double>& centroids)
-{
-  const vtkIdType numFaces = topology.GetNumberOfFaces();
-  areas.resize(static_cast<size_t>(numFaces));
-  centroids.resize(3 * static_cast<size_t>(numFaces));
-  vtkSMPTools::For(0, numFaces, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType f = begin; f < end; ++f)
-    {
-      const vtkIdType* ids = topology.FaceBegin(f);
-      const vtkIdType n = topology.FaceSize(f);
-      double normal[3] = { 0.0, 0.0, 0.0 };
-      double c[3] = { 0.0, 0.0, 0.0 };
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        const double* a = points + 3 * ids[k];
-        const double* b = points + 3 * ids[(k + 1) % n];
-        normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
-        normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
-        normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
-        c[0] += a[0];
-        c[1] += a[1];
-        c[2] += a[2];
-      }
-      areas[f] = 0.5 * std::sqrt(Dot(normal, normal));
-      for (int d = 0; d < 3; ++d)
-      {
-        centroids[3 * f + d] = c[d] / n;
-      }
-    }
-  });
-}
 } // namespace
 
 void FaceNeighborhoods::Build(const MeshTopology& topology)
@@ -145,7 +112,7 @@ void FilterFaceNormals(const MeshTopology& topology, const FaceNeighborhoods& ne
     return;
   }
   std::vector<double> areas, centroids;
-  FaceAreasAndCentroids(topology, points, areas, centroids);
+  FaceAreasAndCentroids(topology, points, areas, &centroids);
   const double sigmaS = settings.SpatialSigma * settings.MeanEdgeLength;
   const double spatial = sigmaS > 0.0 ? 1.0 / (2.0 * sigmaS * sigmaS) : 0.0;
   const double range =
@@ -558,13 +525,49 @@ RobustOutcome RobustVertexUpdater::Update(const MeshTopology& topology, const do
   return outcome;
 }
 
+void FaceAreasAndCentroids(const MeshTopology& topology, const double* points,
+  std::vector<double>& areas, std::vector<double>* centroids)
+{
+  const vtkIdType numFaces = topology.GetNumberOfFaces();
+  areas.resize(static_cast<size_t>(numFaces));
+  if (centroids)
+  {
+    centroids->resize(3 * static_cast<size_t>(numFaces));
+  }
+  vtkSMPTools::For(0, numFaces, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType f = begin; f < end; ++f)
+    {
+      const vtkIdType* ids = topology.FaceBegin(f);
+      const vtkIdType n = topology.FaceSize(f);
+      double normal[3] = { 0.0, 0.0, 0.0 };
+      double c[3] = { 0.0, 0.0, 0.0 };
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        const double* a = points + 3 * ids[k];
+        const double* b = points + 3 * ids[(k + 1) % n];
+        normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+        c[0] += a[0];
+        c[1] += a[1];
+        c[2] += a[2];
+      }
+      areas[f] = 0.5 * std::sqrt(Dot(normal, normal));
+      for (int d = 0; centroids && d < 3; ++d)
+      {
+        (*centroids)[3 * f + d] = c[d] / n;
+      }
+    }
+  });
+}
+
 void ComputeOffsetDirections(const MeshTopology& topology, const double* points,
   const double* faceNormals, const unsigned char* movable, std::vector<double>& directions)
 {
   const vtkIdType numPoints = topology.GetNumberOfPoints();
   const vtkIdType numFaces = topology.GetNumberOfFaces();
-  std::vector<double> areas, centroids;
-  FaceAreasAndCentroids(topology, points, areas, centroids);
+  std::vector<double> areas;
+  FaceAreasAndCentroids(topology, points, areas);
   // Slivers: an altitude below a tenth of the longest edge.
   std::vector<unsigned char> sliver(static_cast<size_t>(numFaces));
   vtkSMPTools::For(0, numFaces, [&](vtkIdType begin, vtkIdType end) {

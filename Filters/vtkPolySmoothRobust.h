@@ -158,6 +158,10 @@ private:
   bool Covered = false;
 };
 
+/// Area of every face (the length of Newell's normal) and, unless @p centroids is null, its centroid.
+void FaceAreasAndCentroids(const MeshTopology& topology, const double* points,
+  std::vector<double>& areas, std::vector<double>* centroids = nullptr);
+
 /**
  * Directions of the volume restoration (PreserveVolume): the unit area-weighted vertex normal,
  * (0, 0, 0) where @p movable is 0, where an incident face normal is undefined and at the

@@ -1581,27 +1581,14 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       // Of no volume to first order: a closed surface's volume is restored already, and the
       // correction is to move its shape, not its size (the scaling back to the volume after
       // the mixture is exact for that size but would push a torus's inner side in).
+      std::vector<double> areas;
+      polysmooth::FaceAreasAndCentroids(topology, current.data(), areas);
       double sums[2] = { 0.0, 0.0 };
       for (vtkIdType f = 0, nf = topology.GetNumberOfFaces(); f < nf; ++f)
       {
         const vtkIdType* ids = topology.FaceBegin(f);
         const vtkIdType size = topology.FaceSize(f);
-        double area[3] = { 0.0, 0.0, 0.0 };
-        for (vtkIdType k = 1; k + 1 < size; ++k)
-        {
-          const double* a = current.data() + 3 * ids[0];
-          const double* b = current.data() + 3 * ids[k];
-          const double* c = current.data() + 3 * ids[k + 1];
-          const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-          const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-          double w[3];
-          vtkMath::Cross(u, v, w);
-          for (int q = 0; q < 3; ++q)
-          {
-            area[q] += 0.5 * w[q];
-          }
-        }
-        const double share = vtkMath::Norm(area) / static_cast<double>(size);
+        const double share = areas[f] / static_cast<double>(size);
         for (vtkIdType k = 0; k < size; ++k)
         {
           if (distributed.IsOwned(ids[k]) && std::isfinite(share))
