@@ -523,7 +523,6 @@ void WriteNormals(vtkPolyData* input, vtkPolyData* output,
     }
     output->GetCellData()->SetNormals(normals);
   }
-
 }
 
 // @p output's normals (point, cell) recomputed for its own points, as WriteNormals() does.
@@ -547,7 +546,7 @@ void RefreshNormals(vtkPolyData* output)
 void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPolyData* output,
   const polysmooth::MeshTopology& topology, const std::vector<double>& original,
   const std::vector<double>& current, const std::vector<double>& residual,
-  const std::vector<int>& neighborhoodSize, bool displacement)
+  const std::vector<int>& neighborhoodSize, bool displacement, bool normals)
 {
   const vtkIdType numPoints = input->GetNumberOfPoints();
   vtkNew<vtkPoints> points;
@@ -624,7 +623,10 @@ void WriteOutput(vtkPolynomialSmoothingFilter* self, vtkPolyData* input, vtkPoly
     pd->AddArray(array);
   }
 
-  WriteNormals(input, output, topology, current.data());
+  if (normals)
+  {
+    WriteNormals(input, output, topology, current.data());
+  }
 
   vtkNew<vtkIdTypeArray> unmoved;
   unmoved->SetName("NumberOfUnmovedVertices");
@@ -1655,9 +1657,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
   distributed.UpdateGhosts(residual.data(), 1);
   distributed.UpdateGhosts(neighborhoodSize.data(), 1);
-  // Auto makes its Displacement at the end, from the output (WriteDisplacement).
+  // Auto makes its Displacement and its normals at the end, from the output (WriteDisplacement,
+  // RefreshNormals).
   WriteOutput(this, input, output, topology, original, current, residual, neighborhoodSize,
-    this->GenerateDisplacement && !autoPreset);
+    this->GenerateDisplacement && !autoPreset, !autoPreset);
   if (!biasCorrection.empty())
   {
     // Carried as point data so that it follows the points through RemoveAddedCells().
@@ -1795,11 +1798,6 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       ScaleToVolume(output, inputVolume, distributed);
     }
     sharp = nullptr; // its output, and the other branch's points, are not needed any more
-    if (input->GetPointData()->GetNormals() || input->GetCellData()->GetNormals())
-    {
-      // The normals describe the mixture's positions, not the kept branch's.
-      RefreshNormals(output);
-    }
   }
   else if (unmovedWait)
   {
@@ -1807,6 +1805,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   }
   output->GetPointData()->RemoveArray(BiasCorrectionName);
   output->GetPointData()->RemoveArray(UnfittedName);
+  if (autoPreset &&
+    (input->GetPointData()->GetNormals() || input->GetCellData()->GetNormals()))
+  {
+    // The normals describe the output's final positions (the mixture, the correction and the
+    // volume), not a branch's; computed once, here.
+    RefreshNormals(output);
+  }
   if (autoPreset)
   {
     // The input's points in the output's order: on several processes the output lists the
