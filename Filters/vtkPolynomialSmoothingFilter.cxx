@@ -1741,8 +1741,15 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     topology = polysmooth::MeshTopology();
     vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(validInput);
     autoTimer.Lap("sharp branch (Robust)");
-    this->SharpBranchCovariance = sharp->GetResidualCovariance();
-    this->SharpBranchEnergy = sharp->GetResidualEnergy();
+    // An abort during the sharp branch leaves it part-done: the finished smooth branch is the
+    // output then, alone (the choice and the mixture need the whole sharp branch), and the
+    // sharp branch's figures stay 0.
+    const bool sharpAborted = distributed.Anywhere(this->GetAbortExecute() != 0);
+    if (!sharpAborted)
+    {
+      this->SharpBranchCovariance = sharp->GetResidualCovariance();
+      this->SharpBranchEnergy = sharp->GetResidualEnergy();
+    }
     this->AutoSharpFilteringPasses = sharp->GetNormalFilteringFirstPasses();
     const bool smoothDominates = polysmooth::AutoKeepsSmoothBranch(this->SmoothBranchCovariance,
       this->SharpBranchCovariance, this->SmoothBranchEnergy, this->SharpBranchEnergy);
@@ -1763,7 +1770,13 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       unfitted = nullptr;
     }
-    if (smoothDominates)
+    if (sharpAborted)
+    {
+      ApplyBiasCorrection(output);
+      this->AutoOtherBranchWeight = 0.0;
+      warnUnmoved();
+    }
+    else if (smoothDominates)
     {
       ApplyBiasCorrection(output);
       BlendBranches(output, sharp->GetOutput(), otherBranchWeight, unfitted, true);
@@ -1793,7 +1806,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
       this->ResidualEnergy = this->SharpBranchEnergy;
       this->AutoBranch = SHARP_BRANCH;
     }
-    if (closed)
+    if (closed && !sharpAborted)
     {
       ScaleToVolume(output, inputVolume, distributed);
     }

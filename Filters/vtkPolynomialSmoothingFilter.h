@@ -524,7 +524,8 @@ public:
   vtkGetMacro(AutoKernelWidth, double);
   /// The share of the other branch's positions mixed into the kept branch's: 1/16, or 1/4 when
   /// the smooth branch's residual is the whiter but not the smaller (0 before a run, and when
-  /// the sharp branch did not run: an aborted run or no iteration).
+  /// the sharp branch did not run or did not finish: an aborted run, whose output is then the
+  /// smooth branch alone, or no iteration).
   vtkGetMacro(AutoOtherBranchWeight, double);
   ///@}
 

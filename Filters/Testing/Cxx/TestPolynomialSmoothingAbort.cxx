@@ -1,6 +1,7 @@
 // An abort raised from a progress observer ends a run within one iteration, in both presets,
 // skips the robust preset's alignment passes, and leaves a valid output: exactly the output of a
-// run that had stopped there by itself.
+// run that had stopped there by itself. Auto aborted during its sharp branch outputs its
+// finished smooth branch alone, wherever the sharp branch stopped.
 #include "PolySmoothTestUtilities.h"
 #include "vtkPolynomialSmoothingFilter.h"
 
@@ -8,6 +9,7 @@
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkTable.h"
 
 #include <cmath>
@@ -90,6 +92,78 @@ void CheckAbort(Checker& check, vtkPolyData* input, int preset, int iterations, 
   check.Expect(aborted->GetNumberOfIterationsRun() == iterations,
     name + ": a later run runs every iteration");
 }
+// Auto: aborts at the SharpEvents-th progress event of the sharp branch (the second half of
+// the run, progress above 0.5).
+struct SharpAbortState
+{
+  int SharpEvents = 0;
+  int Seen = 0;
+};
+
+void AbortInSharpBranch(vtkObject* caller, unsigned long, void* clientData, void* callData)
+{
+  auto* state = static_cast<SharpAbortState*>(clientData);
+  const double progress = *static_cast<double*>(callData);
+  if (progress <= 0.5 || progress >= 1.0 || state->Seen >= state->SharpEvents)
+  {
+    return;
+  }
+  if (++state->Seen == state->SharpEvents)
+  {
+    static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+  }
+}
+
+vtkSmartPointer<vtkPolynomialSmoothingFilter> RunAutoAborted(vtkPolyData* input, int sharpEvents)
+{
+  SharpAbortState state;
+  state.SharpEvents = sharpEvents;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetCallback(AbortInSharpBranch);
+  observer->SetClientData(&state);
+  auto smooth = vtkSmartPointer<vtkPolynomialSmoothingFilter>::New();
+  smooth->SetInputData(input);
+  smooth->SetPresetToAuto();
+  smooth->AddObserver(vtkCommand::ProgressEvent, observer);
+  smooth->Update();
+  smooth->RemoveObserver(observer);
+  smooth->SetAbortExecute(0);
+  return smooth;
+}
+
+void CheckAutoAbort(Checker& check, vtkPolyData* input)
+{
+  // Aborted after the sharp branch's first iteration, and after its third: the same output,
+  // the smooth branch alone (a part-done sharp branch mixed in would differ between the two).
+  auto early = RunAutoAborted(input, 1);
+  auto later = RunAutoAborted(input, 3);
+  vtkNew<vtkPolynomialSmoothingFilter> whole;
+  whole->SetInputData(input);
+  whole->SetPresetToAuto();
+  whole->Update();
+  check.Expect(whole->GetAutoOtherBranchWeight() > 0.0 && whole->GetSharpBranchEnergy() > 0.0,
+    "Auto, not aborted: the other branch is mixed in");
+  for (auto* run : { early.Get(), later.Get() })
+  {
+    vtkPolyData* output = run->GetOutput();
+    check.Expect(run->GetAutoBranch() == vtkPolynomialSmoothingFilter::SMOOTH_BRANCH,
+      "Auto, aborted in the sharp branch: the smooth branch is the output");
+    check.Expect(run->GetAutoOtherBranchWeight() == 0.0 && run->GetSharpBranchEnergy() == 0.0 &&
+        run->GetSharpBranchCovariance() == 0.0,
+      "Auto, aborted in the sharp branch: nothing of it is mixed in or reported");
+    check.Expect(run->GetNumberOfIterationsRun() == whole->GetNumberOfIterationsRun() ||
+        whole->GetAutoBranch() == vtkPolynomialSmoothingFilter::SHARP_BRANCH,
+      "Auto, aborted in the sharp branch: the smooth branch's iterations all ran");
+    check.Expect(output->GetNumberOfPoints() == input->GetNumberOfPoints() &&
+        output->GetNumberOfPolys() == input->GetNumberOfPolys() && AllFinite(output),
+      "Auto, aborted in the sharp branch: the input's points and polygons, finite");
+    check.Expect(MaxPointDistance(output, input) > 0.0, "Auto, aborted: the points moved");
+  }
+  check.Expect(BitIdentical(early->GetOutput(), later->GetOutput()),
+    "Auto, aborted after 1 or 3 of the sharp branch's iterations: the same output");
+  check.Expect(!BitIdentical(early->GetOutput(), whole->GetOutput()),
+    "Auto, aborted: not the output of the whole run");
+}
 } // namespace
 
 int TestPolynomialSmoothingAbort(int, char*[])
@@ -106,5 +180,6 @@ int TestPolynomialSmoothingAbort(int, char*[])
     CheckAbort(check, noisy, preset, 40, 1); // a long run ends after its first iteration
     CheckAbort(check, noisy, preset, 3, 3);  // at the last one: the alignment is skipped
   }
+  CheckAutoAbort(check, noisy);
   return check.Result();
 }
