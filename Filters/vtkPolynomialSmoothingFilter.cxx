@@ -1760,9 +1760,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     // that tells removed shape from noise, and there it favours the other branch
     // (docs/design.md). Both branches enclose the input's volume; their mixture, to second
     // order, does not, and a closed surface is scaled back to it about its centre.
-    const double otherBranchWeight =
-      polysmooth::AutoOtherBranchWeight(this->SmoothBranchCovariance,
-        this->SharpBranchCovariance, this->SmoothBranchEnergy, this->SharpBranchEnergy);
+    const double otherBranchWeight = sharpAborted ? 0.0
+      : polysmooth::AutoOtherBranchWeight(this->SmoothBranchCovariance,
+          this->SharpBranchCovariance, this->SmoothBranchEnergy, this->SharpBranchEnergy);
     this->AutoOtherBranchWeight = otherBranchWeight;
     vtkSmartPointer<vtkDataArray> unfitted = output->GetPointData()->GetArray(UnfittedName);
     output->GetPointData()->RemoveArray(UnfittedName);
@@ -1770,15 +1770,14 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       unfitted = nullptr;
     }
+    // Kept, mixed in or alone, the smooth branch is the corrected one.
+    ApplyBiasCorrection(output);
     if (sharpAborted)
     {
-      ApplyBiasCorrection(output);
-      this->AutoOtherBranchWeight = 0.0;
       warnUnmoved();
     }
     else if (smoothDominates)
     {
-      ApplyBiasCorrection(output);
       BlendBranches(output, sharp->GetOutput(), otherBranchWeight, unfitted, true);
       if (this->NumberOfUnmovedVertices > 0)
       {
@@ -1796,7 +1795,6 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       vtkNew<vtkPolyData> smooth;
       smooth->ShallowCopy(output);
-      ApplyBiasCorrection(smooth); // the share of it mixed in is the corrected branch too
       output->ShallowCopy(sharp->GetOutput());
       BlendBranches(output, smooth, otherBranchWeight, unfitted, false);
       table->ShallowCopy(sharp->GetConvergenceTable());

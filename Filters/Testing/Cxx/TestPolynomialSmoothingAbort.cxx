@@ -18,11 +18,13 @@ using namespace polysmooth_test;
 
 namespace
 {
-// Aborts at the progress event that ends iteration AbortAfter (1-based).
+// Aborts at the progress event that ends iteration AbortAfter (1-based), counting the events
+// above Above (Auto: 0.5, its sharp branch's iterations).
 struct AbortState
 {
   int AbortAfter = 0;
   int IterationEvents = 0;
+  double Above = 0.0;
 };
 
 void AbortOnProgress(vtkObject* caller, unsigned long, void* clientData, void* callData)
@@ -30,7 +32,7 @@ void AbortOnProgress(vtkObject* caller, unsigned long, void* clientData, void* c
   auto* state = static_cast<AbortState*>(clientData);
   const double progress = *static_cast<double*>(callData);
   // The executive adds a 0 before the run and a 1 after it (unless aborted).
-  if (progress <= 0.0 || state->IterationEvents >= state->AbortAfter)
+  if (progress <= state->Above || state->IterationEvents >= state->AbortAfter)
   {
     return;
   }
@@ -92,34 +94,15 @@ void CheckAbort(Checker& check, vtkPolyData* input, int preset, int iterations, 
   check.Expect(aborted->GetNumberOfIterationsRun() == iterations,
     name + ": a later run runs every iteration");
 }
-// Auto: aborts at the SharpEvents-th progress event of the sharp branch (the second half of
-// the run, progress above 0.5).
-struct SharpAbortState
-{
-  int SharpEvents = 0;
-  int Seen = 0;
-};
 
-void AbortInSharpBranch(vtkObject* caller, unsigned long, void* clientData, void* callData)
-{
-  auto* state = static_cast<SharpAbortState*>(clientData);
-  const double progress = *static_cast<double*>(callData);
-  if (progress <= 0.5 || progress >= 1.0 || state->Seen >= state->SharpEvents)
-  {
-    return;
-  }
-  if (++state->Seen == state->SharpEvents)
-  {
-    static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-  }
-}
-
+// Auto, aborted at the sharpEvents-th progress event of its sharp branch (the second half).
 vtkSmartPointer<vtkPolynomialSmoothingFilter> RunAutoAborted(vtkPolyData* input, int sharpEvents)
 {
-  SharpAbortState state;
-  state.SharpEvents = sharpEvents;
+  AbortState state;
+  state.AbortAfter = sharpEvents;
+  state.Above = 0.5;
   vtkNew<vtkCallbackCommand> observer;
-  observer->SetCallback(AbortInSharpBranch);
+  observer->SetCallback(AbortOnProgress);
   observer->SetClientData(&state);
   auto smooth = vtkSmartPointer<vtkPolynomialSmoothingFilter>::New();
   smooth->SetInputData(input);
