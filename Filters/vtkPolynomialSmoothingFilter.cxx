@@ -691,9 +691,10 @@ double MeanResidual(const polysmooth::DistributedMesh& distributed,
   return sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
 }
 
-// Auto: point data that carry the smooth branch's bias correction and its unfitted vertices
-// through RemoveAddedCells() to the choice, and are removed there.
-constexpr const char* BiasCorrectionName = "PolySmoothAutoBiasCorrection";
+// Auto: point data that carry a branch's corrections (the smooth branch's bias, either branch's
+// wide-scale residual) and the smooth branch's unfitted vertices through RemoveAddedCells() to
+// the choice, and are removed there.
+constexpr const char* BranchCorrectionName = "PolySmoothAutoBranchCorrection";
 constexpr const char* UnfittedName = "PolySmoothAutoUnfitted";
 
 // Replaces @p mesh's points by a new array of the same type holding value(p, c, x) for
@@ -721,11 +722,131 @@ void ReplacePoints(vtkPolyData* mesh, const Value& value)
   mesh->SetPoints(points);
 }
 
-// Adds the smooth branch's bias correction (point data BiasCorrectionName, if any) to the points
-// of @p output, and removes the array.
-void ApplyBiasCorrection(vtkPolyData* output)
+// Auto: @p passes passes of 1-ring averaging (each vertex with its 1-ring, equal weights) of the
+// field @p values, @p components values a point, the ghosts' values exchanged before each pass.
+// On a regular mesh a pass has a variance of 3/7 square edge lengths along each axis.
+void AverageOverRings(const polysmooth::DistributedMesh& distributed,
+  const polysmooth::MeshTopology& topology, int components, int passes,
+  std::vector<double>& values)
 {
-  vtkDataArray* correction = output->GetPointData()->GetArray(BiasCorrectionName);
+  const vtkIdType numPoints = topology.GetNumberOfPoints();
+  std::vector<double> averaged(values.size(), 0.0);
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    distributed.UpdateGhosts(values.data(), components);
+    vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const vtkIdType* ids = topology.NeighborsBegin(i);
+        const vtkIdType nk = topology.NeighborCount(i);
+        for (int c = 0; c < components; ++c)
+        {
+          double sum = values[components * i + c];
+          for (vtkIdType k = 0; k < nk; ++k)
+          {
+            sum += values[components * ids[k] + c];
+          }
+          averaged[components * i + c] = sum / static_cast<double>(nk + 1);
+        }
+      }
+    });
+    values.swap(averaged);
+  }
+}
+
+// Auto: a branch's residual @p original - (@p current + @p offset) (3 doubles a point; @p offset,
+// floats, may be null) low-passed by 7 sigma^2 / 3 passes of 1-ring averaging, a Gaussian of
+// @p sigma mean edge lengths; 0 where @p movable is not set, and on the border, which is
+// smoothed along itself and stays where that puts it (the interior's residual would move it off
+// the border's line, and the border's own would bring its noise back). On a @p closed surface
+// it is made of no volume to first order (less its projection on the volume's gradient): the
+// branch's volume is restored already. Ghost points get their owner's values.
+std::vector<double> WideScaleResidual(const polysmooth::DistributedMesh& distributed,
+  const polysmooth::MeshTopology& topology, const double* original, const double* current,
+  const float* offset, const unsigned char* movable, bool closed, double sigma)
+{
+  const vtkIdType numPoints = topology.GetNumberOfPoints();
+  std::vector<double> r(3 * static_cast<size_t>(numPoints), 0.0);
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double d[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        d[c] = original[3 * i + c] - current[3 * i + c] - (offset ? offset[3 * i + c] : 0.0);
+      }
+      if (movable[i] && std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]))
+      {
+        std::copy(d, d + 3, r.data() + 3 * i);
+      }
+    }
+  });
+  AverageOverRings(
+    distributed, topology, 3, static_cast<int>(std::lround(7.0 * sigma * sigma / 3.0)), r);
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    if (!movable[i] || topology.IsBoundary(i))
+    {
+      std::fill(r.data() + 3 * i, r.data() + 3 * i + 3, 0.0);
+    }
+  }
+  if (closed)
+  {
+    // The volume's gradient at a vertex: a share of its faces' area vectors.
+    std::vector<double> faceNormals, areas, gradient(r.size(), 0.0);
+    polysmooth::ComputeFaceNormals(topology, current, faceNormals);
+    polysmooth::FaceAreasAndCentroids(topology, current, areas);
+    for (vtkIdType f = 0, nf = topology.GetNumberOfFaces(); f < nf; ++f)
+    {
+      const vtkIdType* ids = topology.FaceBegin(f);
+      const vtkIdType size = topology.FaceSize(f);
+      const double share = areas[f] / static_cast<double>(size);
+      if (!std::isfinite(share) || !polysmooth::IsDefined(faceNormals.data() + 3 * f))
+      {
+        continue;
+      }
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          gradient[3 * ids[k] + c] += share * faceNormals[3 * f + c];
+        }
+      }
+    }
+    double sums[2] = { 0.0, 0.0 }; // gradient . r, gradient . gradient, over movable points
+    for (vtkIdType i = 0; i < numPoints; ++i)
+    {
+      if (movable[i] && distributed.IsOwned(i))
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          sums[0] += gradient[3 * i + c] * r[3 * i + c];
+          sums[1] += gradient[3 * i + c] * gradient[3 * i + c];
+        }
+      }
+    }
+    distributed.Sum(sums, 2);
+    const double t = sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
+    for (vtkIdType i = 0; i < numPoints; ++i)
+    {
+      if (movable[i])
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          r[3 * i + c] -= t * gradient[3 * i + c];
+        }
+      }
+    }
+  }
+  distributed.UpdateGhosts(r.data(), 3);
+  return r;
+}
+
+// Adds a branch's corrections (point data BranchCorrectionName, if any) to the points of
+// @p output, and removes the array.
+void ApplyBranchCorrection(vtkPolyData* output)
+{
+  vtkDataArray* correction = output->GetPointData()->GetArray(BranchCorrectionName);
   if (correction && output->GetPoints() &&
     correction->GetNumberOfTuples() == output->GetNumberOfPoints())
   {
@@ -733,7 +854,7 @@ void ApplyBiasCorrection(vtkPolyData* output)
       return x + correction->GetComponent(p, c);
     });
   }
-  output->GetPointData()->RemoveArray(BiasCorrectionName);
+  output->GetPointData()->RemoveArray(BranchCorrectionName);
 }
 
 // Auto: @p kept's points become (1 - weight) x its own plus weight x @p other's, point by point
@@ -1548,7 +1669,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     const double sigma = biasSettings.WeightSigma;
     const int passes = static_cast<int>(std::lround(7.0 * sigma * sigma / 3.0));
     const double* vn = autoIteration.GetVertexNormals().data();
-    std::vector<double> delta(static_cast<size_t>(numPoints), 0.0), smoothed(delta.size(), 0.0);
+    std::vector<double> delta(static_cast<size_t>(numPoints), 0.0);
     vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
@@ -1560,24 +1681,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         delta[i] = movable[i] && autoOutcomes[i].Fitted && std::isfinite(d) ? d : 0.0;
       }
     });
-    for (int pass = 0; pass < passes; ++pass)
-    {
-      distributed.UpdateGhosts(delta.data(), 1);
-      vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType i = begin; i < end; ++i)
-        {
-          double sum = delta[i];
-          const vtkIdType* ids = topology.NeighborsBegin(i);
-          const vtkIdType nk = topology.NeighborCount(i);
-          for (vtkIdType k = 0; k < nk; ++k)
-          {
-            sum += delta[ids[k]];
-          }
-          smoothed[i] = sum / static_cast<double>(nk + 1);
-        }
-      });
-      delta.swap(smoothed);
-    }
+    AverageOverRings(distributed, topology, 1, passes, delta);
     if (closed)
     {
       // Of no volume to first order: a closed surface's volume is restored already, and the
@@ -1610,7 +1714,6 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         }
       }
     }
-    std::vector<double>().swap(smoothed);
     distributed.UpdateGhosts(delta.data(), 1);
     // Ghost points take the owner's correction: the volume after the mixture counts them.
     std::vector<double> correction(3 * static_cast<size_t>(numPoints), 0.0);
@@ -1629,6 +1732,36 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     });
     distributed.UpdateGhosts(correction.data(), 3);
     biasCorrection.assign(correction.begin(), correction.end());
+    autoTimer.Lap("volume, bias correction");
+  }
+  // Auto, both branches with the narrow kernel: what the branch took from the input at the scales
+  // its fits pass, put back. A fit follows the input at scales wider than its kernel, so the part
+  // of the residual that varies slowly over the mesh is not the noise the fits removed but the
+  // iterations' drift and bias (the smooth branch's relaxation and polish, the sharp branch's
+  // fits to its own output). It is low-passed with a Gaussian of the smooth branch's own sigma
+  // (the widest, 2.5 edges, for the sharp branch, whose unweighted fits have no sigma) and
+  // added after the choice, which is made on the uncorrected branches: twicing, with a linear
+  // stand-in for the fit (docs/design.md). The wide kernel is kept only when the input is a
+  // quadric plus noise at its scale, and then there is nothing to put back.
+  // The largest polysmooth::AutoKernelSigma.
+  constexpr double WidestKernelSigma = 2.5;
+  const bool wideScale = !distributed.Anywhere(this->GetAbortExecute() != 0) &&
+    ((autoPreset && narrowKernel && this->NumberOfIterationsRun > AutoIterations) ||
+      (this->SharpBranchWideScale && this->NumberOfIterationsRun > 0));
+  if (wideScale)
+  {
+    const std::vector<double> back = WideScaleResidual(distributed, topology, original.data(),
+      current.data(), biasCorrection.empty() ? nullptr : biasCorrection.data(), movable.data(),
+      closed, autoPreset ? biasSettings.WeightSigma : WidestKernelSigma);
+    biasCorrection.resize(back.size(), 0.0f);
+    for (size_t k = 0; k < back.size(); ++k)
+    {
+      biasCorrection[k] += static_cast<float>(back[k]);
+    }
+    if (autoPreset)
+    {
+      autoTimer.Lap("wide-scale residual");
+    }
   }
   if (covered > 0)
   {
@@ -1665,7 +1798,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   {
     // Carried as point data so that it follows the points through RemoveAddedCells().
     vtkNew<vtkFloatArray> correction;
-    correction->SetName(BiasCorrectionName);
+    correction->SetName(BranchCorrectionName);
     correction->SetNumberOfComponents(3);
     correction->SetNumberOfTuples(numPoints);
     std::copy(biasCorrection.begin(), biasCorrection.end(), correction->GetPointer(0));
@@ -1713,7 +1846,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   distributed.RemoveAddedCells(output); // the input piece's points and cells only
   if (autoPreset)
   {
-    autoTimer.Lap("volume, output, covariance");
+    autoTimer.Lap("output, covariance");
   }
   const bool aborted = distributed.Anywhere(this->GetAbortExecute() != 0);
   if (autoPreset && this->NumberOfIterationsRun > 0 && !aborted)
@@ -1739,7 +1872,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     release(outcomes);
     autoIteration = polysmooth::AutoIteration();
     topology = polysmooth::MeshTopology();
-    vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(validInput);
+    vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp =
+      this->RunSharpBranch(validInput, narrowKernel);
     autoTimer.Lap("sharp branch (Robust)");
     // An abort during the sharp branch leaves it part-done: the finished smooth branch is the
     // output then, alone (the choice and the mixture need the whole sharp branch), and the
@@ -1770,8 +1904,12 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     {
       unfitted = nullptr;
     }
-    // Kept, mixed in or alone, the smooth branch is the corrected one.
-    ApplyBiasCorrection(output);
+    // Kept, mixed in or alone, the branches are the corrected ones.
+    ApplyBranchCorrection(output);
+    if (!sharpAborted)
+    {
+      ApplyBranchCorrection(sharp->GetOutput());
+    }
     if (sharpAborted)
     {
       warnUnmoved();
@@ -1814,7 +1952,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   {
     warnUnmoved();
   }
-  output->GetPointData()->RemoveArray(BiasCorrectionName);
+  if (!this->SharpBranchWideScale) // Auto adds the sharp branch's after the choice
+  {
+    output->GetPointData()->RemoveArray(BranchCorrectionName);
+  }
   output->GetPointData()->RemoveArray(UnfittedName);
   if (autoPreset &&
     (input->GetPointData()->GetNormals() || input->GetCellData()->GetNormals()))
@@ -1883,7 +2024,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkPolynomialSmoothingFilter> vtkPolynomialSmoothingFilter::RunSharpBranch(
-  vtkPolyData* input)
+  vtkPolyData* input, bool wideScale)
 {
   // The Robust preset on the same (validated) input, boundary smoothed as in the smooth branch;
   // its progress is the second half of this filter's, and an abort of this filter reaches it.
@@ -1891,6 +2032,7 @@ vtkSmartPointer<vtkPolynomialSmoothingFilter> vtkPolynomialSmoothingFilter::RunS
   robust->SetPresetToRobust();
   robust->SetBoundarySmoothing(true);
   robust->SharpBranchOfAuto = true;
+  robust->SharpBranchWideScale = wideScale;
   // The first iteration's filtering passes in proportion to the noise the smooth branch
   // estimated (mean edge lengths): 40 x the level, 4 to 20 (the Robust preset's 20). Fewer
   // passes keep small features and more are needed where the noise is stronger (docs/design.md).

@@ -131,6 +131,11 @@
  *    order-2 fit flattens tight blends): one more fit of the same kernel to its output, its
  *    move low-passed over the fit's width (and of no volume on a closed surface), is
  *    subtracted, whether the branch is kept or mixed in;
+ *  - after the choice, with the narrow kernel, each branch gets back what it took from the
+ *    input at scales its fits pass: its residual (input - branch, as vectors), low-passed with
+ *    a Gaussian of the smooth branch's sigma (2.5 mean edge lengths for the sharp branch), 0 on
+ *    the border and of no volume on a closed surface, is added (twicing, with a linear stand-in
+ *    for the fit): the drift of the iterations, not noise;
  *  - the output is the kept branch with one sixteenth of the other mixed in, point by point,
  *    a quarter when the smooth branch's residual is the whiter but not the smaller (only the
  *    energy kept the sharp branch; GetAutoOtherBranchWeight(), field data
@@ -587,10 +592,13 @@ protected:
   int AutoBranch = 0;
 
 private:
-  vtkSmartPointer<vtkPolynomialSmoothingFilter> RunSharpBranch(vtkPolyData* input);
+  vtkSmartPointer<vtkPolynomialSmoothingFilter> RunSharpBranch(vtkPolyData* input, bool wideScale);
   // Set on the nested filter that runs Auto's sharp branch: a vertex that cannot be fitted at
   // any order is fitted once more without erosion.
   bool SharpBranchOfAuto = false;
+  // Set on that nested filter when the smooth branch kept the narrow kernel: its residual at
+  // scales wider than the fits is carried in the output, for Auto to add after the choice.
+  bool SharpBranchWideScale = false;
 
   vtkPolynomialSmoothingFilter(const vtkPolynomialSmoothingFilter&) = delete;
   void operator=(const vtkPolynomialSmoothingFilter&) = delete;

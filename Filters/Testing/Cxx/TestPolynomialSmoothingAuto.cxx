@@ -34,7 +34,8 @@
 
 using namespace polysmooth_test;
 // The blend tube (TestBlendBias), measured: without the bias correction the corners lie 0.117
-// edges inside and the noise falls to 0.44 of the input's; with it, 0.079 and 0.37.
+// edges inside and the noise falls to 0.44 of the input's; with it, 0.079 and 0.37; with the
+// wide-scale residual put back too, 0.070 and 0.36.
 constexpr double BiasTolerance = 0.095;
 constexpr double ErrorTolerance = 0.4;
 
@@ -329,6 +330,56 @@ void TestSphere(Checker& check)
     before, after, (v1 - v0) / v0));
   check.Info(Format("sphere: estimated noise %.3f edges, branch %g", run.Noise, run.Branch));
   check.Expect(after < 0.25 * before, "the sphere's radial error falls below a quarter");
+  {
+    // The error at scales wider than the fits: the signed radial error, low-passed by 15 passes
+    // of 1-ring averaging (a Gaussian of 2.5 edges). Auto puts back what the branch's
+    // iterations took from the input at those scales, so there it is left with about the
+    // noise's own share (the input's error low-passed the same way), not the drift of the
+    // sharp branch's fits to its own output.
+    const vtkIdType np = noisy->GetNumberOfPoints();
+    std::vector<double> xyz(3 * static_cast<size_t>(np));
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      noisy->GetPoint(p, xyz.data() + 3 * p);
+    }
+    polysmooth::MeshTopology topology;
+    topology.Build(noisy, xyz.data());
+    const auto wide = [&](vtkPolyData* mesh) {
+      std::vector<double> e(static_cast<size_t>(np)), next(e.size());
+      for (vtkIdType p = 0; p < np; ++p)
+      {
+        double x[3];
+        mesh->GetPoint(p, x);
+        e[p] = vtkMath::Norm(x) - 1.0;
+      }
+      for (int pass = 0; pass < 15; ++pass)
+      {
+        for (vtkIdType p = 0; p < np; ++p)
+        {
+          double sum = e[p];
+          for (vtkIdType k = 0; k < topology.NeighborCount(p); ++k)
+          {
+            sum += e[topology.NeighborsBegin(p)[k]];
+          }
+          next[p] = sum / static_cast<double>(topology.NeighborCount(p) + 1);
+        }
+        e.swap(next);
+      }
+      double sum = 0.0;
+      for (double v : e)
+      {
+        sum += std::abs(v);
+      }
+      return sum / (np * edge);
+    };
+    const double floor = wide(noisy), left = wide(run.Output);
+    check.Info(Format("sphere: radial error at scales wider than the fits %.4f edges, the "
+                      "noise's own %.4f",
+      left, floor));
+    // 1.05 x the noise's measured; 1.41 x without the wide-scale residual put back.
+    check.Expect(left < 1.2 * floor,
+      "sphere: at scales wider than the fits the error is about the noise's own");
+  }
   check.Near(v1, v0, 1e-9 * v0, "the sphere keeps the input's volume");
   check.Near(run.Noise, 0.3, 0.1, "the estimated noise level is near the true 0.3 edges");
   check.Expect(run.Unmoved == 0, "sphere: every vertex fitted");
