@@ -792,16 +792,23 @@ std::vector<double> WideScaleResidual(const polysmooth::DistributedMesh& distrib
   }
   if (closed)
   {
-    // The volume's gradient at a vertex: a share of its faces' area vectors.
-    std::vector<double> faceNormals, areas, gradient(r.size(), 0.0);
-    polysmooth::ComputeFaceNormals(topology, current, faceNormals);
-    polysmooth::FaceAreasAndCentroids(topology, current, areas);
+    // The volume's gradient at a vertex: a share of its faces' area vectors (Newell's sums,
+    // twice the area vector of a planar polygon).
+    std::vector<double> gradient(r.size(), 0.0);
     for (vtkIdType f = 0, nf = topology.GetNumberOfFaces(); f < nf; ++f)
     {
       const vtkIdType* ids = topology.FaceBegin(f);
       const vtkIdType size = topology.FaceSize(f);
-      const double share = areas[f] / static_cast<double>(size);
-      if (!std::isfinite(share) || !polysmooth::IsDefined(faceNormals.data() + 3 * f))
+      double area[3] = { 0.0, 0.0, 0.0 };
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        const double* a = current + 3 * ids[k];
+        const double* b = current + 3 * ids[(k + 1) % size];
+        area[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        area[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        area[2] += (a[0] - b[0]) * (a[1] + b[1]);
+      }
+      if (!std::isfinite(area[0] + area[1] + area[2]))
       {
         continue;
       }
@@ -809,7 +816,7 @@ std::vector<double> WideScaleResidual(const polysmooth::DistributedMesh& distrib
       {
         for (int c = 0; c < 3; ++c)
         {
-          gradient[3 * ids[k] + c] += share * faceNormals[3 * f + c];
+          gradient[3 * ids[k] + c] += area[c] / (2.0 * static_cast<double>(size));
         }
       }
     }
