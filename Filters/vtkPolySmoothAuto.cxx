@@ -491,7 +491,7 @@ void AutoIteration::Move(const MeshTopology& topology, const double* input,
 //------------------------------------------------------------------------------
 double AutoKernelSigma(double noiseLevel)
 {
-  return std::max(1.3, std::min(2.5, 5.5 * noiseLevel));
+  return std::max(1.3, std::min(AutoKernelSigmaMaximum, 5.5 * noiseLevel));
 }
 
 bool AutoKeepsSmoothBranch(

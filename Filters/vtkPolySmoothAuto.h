@@ -129,6 +129,9 @@ private:
  */
 double AutoKernelSigma(double noiseLevel);
 
+/// The largest AutoKernelSigma, mean edge lengths.
+constexpr double AutoKernelSigmaMaximum = 2.5;
+
 /**
  * Auto's choice from the two branches' residual figures (lag-one covariances and energies):
  * the smooth branch is kept when its residual is both the whiter (covariance nearer 0) and the

@@ -525,6 +525,24 @@ RobustOutcome RobustVertexUpdater::Update(const MeshTopology& topology, const do
   return outcome;
 }
 
+void NewellSums(const MeshTopology& topology, const double* points, vtkIdType f, double sums[3])
+{
+  const vtkIdType* ids = topology.FaceBegin(f);
+  const vtkIdType n = topology.FaceSize(f);
+  double x = 0.0, y = 0.0, z = 0.0;
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    const double* a = points + 3 * ids[k];
+    const double* b = points + 3 * ids[(k + 1) % n];
+    x += (a[1] - b[1]) * (a[2] + b[2]);
+    y += (a[2] - b[2]) * (a[0] + b[0]);
+    z += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  sums[0] = x;
+  sums[1] = y;
+  sums[2] = z;
+}
+
 void FaceAreasAndCentroids(const MeshTopology& topology, const double* points,
   std::vector<double>& areas, std::vector<double>* centroids)
 {
@@ -537,25 +555,25 @@ void FaceAreasAndCentroids(const MeshTopology& topology, const double* points,
   vtkSMPTools::For(0, numFaces, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType f = begin; f < end; ++f)
     {
-      const vtkIdType* ids = topology.FaceBegin(f);
-      const vtkIdType n = topology.FaceSize(f);
-      double normal[3] = { 0.0, 0.0, 0.0 };
-      double c[3] = { 0.0, 0.0, 0.0 };
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        const double* a = points + 3 * ids[k];
-        const double* b = points + 3 * ids[(k + 1) % n];
-        normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
-        normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
-        normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
-        c[0] += a[0];
-        c[1] += a[1];
-        c[2] += a[2];
-      }
+      double normal[3];
+      NewellSums(topology, points, f, normal);
       areas[f] = 0.5 * std::sqrt(Dot(normal, normal));
-      for (int d = 0; centroids && d < 3; ++d)
+      if (centroids)
       {
-        (*centroids)[3 * f + d] = c[d] / n;
+        const vtkIdType* ids = topology.FaceBegin(f);
+        const vtkIdType n = topology.FaceSize(f);
+        double c[3] = { 0.0, 0.0, 0.0 };
+        for (vtkIdType k = 0; k < n; ++k)
+        {
+          for (int d = 0; d < 3; ++d)
+          {
+            c[d] += points[3 * ids[k] + d];
+          }
+        }
+        for (int d = 0; d < 3; ++d)
+        {
+          (*centroids)[3 * f + d] = c[d] / n;
+        }
       }
     }
   });

@@ -158,6 +158,10 @@ private:
   bool Covered = false;
 };
 
+/// Newell's sums of face @p f: twice its area vector when it is planar (its normal, by the
+/// right-hand rule of its point order, times twice its area).
+void NewellSums(const MeshTopology& topology, const double* points, vtkIdType f, double sums[3]);
+
 /// Area of every face (the length of Newell's normal) and, unless @p centroids is null, its centroid.
 void FaceAreasAndCentroids(const MeshTopology& topology, const double* points,
   std::vector<double>& areas, std::vector<double>* centroids = nullptr);

@@ -724,7 +724,8 @@ void ReplacePoints(vtkPolyData* mesh, const Value& value)
 
 // Auto: @p passes passes of 1-ring averaging (each vertex with its 1-ring, equal weights) of the
 // field @p values, @p components values a point, the ghosts' values exchanged before each pass.
-// On a regular mesh a pass has a variance of 3/7 square edge lengths along each axis.
+// On a regular mesh a pass has a variance of 3/7 square edge lengths along each axis. The ghost
+// points' values are those of the last pass's start: stale, until the caller exchanges them.
 void AverageOverRings(const polysmooth::DistributedMesh& distributed,
   const polysmooth::MeshTopology& topology, int components, int passes,
   std::vector<double>& values)
@@ -758,7 +759,8 @@ void AverageOverRings(const polysmooth::DistributedMesh& distributed,
 // floats, may be null) low-passed by 7 sigma^2 / 3 passes of 1-ring averaging, a Gaussian of
 // @p sigma mean edge lengths; 0 where @p movable is not set, and on the border, which is
 // smoothed along itself and stays where that puts it (the interior's residual would move it off
-// the border's line, and the border's own would bring its noise back). On a @p closed surface
+// the border's line, and the border's own would bring its noise back), and at non-manifold
+// points, whose 1-rings mix sheets (the relaxation leaves both out too). On a @p closed surface
 // it is made of no volume to first order (less its projection on the volume's gradient): the
 // branch's volume is restored already. Ghost points get their owner's values.
 std::vector<double> WideScaleResidual(const polysmooth::DistributedMesh& distributed,
@@ -785,29 +787,22 @@ std::vector<double> WideScaleResidual(const polysmooth::DistributedMesh& distrib
     distributed, topology, 3, static_cast<int>(std::lround(7.0 * sigma * sigma / 3.0)), r);
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
-    if (!movable[i] || topology.IsBoundary(i))
+    if (!movable[i] || topology.IsBoundary(i) || topology.IsNonManifold(i))
     {
       std::fill(r.data() + 3 * i, r.data() + 3 * i + 3, 0.0);
     }
   }
   if (closed)
   {
-    // The volume's gradient at a vertex: a share of its faces' area vectors (Newell's sums,
-    // twice the area vector of a planar polygon).
+    // The volume's gradient at a vertex: an equal share of its faces' area vectors (Newell's
+    // sums, twice the area vector of a planar polygon); exact for triangles.
     std::vector<double> gradient(r.size(), 0.0);
     for (vtkIdType f = 0, nf = topology.GetNumberOfFaces(); f < nf; ++f)
     {
       const vtkIdType* ids = topology.FaceBegin(f);
       const vtkIdType size = topology.FaceSize(f);
-      double area[3] = { 0.0, 0.0, 0.0 };
-      for (vtkIdType k = 0; k < size; ++k)
-      {
-        const double* a = current + 3 * ids[k];
-        const double* b = current + 3 * ids[(k + 1) % size];
-        area[0] += (a[1] - b[1]) * (a[2] + b[2]);
-        area[1] += (a[2] - b[2]) * (a[0] + b[0]);
-        area[2] += (a[0] - b[0]) * (a[1] + b[1]);
-      }
+      double area[3];
+      polysmooth::NewellSums(topology, current, f, area);
       if (!std::isfinite(area[0] + area[1] + area[2]))
       {
         continue;
@@ -833,10 +828,14 @@ std::vector<double> WideScaleResidual(const polysmooth::DistributedMesh& distrib
       }
     }
     distributed.Sum(sums, 2);
-    const double t = sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
+    double t = sums[1] > 0.0 ? sums[0] / sums[1] : 0.0;
+    if (!std::isfinite(t))
+    {
+      t = 0.0; // sums that overflowed: the volume is left to the scaling after the mixture
+    }
     for (vtkIdType i = 0; i < numPoints; ++i)
     {
-      if (movable[i])
+      if (movable[i] && !topology.IsBoundary(i) && !topology.IsNonManifold(i))
       {
         for (int c = 0; c < 3; ++c)
         {
@@ -1750,16 +1749,15 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   // added after the choice, which is made on the uncorrected branches: twicing, with a linear
   // stand-in for the fit (docs/design.md). The wide kernel is kept only when the input is a
   // quadric plus noise at its scale, and then there is nothing to put back.
-  // The largest polysmooth::AutoKernelSigma.
-  constexpr double WidestKernelSigma = 2.5;
-  const bool wideScale = !distributed.Anywhere(this->GetAbortExecute() != 0) &&
+  const bool wideScale =
     ((autoPreset && narrowKernel && this->NumberOfIterationsRun > AutoIterations) ||
-      (this->SharpBranchWideScale && this->NumberOfIterationsRun > 0));
+      (this->SharpBranchWideScale && this->NumberOfIterationsRun > 0)) &&
+    !distributed.Anywhere(this->GetAbortExecute() != 0);
   if (wideScale)
   {
     const std::vector<double> back = WideScaleResidual(distributed, topology, original.data(),
       current.data(), biasCorrection.empty() ? nullptr : biasCorrection.data(), movable.data(),
-      closed, autoPreset ? biasSettings.WeightSigma : WidestKernelSigma);
+      closed, autoPreset ? biasSettings.WeightSigma : polysmooth::AutoKernelSigmaMaximum);
     biasCorrection.resize(back.size(), 0.0f);
     for (size_t k = 0; k < back.size(); ++k)
     {
@@ -1879,8 +1877,10 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     release(outcomes);
     autoIteration = polysmooth::AutoIteration();
     topology = polysmooth::MeshTopology();
-    vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp =
-      this->RunSharpBranch(validInput, narrowKernel);
+    // The sharp branch's wide-scale residual goes with the smooth branch's: the narrow kernel,
+    // and a smooth branch that ran to its end.
+    vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(
+      validInput, narrowKernel && this->NumberOfIterationsRun > AutoIterations);
     autoTimer.Lap("sharp branch (Robust)");
     // An abort during the sharp branch leaves it part-done: the finished smooth branch is the
     // output then, alone (the choice and the mixture need the whole sharp branch), and the

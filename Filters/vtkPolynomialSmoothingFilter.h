@@ -134,8 +134,10 @@
  *  - after the choice, with the narrow kernel, each branch gets back what it took from the
  *    input at scales its fits pass: its residual (input - branch, as vectors), low-passed with
  *    a Gaussian of the smooth branch's sigma (2.5 mean edge lengths for the sharp branch), 0 on
- *    the border and of no volume on a closed surface, is added (twicing, with a linear stand-in
- *    for the fit): the drift of the iterations, not noise;
+ *    the border and at non-manifold points and of no volume on a closed surface, is added
+ *    (twicing, with a linear stand-in K for the fit): the drift of the iterations, not noise.
+ *    The smooth branch's is taken after its bias correction b, so that the branch becomes
+ *    y + K(x - y) + (1 - K) b: the part of the bias at the kernel's scale stays taken off;
  *  - the output is the kept branch with one sixteenth of the other mixed in, point by point,
  *    a quarter when the smooth branch's residual is the whiter but not the smaller (only the
  *    energy kept the sharp branch; GetAutoOtherBranchWeight(), field data

@@ -36,7 +36,7 @@ using namespace polysmooth_test;
 // The blend tube (TestBlendBias), measured: without the bias correction the corners lie 0.117
 // edges inside and the noise falls to 0.44 of the input's; with it, 0.079 and 0.37; with the
 // wide-scale residual put back too, 0.070 and 0.36.
-constexpr double BiasTolerance = 0.095;
+constexpr double BiasTolerance = 0.085;
 constexpr double ErrorTolerance = 0.4;
 
 namespace
@@ -376,9 +376,16 @@ void TestSphere(Checker& check)
     check.Info(Format("sphere: radial error at scales wider than the fits %.4f edges, the "
                       "noise's own %.4f",
       left, floor));
-    // 1.05 x the noise's measured; 1.41 x without the wide-scale residual put back.
+    // 1.05 x the noise's measured; 1.41 x without the wide-scale residual put back. The
+    // low-pass is the filter's own kind (15 passes, sigma 2.5 edges), so this pins what it
+    // puts back at its own scale; the blend tube's corners check the smooth branch's.
+    check.Expect(run.Branch == vtkPolynomialSmoothingFilter::SHARP_BRANCH &&
+        run.KernelWidth < 3.0,
+      "sphere: the sharp branch with the narrow kernel, whose wide-scale residual is put back");
     check.Expect(left < 1.2 * floor,
       "sphere: at scales wider than the fits the error is about the noise's own");
+    check.Expect(!run.Output->GetPointData()->GetArray("PolySmoothAutoBranchCorrection"),
+      "sphere: the branches' corrections are not left in the output");
   }
   check.Near(v1, v0, 1e-9 * v0, "the sphere keeps the input's volume");
   check.Near(run.Noise, 0.3, 0.1, "the estimated noise level is near the true 0.3 edges");
