@@ -785,9 +785,12 @@ std::vector<double> WideScaleResidual(const polysmooth::DistributedMesh& distrib
   });
   AverageOverRings(
     distributed, topology, 3, static_cast<int>(std::lround(7.0 * sigma * sigma / 3.0)), r);
+  const auto corrected = [&](vtkIdType i) {
+    return movable[i] && !topology.IsBoundary(i) && !topology.IsNonManifold(i);
+  };
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
-    if (!movable[i] || topology.IsBoundary(i) || topology.IsNonManifold(i))
+    if (!corrected(i))
     {
       std::fill(r.data() + 3 * i, r.data() + 3 * i + 3, 0.0);
     }
@@ -815,10 +818,10 @@ std::vector<double> WideScaleResidual(const polysmooth::DistributedMesh& distrib
         }
       }
     }
-    double sums[2] = { 0.0, 0.0 }; // gradient . r, gradient . gradient, over movable points
+    double sums[2] = { 0.0, 0.0 }; // gradient . r, gradient . gradient, over corrected points
     for (vtkIdType i = 0; i < numPoints; ++i)
     {
-      if (movable[i] && distributed.IsOwned(i))
+      if (corrected(i) && distributed.IsOwned(i))
       {
         for (int c = 0; c < 3; ++c)
         {
@@ -835,7 +838,7 @@ std::vector<double> WideScaleResidual(const polysmooth::DistributedMesh& distrib
     }
     for (vtkIdType i = 0; i < numPoints; ++i)
     {
-      if (movable[i] && !topology.IsBoundary(i) && !topology.IsNonManifold(i))
+      if (corrected(i))
       {
         for (int c = 0; c < 3; ++c)
         {
@@ -1660,8 +1663,14 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   // low-passed over the mesh so that it carries no noise back, is subtracted
   // (docs/design.md).
   std::vector<float> biasCorrection;
-  if (autoPreset && narrowKernel && this->NumberOfIterationsRun > AutoIterations &&
-    !distributed.Anywhere(this->GetAbortExecute() != 0))
+  // Auto's smooth branch with the narrow kernel, run to its end; and the sharp branch of such a
+  // run. Collective: every rank corrects, or none.
+  const bool smoothNarrowDone =
+    autoPreset && narrowKernel && this->NumberOfIterationsRun > AutoIterations;
+  const bool correctBranch =
+    (smoothNarrowDone || (this->SharpBranchWideScale && this->NumberOfIterationsRun > 0)) &&
+    !distributed.Anywhere(this->GetAbortExecute() != 0);
+  if (smoothNarrowDone && correctBranch)
   {
     biasSettings.FitToInput = false;
     biasSettings.Tangential = 0.0;
@@ -1749,11 +1758,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   // added after the choice, which is made on the uncorrected branches: twicing, with a linear
   // stand-in for the fit (docs/design.md). The wide kernel is kept only when the input is a
   // quadric plus noise at its scale, and then there is nothing to put back.
-  const bool wideScale =
-    ((autoPreset && narrowKernel && this->NumberOfIterationsRun > AutoIterations) ||
-      (this->SharpBranchWideScale && this->NumberOfIterationsRun > 0)) &&
-    !distributed.Anywhere(this->GetAbortExecute() != 0);
-  if (wideScale)
+  if (correctBranch)
   {
     const std::vector<double> back = WideScaleResidual(distributed, topology, original.data(),
       current.data(), biasCorrection.empty() ? nullptr : biasCorrection.data(), movable.data(),
@@ -1879,8 +1884,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     topology = polysmooth::MeshTopology();
     // The sharp branch's wide-scale residual goes with the smooth branch's: the narrow kernel,
     // and a smooth branch that ran to its end.
-    vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp = this->RunSharpBranch(
-      validInput, narrowKernel && this->NumberOfIterationsRun > AutoIterations);
+    vtkSmartPointer<vtkPolynomialSmoothingFilter> sharp =
+      this->RunSharpBranch(validInput, smoothNarrowDone);
     autoTimer.Lap("sharp branch (Robust)");
     // An abort during the sharp branch leaves it part-done: the finished smooth branch is the
     // output then, alone (the choice and the mixture need the whole sharp branch), and the
