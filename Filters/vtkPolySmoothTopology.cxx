@@ -23,6 +23,8 @@
 #include <new>
 #include <numeric>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -378,11 +380,86 @@ vtkSmartPointer<vtkPolyData> DropInvalidCells(vtkPolyData* input, CellCheck& che
   return valid;
 }
 
+vtkSmartPointer<vtkPolyData> ConsistentArrays(
+  vtkPolyData* input, vtkObject* self, const char* what)
+{
+  if (!input)
+  {
+    return nullptr;
+  }
+  // Every array of the point data must describe every point, every array of the cell data every
+  // cell: a shorter one would be read past its end (ghost flags, normals, global ids, any array
+  // copied to the output), a longer one is as suspect.
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  const vtkIdType numCells = input->GetNumberOfCells();
+  std::vector<std::string> bad[2];
+  vtkDataSetAttributes* attributes[2] = { input->GetPointData(), input->GetCellData() };
+  const vtkIdType expected[2] = { numPoints, numCells };
+  for (int k = 0; k < 2; ++k)
+  {
+    for (int a = 0; a < attributes[k]->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* array = attributes[k]->GetAbstractArray(a);
+      if (array && array->GetNumberOfTuples() != expected[k])
+      {
+        std::ostringstream name;
+        name << '"' << (array->GetName() ? array->GetName() : "(unnamed)") << "\" ("
+             << array->GetNumberOfTuples() << " tuples)";
+        bad[k].push_back(name.str());
+      }
+    }
+  }
+  if (bad[0].empty() && bad[1].empty())
+  {
+    return input;
+  }
+  auto consistent = vtkSmartPointer<vtkPolyData>::New();
+  consistent->ShallowCopy(input);
+  std::ostringstream text;
+  if (what)
+  {
+    text << what << ": ";
+  }
+  const char* kinds[2] = { "point", "cell" };
+  for (int k = 0; k < 2; ++k)
+  {
+    if (bad[k].empty())
+    {
+      continue;
+    }
+    vtkDataSetAttributes* out = k == 0
+      ? static_cast<vtkDataSetAttributes*>(consistent->GetPointData())
+      : static_cast<vtkDataSetAttributes*>(consistent->GetCellData());
+    for (int a = out->GetNumberOfArrays() - 1; a >= 0; --a)
+    {
+      if (out->GetAbstractArray(a)->GetNumberOfTuples() != expected[k])
+      {
+        out->RemoveArray(a);
+      }
+    }
+    text << (k == 1 && !bad[0].empty() ? "; " : "") << bad[k].size() << ' ' << kinds[k]
+         << (bad[k].size() == 1 ? " array does" : " arrays do") << " not have one tuple a "
+         << kinds[k] << " (" << expected[k] << "), ignored and left out of the output: ";
+    for (size_t i = 0; i < bad[k].size(); ++i)
+    {
+      text << (i ? ", " : "") << bad[k][i];
+    }
+  }
+  text << '.';
+  if (self)
+  {
+    vtkWarningWithObjectMacro(self, << text.str());
+  }
+  return consistent;
+}
+
 vtkSmartPointer<vtkPolyData> ValidCells(
   vtkPolyData* input, vtkObject* self, vtkIdType& count, const char* what)
 {
+  // Arrays first: dropping cells copies the cell data.
+  const vtkSmartPointer<vtkPolyData> consistent = ConsistentArrays(input, self, what);
   CellCheck check;
-  vtkSmartPointer<vtkPolyData> valid = DropInvalidCells(input, check);
+  vtkSmartPointer<vtkPolyData> valid = DropInvalidCells(consistent, check);
   count = check.GetNumberOfInvalidCells();
   if (count > 0 && self)
   {

@@ -12,9 +12,10 @@
  * Faces that use a non-finite point and faces repeating another face's vertex set are left out,
  * so that a bad cell does not bias normals or neighbourhoods; the counts say how many.
  *
- * polysmooth::ValidCells, which every filter calls on its input first, drops the cells no VTK code
- * can read safely (a point id out of range or negative, a polygon or strip of fewer than 3
- * points) and names them in one warning.
+ * polysmooth::ValidCells, which every filter calls on its input first, ignores the point and cell
+ * arrays whose length does not match the points or cells, drops the cells no VTK code can read
+ * safely (a point id out of range or negative, a polygon or strip of fewer than 3 points) and
+ * names them in one warning each.
  *
  * polysmooth::NeighborhoodCollector gathers l-ring neighbourhoods N_l(i) breadth first, one
  * ring at a time, with per-thread scratch (no allocation once warm).
@@ -194,7 +195,16 @@ struct CellCheck
 vtkSmartPointer<vtkPolyData> DropInvalidCells(vtkPolyData* input, CellCheck& check);
 
 /**
- * DropInvalidCells() and, when it dropped cells, one warning of @p self (any vtkObject: its
+ * @p input itself when each of its point arrays has one tuple a point and each of its cell
+ * arrays one tuple a cell; otherwise a shallow copy without the arrays that do not, and one
+ * warning of @p self that names them (after @p what when given). Ghost flags, normals and global
+ * ids are arrays like the others: a wrong one is ignored, never read past its end.
+ */
+vtkSmartPointer<vtkPolyData> ConsistentArrays(
+  vtkPolyData* input, vtkObject* self, const char* what = nullptr);
+
+/**
+ * ConsistentArrays(), then DropInvalidCells() and, when it dropped cells, one warning of @p self (any vtkObject: its
  * observers see a WarningEvent) that counts and names them, after @p what ("The reference
  * surface") when given. @p count receives the number of cells dropped.
  */
