@@ -1,3 +1,165 @@
+// Implementation notes (the user's documentation is the header's).
+//
+// vtkPolynomialSmoothingFilter removes geometric noise from polygonal surfaces such as laser
+// scans of automobile body panels. It implements section 5 of
+//
+//   "Smoothing of Noisy Laser Scanner Generated Meshes Using Polynomial Fitting
+//   and Neighborhood Erosion", ASME J. Computing and Information Science in Engineering
+//   (2004), DOI 10.1115/1.1737381.
+//
+// Each iteration, for every vertex i, from the positions of the previous iteration (Jacobi):
+//  1. the l-ring neighbourhood N_l(i): vertices joined to i by at most l polygon edges;
+//  2. the vertex normal n_i: the angle-weighted mean of the incident face normals (eq. 8);
+//  3. the median normal m_i: the incident face normal making the median angle with n_i;
+//  4. erosion: neighbours j whose n_j deviates from m_i by more than ErosionAngle are dropped;
+//  5. a local frame w = m_i, u from an incident edge, v = w x u, and a least-squares fit of the
+//     complete bivariate polynomial h(u, v) of total order PolynomialOrder to the heights of
+//     N_l(i) and i itself (normal equations, Eigen LDLT, tangential coordinates scaled by the
+//     neighbourhood radius);
+//  6. when there are too few points or the system is ill-conditioned, the neighbourhood grows
+//     by one ring and is eroded again; still failing, the order is lowered step by step; still
+//     failing, the vertex stays where it is and is counted;
+//  7. x_i' = x_i + a00 m_i: the vertex moves along its median normal onto the polynomial.
+// Polynomial surfaces up to the chosen order are equilibrium surfaces: a plane is a fixed point
+// of every order and a cubic patch of order 3, so the mesh does not shrink and the iteration
+// settles instead of drifting.
+//
+// Conventions where the paper is ambiguous:
+//  - local coordinates are u_j = Q (x_j - x_i): translate, then rotate (eqs. 11-12);
+//  - with k incident faces sorted by their angle to n_i (equal angles: lower face id first) the
+//    median normal is index (k-1)/2 counting from 0, the lower middle one when k is even;
+//  - vertex i itself is never eroded and enters the fit once; a neighbour is eroded when its
+//    angle to m_i is strictly greater than ErosionAngle; ErosionAngle = 180 disables erosion;
+//  - u comes from the incident edge that is most nearly perpendicular to m_i;
+//  - the mean and maximum displacement are measured from the input positions over all points
+//    with finite coordinates.
+//
+// Input: vtkPolyData with polygons (triangles, quads, any polygon) and/or triangle strips.
+// Strips are used as their triangles; verts and lines are passed through and ignored.
+// Invalid cells, those with a point id out of range (>= the number of points) or negative and
+// polygons or strips of fewer than 3 points (verts and lines: their ids only), are dropped: they
+// take no part in the computation and are not in the output, together with their cell data, so
+// that downstream code (vtkSTLWriter, bounds, rendering) never reads past the points. One
+// warning counts them by kind and names the first few (cell id and bad id); the count is in
+// GetNumberOfInvalidCells() and in the field data "NumberOfInvalidCells". The points they used
+// stay in the output, and are unmoved when no valid face uses them. The input is never modified.
+// Boundary vertices (on an edge used by one face) and vertices on non-manifold edges (used by
+// more than two faces) stay fixed unless BoundarySmoothing is on. Points used by no face, and
+// points with NaN or Inf coordinates, are never moved; faces that use a non-finite point and
+// faces that repeat another face's vertices are left out of every computation. Each of these
+// cases is reported with a warning.
+//
+// Output port 0: the input's cells, point data and cell data with moved points. Point and cell
+// normals of the input would be stale: they are recomputed for the new positions (angle-
+// weighted vertex normals, face normals) under the input's array names. Optional point arrays:
+//  - "Displacement" (3 components): output minus input position;
+//  - "FitResidual": RMS height residual of the vertex's last fit, a local noise estimate
+//    (0 where no fit was made);
+//  - "NeighborhoodSize": number of points used by the last fit after erosion, vertex included
+//    (0 where no fit was made).
+// Field data: "NumberOfUnmovedVertices" (vertices left where they were because no fit could be
+// made at any order in the last iteration run), "MeanEdgeLength" of the input and
+// "NumberOfInvalidCells" (input cells dropped, see above).
+//
+// Output port 1: a vtkTable with one row per iteration run (the paper's Fig. 7): "Iteration"
+// (1-based), "Width", "MeanDisplacement" and "MaxDisplacement" from the input, "MeanMove" and
+// "MaxMove" (the mean and largest move within that iteration) and "UnmovedVertices" (vertices
+// no fit could be made for in that iteration).
+//
+// Robust mode (beyond the paper; SetPresetToRobust() turns it on). At strong noise (vertex
+// normals tens of degrees off) the paper's erosion either empties the neighbourhoods or, with a
+// large angle, smooths over the creases. The robust knobs keep the recipe (every vertex moves
+// onto a local polynomial) and change what chooses the neighbourhood and where the vertex goes:
+//  - NormalFiltering: before each iteration the face normals are bilaterally filtered (weights:
+//    face area x spatial Gaussian on the centroid distance x range Gaussian on the normal
+//    difference); vertex normals, median normals and erosion use the filtered normals, the fit
+//    still uses the positions;
+//  - FaceBasedErosion: neighbour j is kept when one of its faces has a normal within
+//    ErosionAngle of m_i (instead of its vertex normal);
+//  - ConnectedErosion: only neighbours reachable from i through kept vertices are used;
+//  - MultiSurfaceUpdate: at creases and corners (the faces around i fall into two or three
+//    clusters of normals more than ClusterAngle apart, each further cluster of at least
+//    MinimumClusterFaces faces) one eroded polynomial is fitted per cluster and i moves to the
+//    least-squares intersection of their tangent planes; when that is more than
+//    MaximumSurfaceMove mean edge lengths away, the single-surface update is used;
+//  - erosion widening: where erosion leaves too few points the angle is doubled, up to
+//    MaximumErosionAngle;
+//  - AlignmentPasses: after the last iteration, the vertex update of bilateral normal
+//    filtering turns every face towards its filtered normal (sliver triangles need it);
+//  - PreserveVolume: at the end, a closed surface is offset along its vertex normals until it
+//    encloses the input's volume (also on the paper's code path when turned on);
+//  - AutomaticParameters: the erosion angle is chosen from the noise level that the fit
+//    residuals of a first, discarded iteration estimate (field data "EstimatedNoiseLevel");
+//  - ResidualTolerance: stop when the mean fit residual (over all ranks when distributed)
+//    changes by less than this fraction between two iterations.
+// Any of NormalFiltering, FaceBasedErosion, ConnectedErosion, MultiSurfaceUpdate and
+// AutomaticParameters on switches the iteration to the robust code path, which is Jacobi only
+// (a Gauss-Seidel request is reported and run as Jacobi) and also applies the erosion widening
+// (MaximumErosionAngle). With all five off the results are exactly the paper mode's, to the
+// bit. The quality benchmark (QualityBenchmark/) measures both presets. Distributed, the normal
+// filtering widens the rings the filter reads by its number of passes, and
+// AutomaticParameters takes the median fit residual over the owned points of all ranks, the
+// serial estimate.
+//
+// Auto preset (SetPresetToAuto(); the default of the polysmooth command and of the ParaView
+// proxy, while this class keeps the paper's defaults: a default-constructed filter runs the
+// paper's method). Every setting is chosen from the input; the order, widths, iterations,
+// erosion angle, BoundarySmoothing and the robust knobs are not used (a run warns of any that
+// was changed); AutoStrength scales every kernel and the sharp branch's first filtering passes,
+// AutoBoundarySmoothing frees or fixes the border. Two branches run and one is kept:
+//  - smooth: four iterations that each relax the vertices tangentially and move them along
+//    their filtered normals onto Gaussian-weighted order-2 polynomials fitted to the *input's*
+//    positions of their eroded (45 degrees, face-based, connected) neighbourhoods, then one
+//    narrow fit to the current positions. Fitting the input every iteration is what keeps a
+//    wide fit from drifting: iterating a fit to its own output repeats the smoothing. The
+//    kernel is 3 mean edge lengths over 9 rings when that wide kernel's median residual stays
+//    within 5 % of the 1.5-wide one's over 5 rings; otherwise it spans 5.5 noise levels, 1.3
+//    to 2.5 mean edge lengths over 5 rings (GetAutoKernelWidth()). Boundary
+//    vertices are fitted too; the noise level (GetEstimatedNoiseLevel(), the median fit
+//    residual) bounds the moves; closed surfaces get their volume back;
+//  - sharp: the Robust preset with boundary smoothing, its first iteration's normal filtering
+//    passes set by the noise level (GetAutoSharpFilteringPasses()), and a vertex in a fold fitted
+//    along its neighbours' normals instead of left where it was;
+//  - the smooth branch is kept when its residual (input - output along the output's normals)
+//    is both the whiter, with the lag-one covariance between neighbouring vertices nearer 0, and
+//    the smaller, and the sharp branch otherwise (GetAutoBranch(), GetSmoothBranchCovariance(),
+//    GetSharpBranchCovariance(), GetSmoothBranchEnergy(), GetSharpBranchEnergy(); field data
+//    "AutoBranch", "EstimatedNoiseLevel", "ResidualCovariance", "ResidualEnergy");
+//  - after the choice, a smooth branch run with the narrow kernel loses its curvature bias (an
+//    order-2 fit flattens tight blends): one more fit of the same kernel to its output, its
+//    move low-passed over the fit's width (and of no volume on a closed surface), is
+//    subtracted, whether the branch is kept or mixed in;
+//  - after the choice, with the narrow kernel, each branch gets back what it took from the
+//    input at scales its fits pass: its residual (input - branch, as vectors), low-passed with
+//    a Gaussian of the smooth branch's sigma (2.5 mean edge lengths for the sharp branch), 0 on
+//    the border and at non-manifold points and of no volume on a closed surface, is added
+//    (twicing, with a linear stand-in K for the fit): the drift of the iterations, not noise.
+//    The smooth branch's is taken after its bias correction b, so that the branch becomes
+//    y + K(x - y) + (1 - K) b: the part of the bias at the kernel's scale stays taken off;
+//  - the output is the kept branch with one sixteenth of the other mixed in, point by point,
+//    a quarter when the smooth branch's residual is the whiter but not the smaller (only the
+//    energy kept the sharp branch; GetAutoOtherBranchWeight(), field data
+//    "AutoOtherBranchWeight"), and a closed surface scaled back to the input's volume. A vertex
+//    the smooth branch could not fit takes the sharp branch's position.
+// docs/design.md ("The Auto preset") gives the measurements behind each choice.
+//
+// The vertex loop runs with vtkSMPTools; Jacobi results do not depend on the number of threads.
+// Gauss-Seidel updates, where each vertex sees the newest positions of the vertices before it,
+// run on one thread.
+//
+// Distributed (pvbatch, pvserver under MPI): on more than one process each rank smooths the
+// points it owns (not flagged DUPLICATEPOINT) of its piece and gives the serial result, to
+// rounding. The filter asks upstream for 1 ghost level (vtkGhostCellsGenerator provides it; it
+// says which rank owns the points pieces share), fetches from the ranks that own them all faces
+// of the points within GetNumberOfRingsRead() rings of its owned points (by global point id:
+// VTK 9.2's ghost cells generator leaves some out where three or more pieces meet, whatever the
+// number of levels), matches
+// ghost points to their owners by global point ids and, after every iteration, gives the ghost
+// points the positions their owners computed. The convergence table, NumberOfUnmovedVertices and
+// "MeanEdgeLength" are global figures, the same on every rank; ghost arrays pass through.
+// GAUSS_SEIDEL cannot be distributed: it runs JACOBI, with a warning. Every rank must execute
+// the filter (as ParaView does), also ranks with an empty piece.
+//
 #include "vtkPolynomialSmoothingFilter.h"
 
 #include "vtkPolySmoothAuto.h"
@@ -22,11 +184,13 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVersionMacros.h"
@@ -40,6 +204,8 @@
 #include <cstring>
 #include <limits>
 #include <numeric>
+#include <sstream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -1140,6 +1306,177 @@ void vtkPolynomialSmoothingFilter::SetPreset(int preset)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+constexpr int PaperMask = 1 << vtkPolynomialSmoothingFilter::PAPER;
+constexpr int RobustMask = 1 << vtkPolynomialSmoothingFilter::ROBUST;
+constexpr int AutoMask = 1 << vtkPolynomialSmoothingFilter::AUTO;
+constexpr int AllPresets = PaperMask | RobustMask | AutoMask;
+
+// Every setting of the filter, the presets that use it, and whether it holds its default (the
+// paper's value, which the Paper and Robust knobs keep under Auto; Auto's own for the Auto
+// settings).
+struct SettingUse
+{
+  const char* Name;
+  int Presets;
+  bool (*AtDefault)(vtkPolynomialSmoothingFilter*);
+};
+
+using F = vtkPolynomialSmoothingFilter;
+const SettingUse SettingUses[] = {
+  { "Preset", AllPresets, [](F*) { return true; } },
+  { "PolynomialOrder", PaperMask | RobustMask,
+    [](F* f) { return f->GetPolynomialOrder() == 3; } },
+  { "ErosionAngle", PaperMask | RobustMask, [](F* f) { return f->GetErosionAngle() == 5.0; } },
+  { "NumberOfIterations", PaperMask | RobustMask,
+    [](F* f) { return f->GetNumberOfIterations() == 10; } },
+  { "StartWidth", PaperMask | RobustMask, [](F* f) { return f->GetStartWidth() == 6; } },
+  { "EndWidth", PaperMask | RobustMask, [](F* f) { return f->GetEndWidth() == 2; } },
+  { "BoundarySmoothing", PaperMask | RobustMask,
+    [](F* f) { return !f->GetBoundarySmoothing(); } },
+  { "ConvergenceTolerance", PaperMask | RobustMask,
+    [](F* f) { return f->GetConvergenceTolerance() == 0.0; } },
+  { "UpdateScheme", PaperMask | RobustMask,
+    [](F* f) { return f->GetUpdateScheme() == F::JACOBI; } },
+  { "OutputPointsPrecision", AllPresets, [](F*) { return true; } },
+  { "GenerateDisplacement", AllPresets, [](F*) { return true; } },
+  { "GenerateFitResidual", AllPresets, [](F*) { return true; } },
+  { "GenerateNeighborhoodSize", AllPresets, [](F*) { return true; } },
+  { "AutoStrength", AutoMask, [](F* f) { return f->GetAutoStrength() == 1.0; } },
+  { "AutoBoundarySmoothing", AutoMask,
+    [](F* f) { return f->GetAutoBoundarySmoothing() != 0; } },
+  { "ReportAutoChoices", AllPresets, [](F*) { return true; } },
+  { "NormalFiltering", PaperMask | RobustMask,
+    [](F* f) { return !f->GetNormalFiltering(); } },
+  { "NormalFilteringFirstPasses", PaperMask | RobustMask,
+    [](F* f) { return f->GetNormalFilteringFirstPasses() == 20; } },
+  { "NormalFilteringPasses", PaperMask | RobustMask,
+    [](F* f) { return f->GetNormalFilteringPasses() == 5; } },
+  { "NormalFilteringSpatialSigma", PaperMask | RobustMask,
+    [](F* f) { return f->GetNormalFilteringSpatialSigma() == 1.0; } },
+  { "NormalFilteringRangeSigma", PaperMask | RobustMask,
+    [](F* f) { return f->GetNormalFilteringRangeSigma() == 0.5; } },
+  { "FaceBasedErosion", PaperMask | RobustMask,
+    [](F* f) { return !f->GetFaceBasedErosion(); } },
+  { "ConnectedErosion", PaperMask | RobustMask,
+    [](F* f) { return !f->GetConnectedErosion(); } },
+  { "MultiSurfaceUpdate", PaperMask | RobustMask,
+    [](F* f) { return !f->GetMultiSurfaceUpdate(); } },
+  { "ClusterAngle", PaperMask | RobustMask, [](F* f) { return f->GetClusterAngle() == 60.0; } },
+  { "MinimumClusterFaces", PaperMask | RobustMask,
+    [](F* f) { return f->GetMinimumClusterFaces() == 2; } },
+  { "MaximumSurfaceMove", PaperMask | RobustMask,
+    [](F* f) { return f->GetMaximumSurfaceMove() == 2.0; } },
+  { "MaximumErosionAngle", PaperMask | RobustMask,
+    [](F* f) { return f->GetMaximumErosionAngle() == 20.0; } },
+  { "MinimumPointsPerCoefficient", PaperMask | RobustMask,
+    [](F* f) { return f->GetMinimumPointsPerCoefficient() == 2; } },
+  { "AlignmentPasses", PaperMask | RobustMask,
+    [](F* f) { return f->GetAlignmentPasses() == 0; } },
+  { "AlignmentRangeSigma", PaperMask | RobustMask,
+    [](F* f) { return f->GetAlignmentRangeSigma() == 0.3; } },
+  { "AlignAlongMedianNormal", PaperMask | RobustMask,
+    [](F* f) { return f->GetAlignAlongMedianNormal() != 0; } },
+  { "PreserveVolume", PaperMask | RobustMask,
+    [](F* f) { return !f->GetPreserveVolume(); } },
+  { "AutomaticParameters", PaperMask | RobustMask,
+    [](F* f) { return !f->GetAutomaticParameters(); } },
+  { "ResidualTolerance", PaperMask | RobustMask,
+    [](F* f) { return f->GetResidualTolerance() == 0.0; } },
+};
+
+const char* PresetName(int preset)
+{
+  return preset == F::AUTO ? "Auto" : preset == F::ROBUST ? "Robust" : "Paper";
+}
+
+// Rings gathered by a kernel of @p rings at strength @p strength: more when it widens.
+int ScaledRings(int rings, double strength)
+{
+  return strength > 1.0 ? static_cast<int>(std::ceil(rings * strength)) : rings;
+}
+
+// The sharp branch's normal filtering passes in its first iteration, at most.
+int MostSharpFirstPasses(double strength)
+{
+  return std::max(20, static_cast<int>(std::lround(20.0 * strength)));
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+namespace
+{
+// One line: what Auto chose in @p filter's last execution, with the widths of the iterations run.
+std::string DescribeAutoChoices(vtkPolynomialSmoothingFilter* filter, vtkIntArray* widths)
+{
+  std::ostringstream text;
+  text.setf(std::ios::fixed);
+  text.precision(3);
+  text << "Auto: noise " << filter->GetEstimatedNoiseLevel() << " mean edge lengths; ";
+  const bool sharp = filter->GetAutoBranch() == vtkPolynomialSmoothingFilter::SHARP_BRANCH;
+  text << (sharp ? "sharp branch (Robust)" : "smooth branch") << " kept";
+  const double weight = filter->GetAutoOtherBranchWeight();
+  if (weight > 0.0)
+  {
+    text << ", " << (weight == 0.25 ? "1/4" : weight == 0.0625 ? "1/16" : std::to_string(weight))
+         << " of the " << (sharp ? "smooth" : "sharp") << " one mixed in";
+  }
+  text.precision(2);
+  text << "; smooth kernel " << filter->GetAutoKernelWidth() << " mean edge lengths";
+  if (filter->GetAutoSharpFilteringPasses() > 0)
+  {
+    text << ", sharp branch's first normal filtering " << filter->GetAutoSharpFilteringPasses()
+         << " passes";
+  }
+  text << "; " << filter->GetNumberOfIterationsRun() << " iterations";
+  const vtkIdType n = widths->GetNumberOfTuples();
+  if (n > 0)
+  {
+    text << " at widths ";
+    for (vtkIdType r = 0; r < n; ++r)
+    {
+      text << (r ? ", " : "") << widths->GetValue(r);
+    }
+  }
+  text << "; strength " << filter->GetAutoStrength() << "; border "
+       << (filter->GetAutoBoundarySmoothing() ? "smoothed" : "fixed") << '.';
+  return text.str();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int vtkPolynomialSmoothingFilter::GetPresetsUsingSetting(const char* name)
+{
+  if (!name)
+  {
+    return 0;
+  }
+  for (const SettingUse& setting : SettingUses)
+  {
+    if (std::strcmp(setting.Name, name) == 0)
+    {
+      return setting.Presets;
+    }
+  }
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPolynomialSmoothingFilter::GetIgnoredSettings() const
+{
+  std::string names;
+  for (const SettingUse& setting : SettingUses)
+  {
+    if (!(setting.Presets & (1 << this->Preset)) && !setting.AtDefault(const_cast<vtkPolynomialSmoothingFilter*>(this)))
+    {
+      names += (names.empty() ? "" : ", ") + std::string(setting.Name);
+    }
+  }
+  return names;
+}
+
+//------------------------------------------------------------------------------
 bool vtkPolynomialSmoothingFilter::UsesRobustMode() const
 {
   return this->NormalFiltering || this->FaceBasedErosion || this->ConnectedErosion ||
@@ -1151,9 +1488,10 @@ int vtkPolynomialSmoothingFilter::GetNumberOfRingsRead() const
 {
   if (this->Preset == AUTO)
   {
-    // The sharp branch, the Robust preset: width 6 + 1 and 20 filtering passes; the smooth
-    // branch reads less (5 rings + 2 of growth and 10 passes).
-    return std::max(6 + 1 + 20, 5 + 2 + 10);
+    // The sharp branch, the Robust preset: width 6 + 1 and 20 filtering passes (more above
+    // strength 1); the smooth branch reads less (9 rings at most, + 2 of growth and 10 passes).
+    return std::max(6 + 1 + MostSharpFirstPasses(this->AutoStrength),
+      ScaledRings(9, this->AutoStrength) + 2 + 10);
   }
   // The widest width + 1 (growth fallback); each pass of the normal filtering reads one ring of
   // faces further.
@@ -1225,6 +1563,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   this->AutoBranch = NO_BRANCH;
   this->EstimatedNoiseLevel = 0.0;
   this->AutoKernelWidth = 0.0;
+  this->AutoChoices.clear();
 
   // The convergence table always has its columns, even when nothing runs.
   const char* columnNames[] = { "Iteration", "Width", "MeanDisplacement", "MaxDisplacement",
@@ -1255,6 +1594,23 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   // The piece is completed to the rings the iteration reads, whatever the ghost levels upstream.
   polysmooth::DistributedMesh distributed;
   input = distributed.Initialize(input, this, this->GetNumberOfRingsRead());
+
+  const std::string ignored = this->GetIgnoredSettings();
+  if (!ignored.empty() && distributed.GetLocalProcessId() == 0)
+  {
+    if (this->Preset == AUTO)
+    {
+      vtkWarningMacro("The Auto preset chooses its settings from the input and does not use "
+        << ignored
+        << ". Adjust it with AutoStrength and AutoBoundarySmoothing, or set the preset to "
+           "Paper or Robust to use those settings.");
+    }
+    else
+    {
+      vtkWarningMacro("The " << PresetName(this->Preset) << " preset does not use " << ignored
+                             << ", which only the Auto preset uses.");
+    }
+  }
 
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
@@ -1303,7 +1659,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
 
   std::vector<unsigned char> movable(static_cast<size_t>(numPoints), 0);
   const bool autoPreset = this->Preset == AUTO;
-  const bool boundarySmoothing = this->BoundarySmoothing || autoPreset;
+  const bool boundarySmoothing = autoPreset ? this->AutoBoundarySmoothing != 0
+                                            : this->BoundarySmoothing != 0;
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType p = begin; p < end; ++p)
     {
@@ -1406,6 +1763,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   {
     autoIteration.Initialize(topology);
     autoSettings.MeanEdgeLength = meanEdge;
+    // AutoStrength widens or narrows every kernel of the smooth branch (1: as Auto chooses).
+    autoSettings.WeightSigma *= this->AutoStrength;
+    autoSettings.Width = ScaledRings(autoSettings.Width, this->AutoStrength);
     autoFilter.SpatialSigma = 1.0;
     autoFilter.RangeSigma = 0.4;
     autoFilter.MeanEdgeLength = meanEdge;
@@ -1466,8 +1826,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
         // point explain for pure noise (3.5 to 4.4 % on the synthetic panel); more means the
         // wider fit leaves shape in the residual (15 to 54 % on the smooth development files).
         polysmooth::AutoSettings wide = autoSettings;
-        wide.WeightSigma = 3.0;
-        wide.Width = 9;
+        wide.WeightSigma = 3.0 * this->AutoStrength;
+        wide.Width = ScaledRings(9, this->AutoStrength);
         std::vector<polysmooth::AutoOutcome> wideOutcomes;
         autoTimer.Lap("median residual");
         autoIteration.Move(topology, original.data(), current.data(), probe.data(),
@@ -1492,7 +1852,8 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
           // The narrow kernel follows the noise from the next iteration on (each fits the
           // input again): stronger noise needs the wider average, weaker noise keeps more of
           // the shape (polysmooth::AutoKernelSigma, docs/design.md).
-          autoSettings.WeightSigma = polysmooth::AutoKernelSigma(this->EstimatedNoiseLevel);
+          autoSettings.WeightSigma =
+            polysmooth::AutoKernelSigma(this->EstimatedNoiseLevel) * this->AutoStrength;
           this->AutoKernelWidth = autoSettings.WeightSigma;
         }
       }
@@ -1762,7 +2123,9 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   {
     const std::vector<double> back = WideScaleResidual(distributed, topology, original.data(),
       current.data(), biasCorrection.empty() ? nullptr : biasCorrection.data(), movable.data(),
-      closed, autoPreset ? biasSettings.WeightSigma : polysmooth::AutoKernelSigmaMaximum);
+      closed,
+      autoPreset ? biasSettings.WeightSigma
+                 : polysmooth::AutoKernelSigmaMaximum * this->SharpBranchStrength);
     biasCorrection.resize(back.size(), 0.0f);
     for (size_t k = 0; k < back.size(); ++k)
     {
@@ -2018,6 +2381,34 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
     weight->SetName("AutoOtherBranchWeight");
     weight->InsertNextValue(this->AutoOtherBranchWeight);
     output->GetFieldData()->AddArray(weight);
+    // What Auto chose, where a user looks (the Information tab, the report, the command).
+    vtkNew<vtkDoubleArray> kernel;
+    kernel->SetName("AutoKernelWidth");
+    kernel->InsertNextValue(this->AutoKernelWidth);
+    output->GetFieldData()->AddArray(kernel);
+    vtkNew<vtkIntArray> widths;
+    widths->SetName("AutoWidths"); // one value an iteration run
+    if (vtkDataArray* column = vtkArrayDownCast<vtkDataArray>(table->GetColumnByName("Width")))
+    {
+      for (vtkIdType r = 0; r < column->GetNumberOfTuples(); ++r)
+      {
+        widths->InsertNextValue(static_cast<int>(column->GetTuple1(r)));
+      }
+    }
+    output->GetFieldData()->AddArray(widths);
+    vtkNew<vtkDoubleArray> strength;
+    strength->SetName("AutoStrength");
+    strength->InsertNextValue(this->AutoStrength);
+    output->GetFieldData()->AddArray(strength);
+    this->AutoChoices = DescribeAutoChoices(this, widths);
+    vtkNew<vtkStringArray> choices;
+    choices->SetName("AutoChoices");
+    choices->InsertNextValue(this->AutoChoices);
+    output->GetFieldData()->AddArray(choices);
+    if (this->ReportAutoChoices && distributed.GetLocalProcessId() == 0)
+    {
+      vtkOutputWindowDisplayText((this->AutoChoices + "\n").c_str());
+    }
     autoTimer.Lap("choice, field data");
   }
   if (robust && this->AutomaticParameters)
@@ -2042,14 +2433,17 @@ vtkSmartPointer<vtkPolynomialSmoothingFilter> vtkPolynomialSmoothingFilter::RunS
   // its progress is the second half of this filter's, and an abort of this filter reaches it.
   auto robust = vtkSmartPointer<vtkPolynomialSmoothingFilter>::New();
   robust->SetPresetToRobust();
-  robust->SetBoundarySmoothing(true);
+  robust->SetBoundarySmoothing(this->AutoBoundarySmoothing);
   robust->SharpBranchOfAuto = true;
   robust->SharpBranchWideScale = wideScale;
+  robust->SharpBranchStrength = this->AutoStrength;
   // The first iteration's filtering passes in proportion to the noise the smooth branch
   // estimated (mean edge lengths): 40 x the level, 4 to 20 (the Robust preset's 20). Fewer
   // passes keep small features and more are needed where the noise is stronger (docs/design.md).
-  robust->SetNormalFilteringFirstPasses(
-    std::max(4, std::min(20, static_cast<int>(std::lround(40.0 * this->EstimatedNoiseLevel)))));
+  // AutoStrength scales them.
+  robust->SetNormalFilteringFirstPasses(std::max(4,
+    std::min(MostSharpFirstPasses(this->AutoStrength),
+      static_cast<int>(std::lround(40.0 * this->AutoStrength * this->EstimatedNoiseLevel)))));
   robust->SetOutputPointsPrecision(this->OutputPointsPrecision);
   robust->SetGenerateDisplacement(false); // made from the mixture at the end (RequestData)
   robust->SetGenerateFitResidual(this->GenerateFitResidual);
@@ -2100,7 +2494,11 @@ void vtkPolynomialSmoothingFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GenerateFitResidual: " << (this->GenerateFitResidual ? "On" : "Off") << "\n";
   os << indent << "GenerateNeighborhoodSize: " << (this->GenerateNeighborhoodSize ? "On" : "Off")
      << "\n";
-  os << indent << "Preset: " << (this->Preset == ROBUST ? "Robust" : "Paper") << "\n";
+  os << indent << "Preset: " << PresetName(this->Preset) << "\n";
+  os << indent << "AutoStrength: " << this->AutoStrength << "\n";
+  os << indent << "AutoBoundarySmoothing: " << (this->AutoBoundarySmoothing ? "On" : "Off")
+     << "\n";
+  os << indent << "ReportAutoChoices: " << (this->ReportAutoChoices ? "On" : "Off") << "\n";
   os << indent << "NormalFiltering: " << (this->NormalFiltering ? "On" : "Off") << "\n";
   os << indent << "NormalFilteringFirstPasses: " << this->NormalFilteringFirstPasses << "\n";
   os << indent << "NormalFilteringPasses: " << this->NormalFilteringPasses << "\n";

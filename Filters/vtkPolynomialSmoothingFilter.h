@@ -1,166 +1,61 @@
 /**
  * @class   vtkPolynomialSmoothingFilter
- * @brief   smooth a surface mesh by moving each vertex onto a locally fitted polynomial,
- *          keeping sharp character lines and the size of the part
+ * @brief   remove scanner noise from a surface mesh, keeping sharp character lines and the
+ *          size of the part
  *
- * vtkPolynomialSmoothingFilter removes geometric noise from polygonal surfaces such as laser
- * scans of automobile body panels. It implements section 5 of
+ * vtkPolynomialSmoothingFilter smooths polygonal surfaces such as laser scans of body panels,
+ * castings and blades. Each vertex moves along its median normal onto a bivariate polynomial
+ * least-squares fitted in a local frame to its l-ring neighbourhood, after eroding the
+ * neighbours whose normals deviate from the median normal by more than an angle ("Smoothing of
+ * Noisy Laser Scanner Generated Meshes Using Polynomial Fitting and Neighborhood Erosion", ASME
+ * J. Computing and Information Science in Engineering, 2004, DOI 10.1115/1.1737381). A
+ * polynomial surface of the fitted order is left in place, so the mesh neither shrinks nor
+ * drifts, and erosion keeps the fits from smoothing over creases.
  *
- *   "Smoothing of Noisy Laser Scanner Generated Meshes Using Polynomial Fitting
- *   and Neighborhood Erosion", ASME J. Computing and Information Science in Engineering
- *   (2004), DOI 10.1115/1.1737381.
+ * The preset chooses the method:
+ *  - SetPresetToAuto(): every setting chosen from the input (the default of the polysmooth
+ *    command and of the ParaView filter; the best results on the project's benchmark). It runs a
+ *    smooth branch (Gaussian-weighted fits to the input's positions) and a sharp branch (the
+ *    Robust preset), keeps the one whose residual looks more like pure noise and mixes in some
+ *    of the other. Adjust it with SetAutoStrength() (more or less smoothing, 1 by default) and
+ *    SetAutoBoundarySmoothing(); GetAutoChoices() says what it chose. The fit, iteration and
+ *    robust settings are not used under Auto: a run with one of them changed warns and names it.
+ *  - SetPresetToPaper(): the paper's method and settings, the class's default: order 3, erosion
+ *    angle 5 degrees, 10 iterations with the width stepping from 6 rings down to 2.
+ *  - SetPresetToRobust(): for strong noise on sharp parts: filtered normals, face-based
+ *    connected erosion, a multi-surface update at creases, a final alignment and the volume
+ *    restored (order 2, 20 iterations, widths 6 to 3).
+ * Under Paper and Robust every setting but the Auto ones is used; Auto's are ignored there, with
+ * a warning. GetPresetsUsingSetting() tells which presets use a setting.
  *
- * Each iteration, for every vertex i, from the positions of the previous iteration (Jacobi):
- *  1. the l-ring neighbourhood N_l(i): vertices joined to i by at most l polygon edges;
- *  2. the vertex normal n_i: the angle-weighted mean of the incident face normals (eq. 8);
- *  3. the median normal m_i: the incident face normal making the median angle with n_i;
- *  4. erosion: neighbours j whose n_j deviates from m_i by more than ErosionAngle are dropped;
- *  5. a local frame w = m_i, u from an incident edge, v = w x u, and a least-squares fit of the
- *     complete bivariate polynomial h(u, v) of total order PolynomialOrder to the heights of
- *     N_l(i) and i itself (normal equations, Eigen LDLT, tangential coordinates scaled by the
- *     neighbourhood radius);
- *  6. when there are too few points or the system is ill-conditioned, the neighbourhood grows
- *     by one ring and is eroded again; still failing, the order is lowered step by step; still
- *     failing, the vertex stays where it is and is counted;
- *  7. x_i' = x_i + a00 m_i: the vertex moves along its median normal onto the polynomial.
- * Polynomial surfaces up to the chosen order are equilibrium surfaces: a plane is a fixed point
- * of every order and a cubic patch of order 3, so the mesh does not shrink and the iteration
- * settles instead of drifting.
+ * Input: vtkPolyData with polygons and/or triangle strips; verts and lines pass through. Cells
+ * with point ids out of range and polygons of fewer than 3 points are dropped with a warning,
+ * and so are point and cell arrays whose length does not match the points or cells. Boundary
+ * vertices stay fixed unless BoundarySmoothing (Auto: AutoBoundarySmoothing) is on; points used
+ * by no face and points with NaN or Inf coordinates are never moved. The input is never
+ * modified.
  *
- * Conventions where the paper is ambiguous:
- *  - local coordinates are u_j = Q (x_j - x_i): translate, then rotate (eqs. 11-12);
- *  - with k incident faces sorted by their angle to n_i (equal angles: lower face id first) the
- *    median normal is index (k-1)/2 counting from 0, the lower middle one when k is even;
- *  - vertex i itself is never eroded and enters the fit once; a neighbour is eroded when its
- *    angle to m_i is strictly greater than ErosionAngle; ErosionAngle = 180 disables erosion;
- *  - u comes from the incident edge that is most nearly perpendicular to m_i;
- *  - the mean and maximum displacement are measured from the input positions over all points
- *    with finite coordinates.
+ * Output port 0: the input with moved points, point and cell normals recomputed under the
+ * input's names, and the point arrays "Displacement" (output minus input), "FitResidual" (RMS
+ * residual of the last fit, a local noise estimate) and "NeighborhoodSize" (points of the last
+ * fit). Field data: "NumberOfUnmovedVertices", "MeanEdgeLength", "NumberOfInvalidCells", and
+ * under Auto "AutoChoices" (one line), "EstimatedNoiseLevel", "AutoBranch", "AutoKernelWidth",
+ * "AutoWidths", "AutoStrength", "AutoOtherBranchWeight", "ResidualCovariance" and
+ * "ResidualEnergy". Output port 1: a vtkTable with one row per iteration run ("Iteration",
+ * "Width", "MeanDisplacement", "MaxDisplacement", "MeanMove", "MaxMove", "UnmovedVertices").
  *
- * Input: vtkPolyData with polygons (triangles, quads, any polygon) and/or triangle strips.
- * Strips are used as their triangles; verts and lines are passed through and ignored.
- * Invalid cells, those with a point id out of range (>= the number of points) or negative and
- * polygons or strips of fewer than 3 points (verts and lines: their ids only), are dropped: they
- * take no part in the computation and are not in the output, together with their cell data, so
- * that downstream code (vtkSTLWriter, bounds, rendering) never reads past the points. One
- * warning counts them by kind and names the first few (cell id and bad id); the count is in
- * GetNumberOfInvalidCells() and in the field data "NumberOfInvalidCells". The points they used
- * stay in the output, and are unmoved when no valid face uses them. The input is never modified.
- * Boundary vertices (on an edge used by one face) and vertices on non-manifold edges (used by
- * more than two faces) stay fixed unless BoundarySmoothing is on. Points used by no face, and
- * points with NaN or Inf coordinates, are never moved; faces that use a non-finite point and
- * faces that repeat another face's vertices are left out of every computation. Each of these
- * cases is reported with a warning.
+ * Threads: the vertex loop runs with vtkSMPTools, and the result does not depend on the number of
+ * threads. Distributed (pvbatch, pvserver under MPI), each rank smooths the points it owns and the
+ * result equals the serial one; every rank must execute the filter.
  *
- * Output port 0: the input's cells, point data and cell data with moved points. Point and cell
- * normals of the input would be stale: they are recomputed for the new positions (angle-
- * weighted vertex normals, face normals) under the input's array names. Optional point arrays:
- *  - "Displacement" (3 components): output minus input position;
- *  - "FitResidual": RMS height residual of the vertex's last fit, a local noise estimate
- *    (0 where no fit was made);
- *  - "NeighborhoodSize": number of points used by the last fit after erosion, vertex included
- *    (0 where no fit was made).
- * Field data: "NumberOfUnmovedVertices" (vertices left where they were because no fit could be
- * made at any order in the last iteration run), "MeanEdgeLength" of the input and
- * "NumberOfInvalidCells" (input cells dropped, see above).
- *
- * Output port 1: a vtkTable with one row per iteration run (the paper's Fig. 7): "Iteration"
- * (1-based), "Width", "MeanDisplacement" and "MaxDisplacement" from the input, "MeanMove" and
- * "MaxMove" (the mean and largest move within that iteration) and "UnmovedVertices" (vertices
- * no fit could be made for in that iteration).
- *
- * Robust mode (beyond the paper; SetPresetToRobust() turns it on). At strong noise (vertex
- * normals tens of degrees off) the paper's erosion either empties the neighbourhoods or, with a
- * large angle, smooths over the creases. The robust knobs keep the recipe (every vertex moves
- * onto a local polynomial) and change what chooses the neighbourhood and where the vertex goes:
- *  - NormalFiltering: before each iteration the face normals are bilaterally filtered (weights:
- *    face area x spatial Gaussian on the centroid distance x range Gaussian on the normal
- *    difference); vertex normals, median normals and erosion use the filtered normals, the fit
- *    still uses the positions;
- *  - FaceBasedErosion: neighbour j is kept when one of its faces has a normal within
- *    ErosionAngle of m_i (instead of its vertex normal);
- *  - ConnectedErosion: only neighbours reachable from i through kept vertices are used;
- *  - MultiSurfaceUpdate: at creases and corners (the faces around i fall into two or three
- *    clusters of normals more than ClusterAngle apart, each further cluster of at least
- *    MinimumClusterFaces faces) one eroded polynomial is fitted per cluster and i moves to the
- *    least-squares intersection of their tangent planes; when that is more than
- *    MaximumSurfaceMove mean edge lengths away, the single-surface update is used;
- *  - erosion widening: where erosion leaves too few points the angle is doubled, up to
- *    MaximumErosionAngle;
- *  - AlignmentPasses: after the last iteration, the vertex update of bilateral normal
- *    filtering turns every face towards its filtered normal (sliver triangles need it);
- *  - PreserveVolume: at the end, a closed surface is offset along its vertex normals until it
- *    encloses the input's volume (also on the paper's code path when turned on);
- *  - AutomaticParameters: the erosion angle is chosen from the noise level that the fit
- *    residuals of a first, discarded iteration estimate (field data "EstimatedNoiseLevel");
- *  - ResidualTolerance: stop when the mean fit residual (over all ranks when distributed)
- *    changes by less than this fraction between two iterations.
- * Any of NormalFiltering, FaceBasedErosion, ConnectedErosion, MultiSurfaceUpdate and
- * AutomaticParameters on switches the iteration to the robust code path, which is Jacobi only
- * (a Gauss-Seidel request is reported and run as Jacobi) and also applies the erosion widening
- * (MaximumErosionAngle). With all five off the results are exactly the paper mode's, to the
- * bit. The quality benchmark (QualityBenchmark/) measures both presets. Distributed, the normal
- * filtering widens the rings the filter reads by its number of passes, and
- * AutomaticParameters takes the median fit residual over the owned points of all ranks, the
- * serial estimate.
- *
- * Auto preset (SetPresetToAuto(); the default of the polysmooth command and of the ParaView
- * proxy, while this class keeps the paper's defaults: a default-constructed filter runs the
- * paper's method). Every setting is chosen from the input; the order, widths, iterations,
- * erosion angle, BoundarySmoothing and the robust knobs are not used. Two branches run and one
- * is kept:
- *  - smooth: four iterations that each relax the vertices tangentially and move them along
- *    their filtered normals onto Gaussian-weighted order-2 polynomials fitted to the *input's*
- *    positions of their eroded (45 degrees, face-based, connected) neighbourhoods, then one
- *    narrow fit to the current positions. Fitting the input every iteration is what keeps a
- *    wide fit from drifting: iterating a fit to its own output repeats the smoothing. The
- *    kernel is 3 mean edge lengths over 9 rings when that wide kernel's median residual stays
- *    within 5 % of the 1.5-wide one's over 5 rings; otherwise it spans 5.5 noise levels, 1.3
- *    to 2.5 mean edge lengths over 5 rings (GetAutoKernelWidth()). Boundary
- *    vertices are fitted too; the noise level (GetEstimatedNoiseLevel(), the median fit
- *    residual) bounds the moves; closed surfaces get their volume back;
- *  - sharp: the Robust preset with boundary smoothing, its first iteration's normal filtering
- *    passes set by the noise level (GetAutoSharpFilteringPasses()), and a vertex in a fold fitted
- *    along its neighbours' normals instead of left where it was;
- *  - the smooth branch is kept when its residual (input - output along the output's normals)
- *    is both the whiter, with the lag-one covariance between neighbouring vertices nearer 0, and
- *    the smaller, and the sharp branch otherwise (GetAutoBranch(), GetSmoothBranchCovariance(),
- *    GetSharpBranchCovariance(), GetSmoothBranchEnergy(), GetSharpBranchEnergy(); field data
- *    "AutoBranch", "EstimatedNoiseLevel", "ResidualCovariance", "ResidualEnergy");
- *  - after the choice, a smooth branch run with the narrow kernel loses its curvature bias (an
- *    order-2 fit flattens tight blends): one more fit of the same kernel to its output, its
- *    move low-passed over the fit's width (and of no volume on a closed surface), is
- *    subtracted, whether the branch is kept or mixed in;
- *  - after the choice, with the narrow kernel, each branch gets back what it took from the
- *    input at scales its fits pass: its residual (input - branch, as vectors), low-passed with
- *    a Gaussian of the smooth branch's sigma (2.5 mean edge lengths for the sharp branch), 0 on
- *    the border and at non-manifold points and of no volume on a closed surface, is added
- *    (twicing, with a linear stand-in K for the fit): the drift of the iterations, not noise.
- *    The smooth branch's is taken after its bias correction b, so that the branch becomes
- *    y + K(x - y) + (1 - K) b: the part of the bias at the kernel's scale stays taken off;
- *  - the output is the kept branch with one sixteenth of the other mixed in, point by point,
- *    a quarter when the smooth branch's residual is the whiter but not the smaller (only the
- *    energy kept the sharp branch; GetAutoOtherBranchWeight(), field data
- *    "AutoOtherBranchWeight"), and a closed surface scaled back to the input's volume. A vertex
- *    the smooth branch could not fit takes the sharp branch's position.
- * docs/design.md ("The Auto preset") gives the measurements behind each choice.
- *
- * The vertex loop runs with vtkSMPTools; Jacobi results do not depend on the number of threads.
- * Gauss-Seidel updates, where each vertex sees the newest positions of the vertices before it,
- * run on one thread.
- *
- * Distributed (pvbatch, pvserver under MPI): on more than one process each rank smooths the
- * points it owns (not flagged DUPLICATEPOINT) of its piece and gives the serial result, to
- * rounding. The filter asks upstream for 1 ghost level (vtkGhostCellsGenerator provides it; it
- * says which rank owns the points pieces share), fetches from the ranks that own them all faces
- * of the points within GetNumberOfRingsRead() rings of its owned points (by global point id:
- * VTK 9.2's ghost cells generator leaves some out where three or more pieces meet, whatever the
- * number of levels), matches
- * ghost points to their owners by global point ids and, after every iteration, gives the ghost
- * points the positions their owners computed. The convergence table, NumberOfUnmovedVertices and
- * "MeanEdgeLength" are global figures, the same on every rank; ghost arrays pass through.
- * GAUSS_SEIDEL cannot be distributed: it runs JACOBI, with a warning. Every rank must execute
- * the filter (as ParaView does), also ranks with an empty piece.
+ * Example (Python):
+ * @code{.py}
+ * smooth = polysmooth.vtkPolynomialSmoothingFilter()
+ * smooth.SetInputConnection(reader.GetOutputPort())
+ * smooth.SetPresetToAuto()
+ * smooth.Update()
+ * print(smooth.GetAutoChoices())
+ * @endcode
  *
  * @sa vtkWindowedSincPolyDataFilter vtkSmoothPolyDataFilter vtkMeshCurvatures
  */
@@ -171,6 +66,8 @@
 #include "vtkPolySmoothSetGet.h"       // for vtkPolySmoothSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSmartPointer.h" // for the sharp branch
+
+#include <string> // for GetIgnoredSettings
 
 class vtkPolyData;
 class vtkTable;
@@ -306,7 +203,7 @@ public:
   ///@{
   /**
    * The method's preset, PAPER (default), ROBUST or AUTO (see above); other values are
-   * clamped. Under AUTO the ten knobs below keep the paper's values and are not used. The presets
+   * clamped. Under AUTO the knobs below keep the paper's values and are not used. The presets
    * differ in ten knobs: PAPER has order 3, 10 iterations, EndWidth 2, no AlignmentPasses,
    * AlignAlongMedianNormal on and NormalFiltering, FaceBasedErosion, ConnectedErosion,
    * MultiSurfaceUpdate and PreserveVolume off (the paper's method and settings, the
@@ -323,10 +220,65 @@ public:
    */
   void SetPreset(int preset);
   vtkGetMacro(Preset, int);
+  /// The paper's method and settings (the constructor's): every setting below is used.
   void SetPresetToPaper() { this->SetPreset(PAPER); }
+  /// For strong noise on sharp parts: normal filtering, crease handling, alignment, volume.
   void SetPresetToRobust() { this->SetPreset(ROBUST); }
+  /**
+   * Every setting chosen from the input (the default of the polysmooth command and of the
+   * ParaView filter). Adjust it with AutoStrength and AutoBoundarySmoothing; the fit, iteration
+   * and robust settings are not used under it, and a run with one of them changed warns.
+   */
   void SetPresetToAuto() { this->SetPreset(AUTO); }
   ///@}
+
+  ///@{
+  /**
+   * Auto only: how much to smooth, relative to what Auto estimates from the noise, 0.25 to 2
+   * (default 1). It scales the smooth branch's kernel width (with the rings gathered, above 1)
+   * and the sharp branch's first normal filtering passes: 0.5 keeps more detail and more noise,
+   * 2 smooths about twice as wide. 1 is Auto as it chooses.
+   */
+  vtkPolySmoothSetClampMacro(AutoStrength, double, 0.25, 2.0);
+  vtkGetMacro(AutoStrength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Auto only: smooth the border along itself (default on); off keeps the boundary vertices
+   * (and those on non-manifold edges) where they are. Paper and Robust use BoundarySmoothing.
+   */
+  vtkSetMacro(AutoBoundarySmoothing, vtkTypeBool);
+  vtkGetMacro(AutoBoundarySmoothing, vtkTypeBool);
+  vtkBooleanMacro(AutoBoundarySmoothing, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Auto only: after a run, write a one-line summary of its choices (GetAutoChoices()) to
+   * vtkOutputWindow as text (default off; on in the ParaView filter, where it appears in the
+   * Output Messages).
+   */
+  vtkSetMacro(ReportAutoChoices, vtkTypeBool);
+  vtkGetMacro(ReportAutoChoices, vtkTypeBool);
+  vtkBooleanMacro(ReportAutoChoices, vtkTypeBool);
+  ///@}
+
+  /**
+   * The presets that use the setting named @p name (as its setter, without "Set": "ErosionAngle",
+   * "AutoStrength"), as a mask of 1 << PAPER, 1 << ROBUST and 1 << AUTO; 0 for a name that is not
+   * a setting. Paper and Robust use every setting but the Auto ones; Auto uses its own and the
+   * output settings.
+   */
+  static int GetPresetsUsingSetting(const char* name);
+
+  /**
+   * The settings that the current preset does not use and that hold a value other than their
+   * default (AutoStrength 1, AutoBoundarySmoothing on, and the paper's value of every other):
+   * their names, separated by ", "; empty when there is none. A run with any warns once and
+   * names them.
+   */
+  std::string GetIgnoredSettings() const;
 
   ///@{
   /**
@@ -377,9 +329,8 @@ public:
    * with the single-surface update). MinimumClusterFaces (1 to 100, default 2) is the fewest
    * incident faces a second or third cluster needs: one face whose filtered normal has gone to
    * the other side of a nearby crease (a thin face next to it, at strong noise) does not make
-   * a crease of a vertex on a flat side, which would be pulled onto the crease line. On the
-   * quality benchmark (4 seeds) 2 faces and 60 degrees lowered the Block's error at 0.4 noise
-   * from 11.55 to 10.64 degrees against 1 face and 50 degrees. MaximumSurfaceMove (mean edge
+   * a crease of a vertex on a flat side, which would be pulled onto the crease line.
+   * MaximumSurfaceMove (mean edge
    * lengths, 0 to 100, default 2) bounds the move to the planes' intersection, beyond which the
    * single-surface update is used.
    */
@@ -419,11 +370,7 @@ public:
    * faces f of n_f (n_f . (c_f - x_i)), turning each face towards its filtered normal whatever
    * its size. The fits leave offsets of a tenth of the noise, and those turn sliver triangles
    * by degrees. With AlignAlongMedianNormal (default on, off in the Robust preset) only the
-   * move along the median normal is kept. The passes are not rows of the convergence table. On
-   * the quality benchmark, 10 passes lowered the Block's error at 0.4 noise from 11.9 to 11.2
-   * degrees, fandisk's stayed; letting the vertices move freely (AlignAlongMedianNormal off)
-   * lowered it to 11.1 and was as good or better on every mesh and level (fandisk 0.5: 4.84 to
-   * 4.76, Block 0.3: 9.82 to 9.61).
+   * move along the median normal is kept. The passes are not rows of the convergence table.
    */
   vtkSetClampMacro(AlignmentPasses, int, 0, 1000);
   vtkGetMacro(AlignmentPasses, int);
@@ -529,6 +476,13 @@ public:
   /// The smooth branch's kernel width (Gaussian sigma) in mean edge lengths: 3 over 9 rings,
   /// or 5.5 x the estimated noise level, 1.3 to 2.5, over 5 rings.
   vtkGetMacro(AutoKernelWidth, double);
+  /**
+   * One line that says what Auto chose in the last execution: the noise level, the branch kept
+   * and the share of the other mixed in, the kernel, the iterations and their widths, the
+   * strength and the border (empty before a run and for the other presets). Also the output's
+   * field data "AutoChoices".
+   */
+  std::string GetAutoChoices() const { return this->AutoChoices; }
   /// The share of the other branch's positions mixed into the kept branch's: 1/16, or 1/4 when
   /// the smooth branch's residual is the whiter but not the smaller (0 before a run, and when
   /// the sharp branch did not run or did not finish: an aborted run, whose output is then the
@@ -592,6 +546,10 @@ protected:
   double AutoOtherBranchWeight = 0.0;
   double AutoKernelWidth = 0.0;
   int AutoBranch = 0;
+  double AutoStrength = 1.0;
+  vtkTypeBool AutoBoundarySmoothing = true;
+  vtkTypeBool ReportAutoChoices = false;
+  std::string AutoChoices;
 
 private:
   vtkSmartPointer<vtkPolynomialSmoothingFilter> RunSharpBranch(vtkPolyData* input, bool wideScale);
@@ -601,6 +559,8 @@ private:
   // Set on that nested filter when the smooth branch kept the narrow kernel: its residual at
   // scales wider than the fits is carried in the output, for Auto to add after the choice.
   bool SharpBranchWideScale = false;
+  // Set on that nested filter: the outer filter's AutoStrength, for its wide-scale residual.
+  double SharpBranchStrength = 1.0;
 
   vtkPolynomialSmoothingFilter(const vtkPolynomialSmoothingFilter&) = delete;
   void operator=(const vtkPolynomialSmoothingFilter&) = delete;
