@@ -133,6 +133,13 @@ add_test(NAME "PolySmooth::Docs::Parameters"
     --source "${PROJECT_SOURCE_DIR}")
 set_tests_properties("PolySmooth::Docs::Parameters" PROPERTIES
   ENVIRONMENT "${_polysmooth_cli_environment}")
+# The ParaView panel shows the settings the chosen preset uses (the proxy's decorators against
+# vtkPolynomialSmoothingFilter::GetPresetsUsingSetting).
+add_test(NAME "PolySmooth::Plugin::PanelSettings"
+  COMMAND "${POLYSMOOTH_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/check_panel.py"
+    --xml "${PROJECT_SOURCE_DIR}/Plugin/PolySmooth/PolynomialSmoothing.xml")
+set_tests_properties("PolySmooth::Plugin::PanelSettings" PROPERTIES
+  ENVIRONMENT "${_polysmooth_cli_environment}")
 if (POLYSMOOTH_HAS_PARAVIEW)
   add_test(NAME "PolySmooth::Docs::Runnable"
     COMMAND ${_polysmooth_display} "${POLYSMOOTH_TEST_PYTHON}"

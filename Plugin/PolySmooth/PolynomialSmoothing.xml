@@ -8,24 +8,26 @@
                  label="Polynomial Smoothing">
       <Documentation
         short_help="Smooth a noisy surface mesh onto locally fitted polynomials, keeping character lines and the size of the part."
-        long_help="Removes geometric noise from triangulated laser scans (automobile body panels) by moving every vertex along its median normal onto a bivariate polynomial fitted to its eroded l-ring neighbourhood.">
-        Polynomial Smoothing implements section 5 of "Smoothing of Noisy Laser Scanner
-        Generated Meshes Using Polynomial Fitting and Neighborhood Erosion" (ASME J. Computing
-        and Information Science in Engineering, 2004, DOI 10.1115/1.1737381). Each iteration,
-        for every vertex: take its l-ring neighbourhood (the width), drop the neighbours whose
-        normal deviates from the median normal by more than the Erosion Angle, fit a complete
-        bivariate polynomial of the chosen order to the heights of the rest in the frame of the
-        median normal, and move the vertex along that normal onto the polynomial. Surfaces that
-        are polynomials of the chosen order are left in place, so the mesh does not shrink and
-        character lines stay sharp. The paper's settings are the defaults: cubic polynomials,
-        5 degrees, 10 iterations with the width stepping from 6 rings down to 2. Boundary
-        vertices stay fixed unless Boundary Smoothing is on.
+        long_help="Removes scanner noise from triangle meshes: every vertex moves along its median normal onto a bivariate polynomial fitted to its eroded neighbourhood.">
+        Polynomial Smoothing removes geometric noise from surface meshes such as laser scans
+        of body panels, castings and blades, keeping sharp character lines and the size of the
+        part. Each vertex moves along its median normal onto a bivariate polynomial
+        least-squares fitted in a local frame to its neighbourhood, after eroding the
+        neighbours whose normals deviate from the median normal (Smoothing of Noisy Laser
+        Scanner Generated Meshes Using Polynomial Fitting and Neighborhood Erosion, ASME JCISE
+        2004, DOI 10.1115/1.1737381). The Preset chooses the method. Auto (the default) chooses
+        every setting from the input; Strength asks for more or less smoothing and Smooth
+        Border keeps or frees the border. Paper is the paper's method with its settings, and
+        Robust adds normal filtering and crease handling for strong noise on sharp parts; both
+        show their settings in the panel. What Auto chose (noise level, branch, kernel,
+        iterations and widths) is written to the Output Messages and to the output's field
+        data (AutoChoices, AutoBranch, EstimatedNoiseLevel, AutoKernelWidth, AutoWidths).
         Output port 0 (Smoothed Mesh): the input with moved points, recomputed normals and the
         point arrays Displacement (output minus input position), FitResidual (RMS residual of
-        the last fit, a local noise estimate) and NeighborhoodSize (points used by the last fit),
-        field data NumberOfUnmovedVertices and MeanEdgeLength. Output port 1 (Convergence): a
-        table with one row per iteration (Iteration, Width, MeanDisplacement, MaxDisplacement,
-        MeanMove, MaxMove, UnmovedVertices), the paper's Fig. 7, shown in a line chart view.
+        the last fit, a local noise estimate) and NeighborhoodSize (points used by the last
+        fit). Output port 1 (Convergence): one row per iteration (Iteration, Width,
+        MeanDisplacement, MaxDisplacement, MeanMove, MaxMove, UnmovedVertices), shown in a line
+        chart view.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -54,25 +56,60 @@
           <Entry value="2" text="Auto"/>
         </EnumerationDomain>
         <Documentation>
-          The method's preset. Auto (default here; the C++ class defaults to Paper): every
-          setting chosen from the input. It runs a smooth branch (fits to the input's positions
-          with Gaussian weights, boundary smoothed, tangential relaxation) and a sharp branch
-          (the Robust preset with boundary smoothing), keeps the smooth one when its residual
-          is both the whiter and the smaller and the sharp one otherwise, and mixes in a
-          sixteenth of the other (a quarter when the smooth residual is the whiter but not the
-          smaller); the order, widths, iterations, erosion angle and the robust properties
-          below are not used. Paper: the paper's method and settings. Robust:
-          beyond the paper, for strong noise (normals tens of degrees off): bilateral
-          normal filtering, face-based connected erosion with widening, the multi-surface
-          update at creases and corners, and a final alignment of the faces to their
-          filtered normals, then the input's volume restored on closed surfaces. The presets
-          differ in ten properties: Paper has Polynomial Order 3, 10 iterations, End Width 2,
-          no Alignment Passes, Align Along Median Normal on and Normal Filtering, Face Based
-          Erosion, Connected Erosion, Multi Surface Update and Preserve Volume off; Robust has
-          order 2, 20 iterations, End Width 3, 10 Alignment Passes, Align Along Median Normal
-          off and those five on. Changing the preset moves each of them that still holds the
-          old preset's value to the new one's and leaves the others alone; the panel keeps
-          showing the values it had, so set those ten explicitly to see them.
+          The method. Auto (default): every setting chosen from the input; it runs a smooth
+          branch (Gaussian-weighted fits to the input's positions) and a sharp branch (the
+          Robust preset), keeps the one whose residual looks more like pure noise and mixes in
+          some of the other. Its settings are Strength and Smooth Border. Paper: the paper's
+          method and settings (cubic polynomials, 5 degrees, 10 iterations, widths 6 to 2).
+          Robust: for strong noise on sharp parts (order 2, 20 iterations, widths 6 to 3,
+          bilateral normal filtering, face-based connected erosion, the multi-surface update at
+          creases, a final alignment and the volume restored). The panel shows the settings the
+          chosen preset uses. Switching between Paper and Robust moves each of the ten
+          settings in which they differ that still holds the old preset's value to the new
+          one's.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="AutoStrength"
+                            command="SetAutoStrength"
+                            label="Strength"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0.25" max="2.0"/>
+        <Documentation>
+          Auto only: how much to smooth relative to what Auto estimates from the noise, 0.25
+          to 2 (default 1, Auto as it chooses). Below 1 keeps more detail (and more noise),
+          above 1 smooths wider (2: about twice as wide).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" value="2"/>
+        </Hints>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="AutoBoundarySmoothing"
+                         command="SetAutoBoundarySmoothing"
+                         label="Smooth Border"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Auto only: smooth the border along itself (default on); off keeps the boundary
+          vertices, and those on non-manifold edges, where they are.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" value="2"/>
+        </Hints>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="ReportAutoChoices"
+                         command="SetReportAutoChoices"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="never">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Auto: write a line saying what it chose (noise level, branch, kernel, iterations and
+          widths) to the Output Messages after each run.
         </Documentation>
       </IntVectorProperty>
 
@@ -88,6 +125,9 @@
           a Laplacian, 2 keeps quadrics, 3 keeps cubic patches and makes the mesh C2 in the
           discrete sense.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="ErosionAngle"
@@ -103,6 +143,9 @@
           paper's 5 degrees suits mild scanner noise; at strong noise the normals deviate
           further, erosion leaves too few neighbours and little moves: raise the angle.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="NumberOfIterations"
@@ -115,6 +158,9 @@
           Number of iterations, 0 to 1000 (default 10, as in the paper's results). 0 leaves
           every point where it is.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="StartWidth"
@@ -130,6 +176,9 @@
           slowly from 6 to 2 to smooth over several length scales. Use small widths on meshes
           with details a few edges wide, larger ones on very fine meshes.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="EndWidth"
@@ -142,6 +191,9 @@
           Neighbourhood width in rings of the last iteration, 1 to 32 (default 2). Set it equal
           to Start Width for a constant width.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="BoundarySmoothing"
@@ -154,6 +206,9 @@
           Move boundary vertices too (default off: they stay fixed, as in the paper's
           figures). Vertices on non-manifold edges are treated as boundary vertices.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="ConvergenceTolerance"
@@ -167,6 +222,9 @@
           Stop early when the largest move of an iteration falls below this tolerance, in units
           of the input's mean edge length, 0 to 1 (default 0: run every iteration).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="UpdateScheme"
@@ -185,6 +243,9 @@
           the number of threads. Gauss-Seidel: the fit of each vertex sees the new positions of
           the vertices before it in point order; one thread.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="OutputPointsPrecision"
@@ -258,6 +319,9 @@
           median normals and erosion then use the filtered normals; the fit still uses the
           positions. Default off (on in the Robust preset).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="NormalFilteringFirstPasses"
@@ -270,6 +334,9 @@
         <Documentation>
           Filtering passes before the first iteration, 0 to 1000 (default 20).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="NormalFilteringPasses"
@@ -282,6 +349,9 @@
         <Documentation>
           Filtering passes before every later iteration, 0 to 1000 (default 5).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="NormalFilteringSpatialSigma"
@@ -295,6 +365,9 @@
           Width of the spatial Gaussian on the distance between face centroids, in mean
           edge lengths, 0.01 to 100 (default 1).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="NormalFilteringRangeSigma"
@@ -309,6 +382,9 @@
           length), 0.01 to 2 (default 0.5). Smaller keeps sharper creases but also more
           noise.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="FaceBasedErosion"
@@ -323,6 +399,9 @@
           Angle of the median normal, instead of testing j's vertex normal (robust path).
           Default off (on in the Robust preset).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="ConnectedErosion"
@@ -337,6 +416,9 @@
           the width, so a sheet across a thin slot is not picked up (robust path). Default
           off (on in the Robust preset).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="MultiSurfaceUpdate"
@@ -353,6 +435,9 @@
           intersection of their tangent planes (robust path). Default off (on in the
           Robust preset).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="ClusterAngle"
@@ -366,6 +451,9 @@
           Angle in degrees, 1 to 90 (default 60), beyond which a face normal around a
           vertex starts a new cluster (a second surface) for the Multi Surface Update.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="MinimumClusterFaces"
@@ -381,6 +469,9 @@
           Update. A single face whose filtered normal went to the other side of a
           nearby crease then does not pull a vertex of a flat side onto the crease.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="MaximumSurfaceMove"
@@ -395,6 +486,9 @@
           to 100 (default 2); beyond it (nearly parallel planes, a bad fit) the single-
           surface update is used.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </DoubleVectorProperty>
 
       <DoubleVectorProperty name="MaximumErosionAngle"
@@ -410,6 +504,9 @@
           up to this angle in degrees, 0 to 180 (default 20). At or below the Erosion
           Angle it disables the widening.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="MinimumPointsPerCoefficient"
@@ -423,6 +520,9 @@
           Points per polynomial coefficient below which erosion is widened, 1 to 100
           (default 2).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="AlignmentPasses"
@@ -439,6 +539,9 @@
           (centroid - vertex)) so that each face turns towards its filtered normal
           whatever its size; sliver triangles need it. Not rows of the convergence table.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="AlignmentRangeSigma"
@@ -453,6 +556,9 @@
           (Normal Filtering Passes passes), 0.01 to 2 (default 0.3): narrower than the
           iterations' so the creases stay sharp.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="AlignAlongMedianNormal"
@@ -467,6 +573,9 @@
           (default on; off in the Robust preset, which measured as good or better on every
           mesh of the quality benchmark), so vertices do not slide along the surface.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="PreserveVolume"
@@ -483,6 +592,9 @@
           volume; the vertices of sliver faces stay. Ignored on open surfaces. Distributed,
           the volume is summed over all ranks.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <IntVectorProperty name="AutomaticParameters"
@@ -498,6 +610,9 @@
           0.25 mean edge lengths, 10 at 0.35 and above (robust path). The estimate is in
           the field data EstimatedNoiseLevel. Default off.
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </IntVectorProperty>
 
       <DoubleVectorProperty name="ResidualTolerance"
@@ -511,6 +626,9 @@
           Stop early when the mean fit residual of an iteration differs from the previous
           one's by less than this fraction of it, 0 to 1 (default 0: no such test).
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="NumberOfIterationsRun"
@@ -543,11 +661,23 @@
         </Documentation>
       </DoubleVectorProperty>
 
-      <PropertyGroup label="Polynomial Fit">
+      <PropertyGroup label="Preset">
         <Property name="Preset"/>
+      </PropertyGroup>
+      <PropertyGroup label="Auto">
+        <Property name="AutoStrength"/>
+        <Property name="AutoBoundarySmoothing"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" value="2"/>
+        </Hints>
+      </PropertyGroup>
+      <PropertyGroup label="Polynomial Fit">
         <Property name="PolynomialOrder"/>
         <Property name="ErosionAngle"/>
         <Property name="BoundarySmoothing"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </PropertyGroup>
       <PropertyGroup label="Iterations">
         <Property name="NumberOfIterations"/>
@@ -555,6 +685,9 @@
         <Property name="EndWidth"/>
         <Property name="ConvergenceTolerance"/>
         <Property name="UpdateScheme"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </PropertyGroup>
       <PropertyGroup label="Robust Mode">
         <Property name="NormalFiltering"/>
@@ -576,6 +709,9 @@
         <Property name="PreserveVolume"/>
         <Property name="AutomaticParameters"/>
         <Property name="ResidualTolerance"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Preset" values="0 1"/>
+        </Hints>
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="OutputPointsPrecision"/>

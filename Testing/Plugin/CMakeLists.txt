@@ -24,7 +24,7 @@ if (POLYSMOOTH_PVBATCH)
   list(APPEND _polysmooth_plugin_interpreters pvbatch)
 endif ()
 
-foreach (name IN ITEMS Proxies Pipeline Preset Screenshot)
+foreach (name IN ITEMS Proxies Pipeline Preset Screenshot Chart)
   foreach (label IN LISTS _polysmooth_plugin_interpreters)
     if (label STREQUAL "pvbatch")
       set(command "${POLYSMOOTH_PVBATCH}" --force-offscreen-rendering)
