@@ -127,7 +127,12 @@ endif ()
 
 # The documentation against the code (Testing/Docs): docs/parameters.md against the filters'
 # headers, the wrapped filters and the plugin's proxies; every block of README.md and docs/
-# marked runnable against this build (the blocks use the plugin), every link and image.
+# marked runnable against this build (the blocks use the plugin), every link and image; the
+# text of README.md, docs/*.md and Applications/README.md: no commit hashes or issue
+# references, and the README's length, opening and set-up commands (needs no build).
+add_test(NAME "PolySmooth::Docs::Text"
+  COMMAND "${POLYSMOOTH_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Docs/check_text.py"
+    --source "${PROJECT_SOURCE_DIR}")
 add_test(NAME "PolySmooth::Docs::Parameters"
   COMMAND "${POLYSMOOTH_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Docs/check_parameters.py"
     --source "${PROJECT_SOURCE_DIR}")
