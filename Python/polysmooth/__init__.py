@@ -1,8 +1,9 @@
 """PolySmooth: polynomial smoothing with neighbourhood erosion, and the measures it is judged by.
 
     import polysmooth
-    f = polysmooth.vtkPolynomialSmoothingFilter()  # the paper's method and settings
-    f.SetPresetToRobust()  # or the robust preset, for strong noise (issue 7)
+    f = polysmooth.vtkPolynomialSmoothingFilter()  # the class's default: the paper's preset
+    f.SetPresetToAuto()  # every setting chosen from the input: what to use by default
+    # f.SetPresetToRobust()  # or the robust preset, for strong noise on sharp parts
 
 Works in pvpython, pvbatch and Debian's /usr/bin/python3 (vtkmodules). The classes come from the
 wrapped VTK module PolySmooth::Filters; importing this package imports the VTK modules they need.
