@@ -1,4 +1,4 @@
-"""README.md and docs/*.md against the build: every code block marked runnable runs and succeeds,
+"""README.md, docs/*.md and Applications/README.md against the build: every code block marked runnable runs and succeeds,
 every relative link resolves (to a file, and to a heading where it names one), every image
 exists.
 
@@ -34,6 +34,7 @@ def documents(source):
     for entry in sorted(os.listdir(folder)):
         if entry.endswith(".md"):
             yield os.path.join(folder, entry)
+    yield os.path.join(source, "Applications", "README.md")
 
 
 def blocks(path):
