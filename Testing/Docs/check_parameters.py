@@ -185,7 +185,23 @@ def parse_range(cell):
     raise ValueError("range %r is none of 'A to B', 'on/off', '0 Label, 1 Label', 'any'" % cell)
 
 
+NOT_USED = "not used"
+
+
+def proxy_override(cell):
+    """The value in "off (ParaView: on)": the ParaView proxy's own default, or None."""
+    match = re.search(r"\(ParaView: ([^)]*)\)", cell)
+    return match.group(1).strip() if match else None
+
+
 def parse_default(cell, range_cell):
+    """The value of a default cell: "3", "on", "(1, 2, 3)", an enumeration label, "not used (3)"
+    (a setting the preset does not use, with the value it holds), "off (ParaView: on)"."""
+    cell = re.sub(r"\s*\(ParaView: [^)]*\)", "", cell.strip())
+    if cell.startswith(NOT_USED):
+        cell = cell[len(NOT_USED):].strip()
+        if cell.startswith("(") and cell.endswith(")") and "," not in cell:
+            cell = cell[1:-1]
     cell = cell.strip().strip("`")
     if cell in ("on", "off"):
         return 1 if cell == "on" else 0
@@ -275,6 +291,16 @@ def check(source):
                 if presets:
                     preset = presets[default_columns.index(column)]
                     getattr(live, "SetPresetTo" + preset)()
+                    # A setting the preset does not use says so.
+                    if hasattr(live, "GetPresetsUsingSetting"):
+                        used = live.GetPresetsUsingSetting(parameter.name) & (1 << live.GetPreset())
+                        says = row[column].strip().startswith(NOT_USED)
+                        if used and says:
+                            fail("%s.%s: the %s preset uses it, parameters.md says '%s'"
+                                 % (name, parameter.name, preset, row[column]))
+                        elif not used and not says:
+                            fail("%s.%s: the %s preset does not use it: write '%s (%s)'"
+                                 % (name, parameter.name, preset, NOT_USED, row[column]))
                 actual = getattr(live, "Get" + parameter.name)()
                 if not same(value, actual):
                     fail("%s.%s: parameters.md says %s (%s), the filter has %s"
@@ -341,7 +367,8 @@ def check_proxy(fail, name, parameters, table, properties, presets):
         if column not in row:
             fail("%s: parameters.md has no %s cell (the proxy's default)" % (where, column))
         else:
-            value = parse_default(row[column], documented)
+            override = proxy_override(row[column])
+            value = parse_default(override if override is not None else row[column], documented)
             if not same(defaults if len(defaults) > 1 else defaults[0], value):
                 fail("%s: default_values %s, parameters.md says %s (%s)"
                      % (where, defaults, show(value), column))
