@@ -24,7 +24,7 @@ EXPECTED = {
     "vtkPolynomialSmoothingFilter": {
         "ErosionAngle", "ConvergenceTolerance", "NormalFilteringSpatialSigma",
         "NormalFilteringRangeSigma", "ClusterAngle", "MaximumSurfaceMove", "MaximumErosionAngle",
-        "AlignmentRangeSigma", "ResidualTolerance"},
+        "AlignmentRangeSigma", "ResidualTolerance", "AutoStrength"},
     "vtkMeshCurvatures": {"ErosionAngle"},
     "vtkReflectionLinesFilter": {"FitErosionAngle"},
     "vtkVertexDisplacementFilter": set(),
