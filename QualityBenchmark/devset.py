@@ -9,6 +9,7 @@ read from ../shared/peers/devset.md beside them.
 
   PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 QualityBenchmark/devset.py \
       --data ../shared/data [--peers ../shared/peers/devset.md] [--method auto]... [--only NAME]...
+      [--strength S]
 
 Measures (as in devset.md):
   theta  mean angle in degrees between each face's normal and the same face's clean normal;
@@ -102,12 +103,17 @@ def distances_to(mesh, surface):
 
 
 # ---- methods: (name, list of (setting label, function mesh -> smoothed mesh)) ----------------
+AUTO_STRENGTH = 1.0  # --strength
+
+
 def polysmooth_run(preset, boundary=None):
     def run(mesh):
         f = polysmooth.vtkPolynomialSmoothingFilter()
         f.SetPreset(preset)
         if boundary is not None:
             f.SetBoundarySmoothing(boundary)
+        if preset == polysmooth.vtkPolynomialSmoothingFilter.AUTO:
+            f.SetAutoStrength(AUTO_STRENGTH)
         f.SetInputData(mesh)
         f.Update()
         return f.GetOutput()
@@ -277,7 +283,11 @@ def main():
     parser.add_argument("--no-scan", action="store_true")
     parser.add_argument("--no-panel", action="store_true")
     parser.add_argument("--json", help="also write the results to this file")
+    parser.add_argument("--strength", type=float, default=1.0,
+                        help="the Auto preset's AutoStrength (default 1)")
     args = parser.parse_args()
+    global AUTO_STRENGTH
+    AUTO_STRENGTH = args.strength
     methods = args.method or ALL_METHODS
     peers_path = args.peers or os.path.join(args.data, "..", "peers", "devset.md")
     peers, peer_names = read_peers(peers_path) if os.path.exists(peers_path) else ({}, [])
