@@ -1439,6 +1439,8 @@ std::string DescribeAutoChoices(vtkPolynomialSmoothingFilter* filter, vtkIntArra
       text << (r ? ", " : "") << widths->GetValue(r);
     }
   }
+  text.unsetf(std::ios::fixed);
+  text.precision(6);
   text << "; strength " << filter->GetAutoStrength() << "; border "
        << (filter->GetAutoBoundarySmoothing() ? "smoothed" : "fixed") << '.';
   return text.str();

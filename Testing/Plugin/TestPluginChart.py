@@ -9,8 +9,8 @@ from plugin_testing import Checker, load_plugin, parse_arguments
 
 args = parse_arguments()
 load_plugin(args.plugin)
-from paraview.simple import (CreateView, PolynomialSmoothing, ProgrammableSource,  # noqa: E402
-                             Show, SyntheticPanel)
+from paraview.simple import (CreateView, OutputPort, PolynomialSmoothing,  # noqa: E402
+                             ProgrammableSource, Show, SyntheticPanel)
 
 check = Checker("TestPluginChart")
 
@@ -19,19 +19,18 @@ source.Resolution = [40, 30]
 smooth = PolynomialSmoothing(Input=source)
 smooth.UpdatePipeline()
 chart = CreateView("XYChartView")
-shown = Show(smooth, chart, OutputPort=1)
+shown = Show(OutputPort(smooth, 1), chart)
 check.expect(shown.GetXMLName() == "XYChartRepresentation", "a line chart representation")
 check.expect(shown.UseIndexForXAxis == 0, "the x axis is an array, not the row index")
 check.expect(shown.XArrayName == "Iteration", f"the x array is Iteration, not {shown.XArrayName}")
-visibility = list(shown.SeriesVisibility)
-visible = set(visibility[0::2][i] for i, v in enumerate(visibility[1::2]) if v == "1")
+visible = set(shown.SeriesVisibility)  # paraview.simple lists the visible series
 check.expect(visible == {"MeanDisplacement", "MaxDisplacement", "MeanMove", "MaxMove"},
              f"the curves are the displacement and move columns, not {sorted(visible)}")
 
 # The user's choice stays.
-shown.SeriesVisibility = ["Width", "1"]
+shown.SeriesVisibility = ["Width"]
 shown.UpdateVTKObjects()
-check.expect(list(shown.SeriesVisibility) == ["Width", "1"], "a user's series visibility stays")
+check.expect(list(shown.SeriesVisibility) == ["Width"], "a user's series visibility stays")
 
 # Another table keeps ParaView's defaults (index on x).
 table = ProgrammableSource()

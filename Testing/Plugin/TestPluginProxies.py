@@ -4,7 +4,8 @@ For each proxy, against a fresh instance of its C++ class from `import polysmoot
   - every setter of the class (besides those of vtkPolyDataAlgorithm) has its property with
     command Set<Name>, or is an enumeration shortcut Set<Name>To<Value> of an enumerated
     property, or is one of the few documented exceptions below; every property's command exists;
-  - every property's default equals the C++ getter's value in a new object;
+  - every property's default equals the C++ getter's value in a new object (but Preset, Auto in
+    the proxy and Paper in the class, and ReportAutoChoices, on in the proxy);
   - range domains are the C++ clamps (setting beyond a bound gives the bound), enumerations list
     exactly the values the C++ accepts, booleans hold 0 or 1;
   - the proxy and every property are documented, the proxy is in the PolySmooth menu category,
@@ -133,8 +134,11 @@ for group, name, class_name, exceptions in PROXIES:
         covered.add(command)
         expected = cxx_value(defaults, key)
         if name == "PolynomialSmoothing" and key == "Preset":
-            # The one intended difference: the proxy defaults to Auto, the class to Paper.
+            # The intended differences: the proxy defaults to Auto, the class to Paper, and the
+            # proxy (hidden property) writes Auto's choices to the Output Messages.
             expected = (2,)
+        if name == "PolynomialSmoothing" and key == "ReportAutoChoices":
+            expected = (1,)
         got = elements(prop)
         if all(isinstance(v, float) for v in expected):
             same = len(got) == len(expected) and all(abs(a - b) <= 1e-12 * max(1.0, abs(b))
