@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <regex>
 
@@ -95,16 +96,26 @@ private:
 };
 vtkStandardNewMacro(ConsoleOutputWindow);
 
-int TerminalColumns()
+}
+
+int Console::Columns()
 {
+  // COLUMNS first (the user's word, as Python's shutil.get_terminal_size), then the terminal's.
+  if (const char* columns = std::getenv("COLUMNS"))
+  {
+    char* end = nullptr;
+    const long value = std::strtol(columns, &end, 10);
+    if (end != columns && *end == '\0' && value > 0 && value < 100000)
+    {
+      return static_cast<int>(value);
+    }
+  }
   winsize size{};
-  if (ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 20)
+  if (ioctl(STDERR_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0)
   {
     return size.ws_col;
   }
   return 80;
-}
-
 }
 
 Console& Console::Get()
@@ -132,7 +143,8 @@ void Console::Error(const std::string& text)
 
 void Console::Warning(const std::string& text)
 {
-  if (text.empty())
+  // Once each: a filter run inside another (Auto's sharp branch) checks the same input again.
+  if (text.empty() || !this->Warned.insert(text).second)
   {
     return;
   }
@@ -157,8 +169,9 @@ void Console::Progress(const std::string& line)
   {
     return;
   }
-  const auto columns = static_cast<std::string::size_type>(TerminalColumns() - 1);
-  std::string shown = line.substr(0, columns);
+  // One column short of the width: a line that fills the last column wraps on some terminals.
+  const auto columns = static_cast<std::string::size_type>(std::max(1, Columns() - 1));
+  std::string shown = OneLine(line).substr(0, columns);
   shown.resize(columns, ' ');
   std::cerr << '\r' << shown << '\r' << std::flush;
   this->ProgressShown = true;
@@ -170,7 +183,7 @@ void Console::EndProgress()
   {
     return;
   }
-  const auto columns = static_cast<std::string::size_type>(TerminalColumns() - 1);
+  const auto columns = static_cast<std::string::size_type>(std::max(1, Columns() - 1));
   std::cerr << '\r' << std::string(columns, ' ') << '\r' << std::flush;
   this->ProgressShown = false;
 }

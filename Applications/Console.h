@@ -3,6 +3,7 @@
 #ifndef polysmooth_cli_Console_h
 #define polysmooth_cli_Console_h
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,12 +25,17 @@ public:
 
   /// "polysmooth: error: TEXT" on stderr, always.
   void Error(const std::string& text);
-  /// "polysmooth: warning: TEXT" on stderr, always.
+  /// "polysmooth: warning: TEXT" on stderr, once for each text in a run.
   void Warning(const std::string& text);
   /// TEXT on stdout unless quiet.
   void Print(const std::string& text);
 
-  /// Redraws the progress line (stderr, only when ShowsProgress()).
+  /// The width of the terminal: COLUMNS when it is set to a number, else the width stderr's
+  /// terminal reports, else 80.
+  static int Columns();
+
+  /// Redraws the progress line (stderr, only when ShowsProgress()), cut one column short of
+  /// Columns() so that it never wraps.
   void Progress(const std::string& line);
   /// Clears the progress line.
   void EndProgress();
@@ -66,6 +72,7 @@ private:
   bool CapturingWarnings = false;
   int Muted = 0;
   std::vector<std::string> Captured;
+  std::set<std::string> Warned;
 };
 
 }
