@@ -96,46 +96,127 @@ std::string Format(double value, int digits = 4)
 }
 
 // The progress bar, once per iteration (vtkPolynomialSmoothingFilter reports progress at the
-// end of each), drawn once the run has taken a second: short runs print nothing more.
+// end of each), drawn once the run has taken a second: short runs print nothing more. It shows
+// the schedule the filter really runs, read from what the filter exposes while it runs: the
+// rows of its convergence table so far (one per iteration done, with its width) and its
+// progress. Auto runs a smooth branch (the first half of its progress, its rows in the table)
+// and then a sharp branch, the robust preset, in a filter of its own (the second half).
 struct ProgressState
 {
   vtkPolynomialSmoothingFilter* Filter;
   Clock::time_point Start;
   vtkIdType Points;
+  bool Auto;
+  vtkSmartPointer<vtkPolynomialSmoothingFilter> Sharp; // the robust preset's schedule, not run
 };
+
+struct ProgressLine
+{
+  double Fraction = 0.0; // of the whole run, 0 to 1
+  std::string Stage;     // "iteration 3/10", "smooth branch iteration 2/5", ...
+  int Width = 0;         // of the last iteration done; 0 before the first
+  int Done = 0;          // iterations done in the whole run
+};
+
+ProgressLine DescribeProgress(const ProgressState& state, double progress)
+{
+  ProgressLine line;
+  line.Fraction = std::max(0.0, std::min(1.0, progress));
+  vtkTable* table = state.Filter->GetConvergenceTable();
+  const int rows = table ? static_cast<int>(table->GetNumberOfRows()) : 0;
+  const auto lastWidth = [table, rows]() {
+    return rows > 0 && table->GetColumnByName("Width")
+      ? static_cast<int>(table->GetValueByName(rows - 1, "Width").ToDouble())
+      : 0;
+  };
+  if (!state.Auto)
+  {
+    const int total = std::max(state.Filter->GetNumberOfIterations(), rows);
+    line.Stage = "iteration " + std::to_string(rows) + "/" + std::to_string(total);
+    line.Width = lastWidth();
+    line.Done = rows;
+    if (total > 0)
+    {
+      line.Fraction = static_cast<double>(rows) / total;
+    }
+    return line;
+  }
+  // Tolerance for the progress of the smooth branch's last row, exactly 0.5.
+  if (line.Fraction <= 0.5 + 1e-9)
+  {
+    // The smooth branch reports 0.5 x rows / its iterations after each row.
+    const int total = line.Fraction > 0.0 && rows > 0
+      ? std::max(rows, static_cast<int>(std::lround(0.5 * rows / line.Fraction)))
+      : rows;
+    line.Stage = "smooth branch iteration " + std::to_string(rows) + "/" + std::to_string(total);
+    line.Width = lastWidth();
+    line.Done = rows;
+    return line;
+  }
+  const int total = state.Sharp->GetNumberOfIterations();
+  const int done = std::max(0,
+    std::min(total, static_cast<int>(std::lround(2.0 * (line.Fraction - 0.5) * total))));
+  line.Stage = "sharp branch iteration " + std::to_string(done) + "/" + std::to_string(total);
+  line.Width = done > 0 ? state.Sharp->GetWidthOfIteration(done - 1) : 0;
+  line.Done = rows + done;
+  return line;
+}
+
+// The line in @p columns - 1 characters: the first field, then the bar (20 cells, fewer on a
+// narrow terminal, none below 5), then the other fields in order as long as they fit.
+std::string FitProgressLine(const std::vector<std::string>& fields, double fraction, int columns)
+{
+  const std::string::size_type room = static_cast<std::string::size_type>(std::max(1, columns - 1));
+  std::string text = fields.empty() ? std::string() : fields[0];
+  const std::string::size_type free = text.size() + 3 < room ? room - text.size() - 3 : 0;
+  const std::string::size_type cells = std::min<std::string::size_type>(20, free);
+  if (cells >= 5)
+  {
+    const auto filled = std::min(
+      cells, static_cast<std::string::size_type>(std::lround(std::max(0.0, fraction) * cells)));
+    text = "[" + std::string(filled, '#') + std::string(cells - filled, '.') + "] " + text;
+  }
+  for (size_t f = 1; f < fields.size(); ++f)
+  {
+    if (text.size() + 2 + fields[f].size() > room)
+    {
+      break;
+    }
+    text += ", " + fields[f];
+  }
+  return text.substr(0, room);
+}
 
 void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
 {
   const auto* state = static_cast<ProgressState*>(clientData);
-  const int total = state->Filter->GetNumberOfIterations();
   const double elapsed = SecondsSince(state->Start);
-  if (!callData || total <= 0 || elapsed < 1.0)
+  if (!callData || elapsed < 1.0 ||
+    (!state->Auto && state->Filter->GetNumberOfIterations() <= 0))
   {
     return;
   }
-  const double progress = *static_cast<double*>(callData);
-  const int done = std::max(0, std::min(total, static_cast<int>(std::lround(progress * total))));
-  const int barWidth = 20;
-  const int filled = done * barWidth / total;
-  // Most important first: a narrow terminal cuts the line's end.
-  std::ostringstream line;
-  line << '[' << std::string(filled, '#') << std::string(barWidth - filled, '.') << "] iteration "
-       << done << '/' << total << ' ' << std::setw(3) << done * 100 / total << "%, " << std::fixed
-       << std::setprecision(1) << elapsed << " s elapsed";
-  if (done > 0)
+  const ProgressLine line = DescribeProgress(*state, *static_cast<double*>(callData));
+  std::ostringstream percent, elapsedText, left, rate;
+  percent << static_cast<int>(std::floor(100.0 * line.Fraction + 1e-9)) << '%';
+  elapsedText << std::fixed << std::setprecision(1) << elapsed << " s elapsed";
+  std::vector<std::string> fields = { line.Stage + ' ' + percent.str(), elapsedText.str() };
+  if (line.Fraction > 0.0)
   {
-    line << ", " << elapsed * (total - done) / done << " s left";
+    left << std::fixed << std::setprecision(1) << elapsed * (1.0 - line.Fraction) / line.Fraction
+         << " s left";
+    fields.push_back(left.str());
   }
-  if (done < total)
+  if (line.Width > 0)
   {
-    line << ", width " << state->Filter->GetWidthOfIteration(done);
+    fields.push_back("width " + std::to_string(line.Width));
   }
-  if (done > 0)
+  if (line.Done > 0)
   {
-    line << ", " << std::defaultfloat << std::setprecision(3) << done * state->Points / elapsed
-         << " vertices/s";
+    rate << std::setprecision(3) << line.Done * state->Points / elapsed << " vertices/s";
+    fields.push_back(rate.str());
   }
-  Console::Get().Progress(line.str());
+  Console::Get().Progress(FitProgressLine(fields, line.Fraction, Console::Columns()));
 }
 
 std::string ConvergenceText(vtkTable* table)
@@ -269,7 +350,10 @@ bool Smooth(vtkPolynomialSmoothingFilter* smoother, double& seconds, std::string
 {
   Console& console = Console::Get();
   vtkPolyData* input = vtkPolyData::SafeDownCast(smoother->GetInputDataObject(0, 0));
-  ProgressState progress{ smoother, Clock::now(), input ? input->GetNumberOfPoints() : 0 };
+  ProgressState progress{ smoother, Clock::now(), input ? input->GetNumberOfPoints() : 0,
+    smoother->GetPreset() == vtkPolynomialSmoothingFilter::AUTO,
+    vtkSmartPointer<vtkPolynomialSmoothingFilter>::New() };
+  progress.Sharp->SetPresetToRobust();
   vtkNew<vtkCallbackCommand> progressCommand;
   progressCommand->SetCallback(OnProgress);
   progressCommand->SetClientData(&progress);

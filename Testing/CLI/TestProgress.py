@@ -1,6 +1,9 @@
 """The progress bar: on a terminal, a run that takes more than a second shows the iteration, the
 percentage, the time elapsed and the time left on stderr; --quiet and a stderr that is not a
-terminal show none, and the convergence table stays on stdout."""
+terminal show none, and the convergence table stays on stdout. The line fits the terminal's
+width (COLUMNS here) and never wraps, and under the Auto preset it follows the schedule the
+filter runs: the smooth branch's iterations and widths as its convergence table has them, then
+the sharp branch's."""
 import os
 import pty
 import re
@@ -12,13 +15,17 @@ from polysmooth_cli_testing import Checker, arguments, run
 BAR = re.compile(r"\[[#.]{20}\] iteration (\d+)/(\d+) +(\d+)%, [0-9.]+ s elapsed, [0-9.]+ s left")
 
 
-def run_on_terminal(command, args, cwd):
+def run_on_terminal(command, args, cwd, columns=None):
     """Runs the command with stderr on a pseudo-terminal; returns (exit code, stdout, what the
-    terminal received, seconds)."""
+    terminal received, seconds). With @p columns, COLUMNS is set to it."""
     master, slave = pty.openpty()
     start = time.monotonic()
+    env = dict(os.environ)
+    env.pop("COLUMNS", None)
+    if columns:
+        env["COLUMNS"] = str(columns)
     process = subprocess.Popen([command] + args, cwd=cwd, stdout=subprocess.PIPE,
-                               stderr=slave, stdin=subprocess.DEVNULL)
+                               stderr=slave, stdin=subprocess.DEVNULL, env=env)
     os.close(slave)
     terminal = b""
     while True:
@@ -69,7 +76,75 @@ def main():
                  "a stderr that is not a terminal gets no progress bar, got %r" % stderr[-400:])
     check.expect(re.search(r"^\s+20\s", stdout, re.MULTILINE) is not None,
                  "the convergence table has its 20 rows on stdout")
+
+    check_narrow(check, args, options)
+    check_auto(check, args, sample)
     check.finish()
+
+
+def progress_lines(terminal):
+    """The progress lines the terminal received: the text between carriage returns, without
+    the spaces that pad and clear them."""
+    return [part.rstrip(" ") for part in re.split(r"[\r\n]", terminal)
+            if "iteration" in part]
+
+
+def check_narrow(check, args, options):
+    """COLUMNS=40: every progress line fits in 39 columns (never the last one: some terminals
+    wrap there), and still says how far the run is."""
+    code, stdout, terminal, seconds = run_on_terminal(args.polysmooth, options, args.work,
+                                                      columns=40)
+    check.expect(code == 0, "COLUMNS=40 run exits with 0, got %d" % code)
+    lines = progress_lines(terminal)
+    print("COLUMNS=40: %.1f s, %d progress lines, the longest %d columns"
+          % (seconds, len(lines), max([len(line) for line in lines] or [0])))
+    if seconds > 2.0:
+        check.expect(lines, "a run of %.1f s under COLUMNS=40 shows progress; it got %r"
+                     % (seconds, terminal[-400:]))
+    for line in lines:
+        check.expect(len(line) <= 39, "under COLUMNS=40 a progress line is %d columns: %r"
+                     % (len(line), line))
+        check.expect(re.search(r"iteration \d+/20 +\d+%", line),
+                     "under COLUMNS=40 the line lost the iteration and percentage: %r" % line)
+    # The spaces that pad and clear the line too (the warnings are messages: they may wrap).
+    blanks = [part for part in re.split(r"[\r\n]", terminal) if part and not part.strip(" ")]
+    widest = max([len(part) for part in blanks] or [0])
+    check.expect(widest <= 39, "under COLUMNS=40 the line was cleared with %d spaces" % widest)
+
+
+def check_auto(check, args, sample):
+    """The Auto preset: the smooth branch's iterations as the convergence table has them (its
+    number and each one's width), then the sharp branch's, never the paper's 10 at 6 to 2."""
+    code, stdout, terminal, seconds = run_on_terminal(
+        args.polysmooth, [sample, "-o", "auto.vtp", "--no-report"], args.work, columns=200)
+    check.expect(code == 0, "Auto run exits with 0, got %d" % code)
+    lines = progress_lines(terminal)
+    print("Auto: %.1f s, %d progress lines, such as:\n  %s" % (seconds, len(lines),
+                                                        "\n  ".join(lines[::4])))
+    check.expect(not any(re.search(r"iteration \d+/10\b", line) for line in lines),
+                 "the Auto progress shows the paper's 10 iterations: %r" % lines[-3:])
+    table = [row.split() for row in stdout.splitlines()]
+    widths = {}
+    for row in table:
+        if len(row) == 7 and row[0].isdigit():
+            widths[int(row[0])] = int(row[1])
+    smooth = [re.search(r"smooth branch iteration (\d+)/(\d+).*width (\d+)", line)
+              for line in lines]
+    smooth = [match for match in smooth if match]
+    branch = [line for line in stdout.splitlines() if line.startswith("auto: noise ")]
+    kept_smooth = branch and "smooth branch kept" in branch[0]
+    for match in smooth:
+        done, total, width = (int(group) for group in match.groups())
+        if kept_smooth:
+            # The table printed is the smooth branch's: the progress followed it.
+            check.expect(total == len(widths), "smooth branch %d/%d, but its table has %d rows"
+                         % (done, total, len(widths)))
+            check.expect(widths.get(done) == width, "smooth branch iteration %d at width %d, "
+                         "the table says %s" % (done, width, widths.get(done)))
+    for line in lines:
+        check.expect(re.search(r"(smooth|sharp) branch iteration \d+/\d+", line),
+                     "an Auto progress line does not name its branch: %r" % line)
+        check.expect(len(line) <= 199, "an Auto progress line is wider than the terminal")
 
 
 if __name__ == "__main__":
