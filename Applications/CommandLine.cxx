@@ -77,7 +77,8 @@ const std::vector<OptionSpec>& Specs()
 {
   static const std::vector<OptionSpec> specs = {
     { { "-o", "--output" }, "FILE",
-      "output mesh, format by extension (default INPUT_smoothed.EXT beside INPUT)", "a file name",
+      "output mesh, format by extension (default polysmooth-output/INPUT_smoothed.EXT)",
+      "a file name",
       [](const std::string& v, Options& o)
       {
         o.Output = v;
@@ -384,7 +385,9 @@ std::string HelpText()
           "lines sharp (vtkPolynomialSmoothingFilter; Vieira et al., ASME JCISE 2004).\n"
           "\n"
           "INPUT and OUTPUT are .ply, .stl, .obj, .vtp or .vtk (legacy) files; the formats\n"
-          "are independent. Without INPUT, the bundled sample panel_noisy.vtp is smoothed into\n"
+          "are independent. Without -o, the output goes into polysmooth-output/ in the current\n"
+          "folder (made if needed) as INPUT_smoothed.EXT; the first line says where. Without\n"
+          "INPUT, the bundled sample panel_noisy.vtp is smoothed into\n"
           "polysmooth-output/panel_smoothed.vtp with the report in polysmooth-output/, its\n"
           "errors measured against the clean twin panel_clean.vtp. The sample is looked up in\n"
           "<prefix>/share/polysmooth/ beside the installed command, then in the source tree.\n"

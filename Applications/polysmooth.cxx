@@ -75,11 +75,22 @@ std::string FindSample(const char* name)
   return std::string();
 }
 
+// The default output: NAME_smoothed.EXT in polysmooth-output/ of the current folder, as the
+// sample run's; never beside the input, which may lie in a source tree or a read-only folder.
 std::string DefaultOutput(const std::string& input)
 {
   const fs::path path(input);
-  return (path.parent_path() / (path.stem().string() + "_smoothed" + path.extension().string()))
+  return (fs::path("polysmooth-output") /
+    (path.stem().string() + "_smoothed" + path.extension().string()))
     .string();
+}
+
+// @p path made absolute and normalised, to tell the user where a file goes.
+std::string FullPath(const std::string& path)
+{
+  std::error_code code;
+  const fs::path full = fs::absolute(path, code);
+  return code ? path : full.lexically_normal().string();
 }
 
 bool SameFile(const std::string& a, const std::string& b)
@@ -255,7 +266,7 @@ struct Plan
   std::string Output;
   std::string ReportFolder;
   std::string Reference;
-  bool MakeSampleFolder = false; // polysmooth-output/ of the sample run
+  bool MakeOutputFolder = false; // polysmooth-output/ of a run without -o
 };
 
 bool MakePlan(const Options& options, Plan& plan, std::string& error)
@@ -269,7 +280,7 @@ bool MakePlan(const Options& options, Plan& plan, std::string& error)
             "<prefix>/share/polysmooth nor in the source tree; give an INPUT mesh";
     return false;
   }
-  plan.MakeSampleFolder = sample && options.Output.empty();
+  plan.MakeOutputFolder = options.Output.empty();
   plan.Output = !options.Output.empty() ? options.Output
     : sample                            ? (sampleFolder / "panel_smoothed.vtp").string()
                                         : DefaultOutput(plan.Input);
@@ -309,7 +320,7 @@ bool MakePlan(const Options& options, Plan& plan, std::string& error)
     return false;
   }
   const fs::path outputFolder = fs::path(plan.Output).parent_path();
-  if (!plan.MakeSampleFolder && !outputFolder.empty() && !fs::is_directory(outputFolder, code))
+  if (!plan.MakeOutputFolder && !outputFolder.empty() && !fs::is_directory(outputFolder, code))
   {
     error = "cannot write '" + plan.Output + "': the folder '" + outputFolder.string() +
       "' does not exist";
@@ -446,12 +457,12 @@ bool Report(const Options& options, const Plan& plan, vtkPolyData* input, vtkPol
   return true;
 }
 
-// polysmooth-output/ of the sample run: made before smoothing (the output's temporary file goes
-// there), removed again if the run fails while it is still empty.
-class SampleFolder
+// polysmooth-output/ of a run without -o: made before smoothing (the output's temporary file
+// goes there), removed again if the run fails while it is still empty.
+class OutputFolder
 {
 public:
-  ~SampleFolder()
+  ~OutputFolder()
   {
     std::error_code code;
     if (!this->Folder.empty() && !this->Kept && fs::is_empty(this->Folder, code))
@@ -526,10 +537,10 @@ int Run(int argc, char* argv[])
 
   // The output's temporary file now, before anything is read or smoothed: it proves that the
   // folder is writable, and it is removed on every failure (and on SIGINT or SIGTERM).
-  SampleFolder sampleFolder;
-  if (plan.MakeSampleFolder)
+  OutputFolder outputFolder;
+  if (plan.MakeOutputFolder)
   {
-    sampleFolder.Make(fs::path(plan.Output).parent_path());
+    outputFolder.Make(fs::path(plan.Output).parent_path());
   }
   polysmooth_cli::OutputFile outputFile;
   if (!outputFile.Open(plan.Output, error) || !CheckReportFolder(plan.ReportFolder, error))
@@ -551,6 +562,12 @@ int Run(int argc, char* argv[])
     return Failure;
   }
 
+  // First (once the input is known to be good: a refused input prints only its error): where
+  // everything goes, in full.
+  console.Print("polysmooth: " + plan.Input + " -> " + FullPath(plan.Output) +
+    (plan.ReportFolder.empty()
+        ? std::string()
+        : ", report " + FullPath((fs::path(plan.ReportFolder) / "report.html").string())));
   vtkSMPTools::Initialize(options.Threads);
   const int threads = options.GaussSeidel ? 1 : vtkSMPTools::GetEstimatedNumberOfThreads();
   console.Print("polysmooth: " + plan.Input + ": " + std::to_string(mesh->GetNumberOfPoints()) +
@@ -579,7 +596,7 @@ int Run(int argc, char* argv[])
     console.Error(error);
     return Failure;
   }
-  sampleFolder.Keep();
+  outputFolder.Keep();
   console.Print(Summary(smoother, seconds, plan));
 
   if (!plan.ReportFolder.empty() &&

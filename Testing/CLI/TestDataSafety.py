@@ -64,8 +64,11 @@ def collisions(check, args, panel):
     scan = os.path.join(folder, "scan.polysmooth-part.vtp")
     check.expect(os.path.isfile(scan) and digest(scan) == before,
                  "the input scan.polysmooth-part.vtp was changed or removed by writing scan.vtp")
-    # The default output name, with a user file named like its old temporary file.
-    user = os.path.join(folder, "panel_smoothed.polysmooth-part.vtp")
+    # The default output (polysmooth-output/NAME_smoothed.EXT in the current folder), with a
+    # user file there named like its old temporary file.
+    default_folder = os.path.join(folder, "polysmooth-output")
+    os.makedirs(default_folder)
+    user = os.path.join(default_folder, "panel_smoothed.polysmooth-part.vtp")
     with open(user, "w") as stream:
         stream.write("mine\n")
     code, out, err = run(args.polysmooth, ["panel.vtp"] + QUICK, folder)
@@ -73,11 +76,14 @@ def collisions(check, args, panel):
     check.expect(content(user) == "mine\n",
                  "panel_smoothed.polysmooth-part.vtp was overwritten or removed")
     expected = sorted(["out.polysmooth-part.vtp", "panel.vtp", "out.vtp",
-                       "scan.polysmooth-part.vtp", "scan.vtp",
-                       "panel_smoothed.polysmooth-part.vtp", "panel_smoothed.vtp"])
+                       "scan.polysmooth-part.vtp", "scan.vtp", "polysmooth-output"])
     check.expect(listing(folder) == expected,
                  "files after the collision runs: %s" % listing(folder))
-    for name in ("out.vtp", "scan.vtp", "panel_smoothed.vtp"):
+    expected = sorted(["panel_smoothed.polysmooth-part.vtp", "panel_smoothed.vtp"])
+    check.expect(listing(default_folder) == expected,
+                 "files in polysmooth-output/ after the collision runs: %s"
+                 % listing(default_folder))
+    for name in ("out.vtp", "scan.vtp", os.path.join("polysmooth-output", "panel_smoothed.vtp")):
         check.expect(read_mesh(os.path.join(folder, name)).GetNumberOfPoints() == 50052,
                      name + " is not the smoothed panel")
 

@@ -125,13 +125,31 @@ def main():
         if check.expect(code == 0, "reading %s failed (%d): %s" % (path, code, err)):
             compare(check, "input_%s.vtp" % mode, read_mesh(result_path), reference, exact=True)
 
-    # The default output name, beside the input.
-    copy = os.path.join(args.work, "copy.ply")
+    # The default output: polysmooth-output/NAME_smoothed.EXT in the current folder, not beside
+    # the input (which may lie in a source tree or a read-only folder); the first line says
+    # where, in full.
+    inputs = os.path.join(args.work, "inputs")
+    os.makedirs(inputs)
+    copy = os.path.join(inputs, "copy.ply")
     write_input(noisy, copy)
-    code, out, err = run(args.polysmooth, [copy] + QUICK, args.work)
-    default_output = os.path.join(args.work, "copy_smoothed.ply")
+    loud = [option for option in QUICK if option != "-q"]
+    code, out, err = run(args.polysmooth, [copy] + loud, args.work)
+    default_output = os.path.join(args.work, "polysmooth-output", "copy_smoothed.ply")
     check.expect(code == 0 and os.path.isfile(default_output),
-                 "INPUT without -o did not write copy_smoothed.ply beside it (%d): %s" % (code, err))
+                 "INPUT without -o did not write polysmooth-output/copy_smoothed.ply in the "
+                 "current folder (%d): %s" % (code, err))
+    check.expect(os.listdir(inputs) == ["copy.ply"],
+                 "INPUT without -o wrote beside the input: %s" % os.listdir(inputs))
+    first = out.splitlines()[0] if out else ""
+    check.expect(os.path.realpath(default_output) in first or default_output in first,
+                 "the first line does not name the output %s in full: %r"
+                 % (default_output, first))
+    # With -o, the first line names it in full too.
+    code, out, err = run(args.polysmooth, [copy, "-o", "named.vtp"] + loud, args.work)
+    first = out.splitlines()[0] if out else ""
+    named = os.path.join(args.work, "named.vtp")
+    check.expect(code == 0 and (named in first or os.path.realpath(named) in first),
+                 "the first line does not name -o named.vtp as %s: %r" % (named, first))
     check.finish()
 
 
