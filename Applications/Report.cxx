@@ -18,6 +18,7 @@
 #include "vtkCoordinate.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkLookupTable.h"
 #include "vtkMath.h"
 #include "vtkMeshCurvatures.h"
@@ -31,13 +32,16 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
+#include "vtkRect.h"
 #include "vtkReflectionLinesFilter.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkScalarBarActor.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
+#include "vtkTextRenderer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVertexDisplacementFilter.h"
 #include "vtkWindowToImageFilter.h"
@@ -226,34 +230,49 @@ Vector FacingDirection(vtkPolyData* mesh)
   return sum;
 }
 
-// The automatic view looks onto the side the surface faces, along its thinnest principal
-// axis, tilted by 30 degrees so that the shape reads in depth; with @p direction, along it.
-ViewFrame ComputeView(vtkPolyData* mesh, const Options& options)
+}
+
+ViewAxes ChooseViewAxes(vtkPolyData* mesh, const Options& options)
 {
   Vector mean;
   const auto axes = PrincipalAxes(mesh->GetPoints(), mean);
-  ViewFrame view;
+  ViewAxes view;
   if (options.HasView)
   {
     view.Direction = Normalized({ { options.View[0], options.View[1], options.View[2] } });
+    // Up: the middle principal axis, or the largest when the view looks along the middle one.
+    const Vector up = std::abs(Dot(axes[1], view.Direction)) < 0.95 ? axes[1] : axes[0];
+    view.Up = Perpendicular(up, view.Direction);
   }
   else
   {
+    // The largest face of the oriented bounding box towards the viewer: the view along the
+    // smallest principal axis, onto the side the polygons face, the middle axis up and the
+    // largest across the screen.
     Vector normal = axes[2];
-    const Vector facing = FacingDirection(mesh);
-    if (Dot(facing, normal) < 0.0)
+    if (Dot(FacingDirection(mesh), normal) < 0.0)
     {
       normal = { { -normal[0], -normal[1], -normal[2] } };
     }
-    const double tilt = std::tan(vtkMath::RadiansFromDegrees(30.0));
-    view.Direction = Normalized({ { -normal[0] - tilt * axes[1][0], -normal[1] - tilt * axes[1][1],
-      -normal[2] - tilt * axes[1][2] } });
+    view.Direction = { { -normal[0], -normal[1], -normal[2] } };
+    view.Up = axes[1];
   }
-  // Up: the middle principal axis (the part's width then runs across the screen), or the
-  // largest when the view looks along the middle one.
-  const Vector upCandidate = std::abs(Dot(axes[1], view.Direction)) < 0.95 ? axes[1] : axes[0];
-  view.Up = Perpendicular(upCandidate, view.Direction);
   view.Right = Cross(view.Direction, view.Up);
+  return view;
+}
+
+namespace
+{
+
+ViewFrame ComputeView(vtkPolyData* mesh, const Options& options)
+{
+  Vector mean;
+  PrincipalAxes(mesh->GetPoints(), mean);
+  const ViewAxes axes = ChooseViewAxes(mesh, options);
+  ViewFrame view;
+  view.Direction = axes.Direction;
+  view.Up = axes.Up;
+  view.Right = axes.Right;
 
   double range[2][2] = { { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX }, { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX } };
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
@@ -370,19 +389,60 @@ struct Canvas
   }
 };
 
+// The largest font size, at most @p size, at which @p text set in @p property fits in
+// @p width x @p height pixels (window DPI 72, VTK's default).
+int FittingFontSize(const std::string& text, vtkTextProperty* property, int size, int width,
+  int height)
+{
+  vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
+  if (!renderer)
+  {
+    return size;
+  }
+  vtkNew<vtkTextProperty> probe;
+  probe->ShallowCopy(property);
+  for (; size > 6; --size)
+  {
+    probe->SetFontSize(size);
+    int box[4];
+    if (!renderer->GetBoundingBox(probe, text, box, 72))
+    {
+      return size;
+    }
+    if (box[1] - box[0] + 1 <= width && box[3] - box[2] + 1 <= height)
+    {
+      break;
+    }
+  }
+  return size;
+}
+
 void AddMesh(
   vtkRenderer* renderer, vtkPolyData* mesh, const char* array, vtkLookupTable* lut, bool lit)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(mesh);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  if (!array)
+  {
+    // Plain shading: one light grey, lit by the camera's headlight, a little gloss so that
+    // waviness shows.
+    mapper->ScalarVisibilityOff();
+    actor->GetProperty()->SetColor(0.75, 0.75, 0.72);
+    actor->GetProperty()->SetAmbient(0.08);
+    actor->GetProperty()->SetDiffuse(0.8);
+    actor->GetProperty()->SetSpecular(0.25);
+    actor->GetProperty()->SetSpecularPower(25.0);
+    renderer->AddActor(actor);
+    return;
+  }
   mapper->SetLookupTable(lut);
   mapper->SetScalarModeToUsePointFieldData();
   mapper->SelectColorArray(array);
   mapper->SetUseLookupTableScalarRange(true);
   mapper->SetInterpolateScalarsBeforeMapping(true);
   mapper->ScalarVisibilityOn();
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
   if (lit)
   {
     actor->GetProperty()->SetAmbient(0.4);
@@ -408,8 +468,11 @@ vtkRenderer* AddTitledView(Canvas& canvas, double x0, double y0, double x1, doub
   vtkRenderer* label = canvas.AddRenderer(x0, y1 - strip, x1, y1);
   vtkNew<vtkTextActor> title;
   title->SetInput(text.c_str());
-  title->GetTextProperty()->SetFontSize(fontSize);
   title->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+  // Smaller when a long title would not fit in its strip, 4 % of the width kept free.
+  title->GetTextProperty()->SetFontSize(FittingFontSize(text, title->GetTextProperty(), fontSize,
+    static_cast<int>(0.96 * (x1 - x0) * canvas.Width),
+    static_cast<int>(strip * canvas.Height)));
   title->GetTextProperty()->SetJustificationToCentered();
   title->GetTextProperty()->SetVerticalJustificationToCentered();
   title->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -419,13 +482,16 @@ vtkRenderer* AddTitledView(Canvas& canvas, double x0, double y0, double x1, doub
   return canvas.AddRenderer(x0, y0, x1, y1 - strip);
 }
 
-// A horizontal colour bar with its title above it, filling @p renderer's viewport.
-void AddScalarBar(
-  vtkRenderer* renderer, vtkLookupTable* lut, const std::string& title, int fontSize)
+// A horizontal colour bar with its title above it, filling @p renderer's viewport of
+// @p width x @p height pixels.
+void AddScalarBar(vtkRenderer* renderer, vtkLookupTable* lut, const std::string& title,
+  int fontSize, int width, int height)
 {
   vtkNew<vtkTextActor> caption;
   caption->SetInput(title.c_str());
-  caption->GetTextProperty()->SetFontSize(fontSize);
+  // The title in the top third of the strip, 4 % of the width kept free.
+  caption->GetTextProperty()->SetFontSize(FittingFontSize(title, caption->GetTextProperty(),
+    fontSize, static_cast<int>(0.96 * width), static_cast<int>(0.3 * height)));
   caption->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
   caption->GetTextProperty()->SetJustificationToCentered();
   caption->GetTextProperty()->SetVerticalJustificationToTop();
@@ -531,7 +597,8 @@ bool RenderPair(const std::string& path, const Options& options, const ViewFrame
   if (bar > 0.0)
   {
     vtkRenderer* renderer = canvas.AddRenderer(0.0, 0.0, 1.0, bar);
-    AddScalarBar(renderer, lut, barTitle, canvas.FontSize(0.024));
+    AddScalarBar(renderer, lut, barTitle, canvas.FontSize(0.024), canvas.Width,
+      static_cast<int>(bar * canvas.Height));
   }
   return SavePNG(canvas.Window, path, error);
 }
@@ -633,8 +700,11 @@ bool RenderConvergence(
   chart->SetTitle("Displacement from the input per iteration");
   chart->GetTitleProperties()->SetFontSize(fontSize + 2);
   chart->SetShowLegend(true);
+  // The legend outside the plot, below the axis title, not over the curves: the plot keeps
+  // the image's width.
+  chart->GetLegend()->SetInline(false);
   chart->GetLegend()->GetLabelProperties()->SetFontSize(fontSize);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::CENTER);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::BOTTOM);
   struct Series
   {
@@ -678,6 +748,25 @@ bool RenderConvergence(
   const vtkIdType rows = table->GetNumberOfRows();
   bottom->SetBehavior(vtkAxis::FIXED);
   bottom->SetRange(0.5, rows + 0.5);
+  // Whole iterations only: every one, or every 2nd, 5th, 10th, ... up to about 12 ticks.
+  vtkIdType step = 1;
+  for (const vtkIdType candidate : { 1, 2, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000 })
+  {
+    step = candidate;
+    if (rows / candidate <= 12)
+    {
+      break;
+    }
+  }
+  vtkNew<vtkDoubleArray> ticks;
+  vtkNew<vtkStringArray> tickLabels;
+  // The first iteration too, so that the axis reads from its start.
+  for (vtkIdType i = step > 1 ? 1 : step; i <= rows; i = (i == 1 && step > 1) ? step : i + step)
+  {
+    ticks->InsertNextValue(static_cast<double>(i));
+    tickLabels->InsertNextValue(std::to_string(i));
+  }
+  bottom->SetCustomTickPositions(ticks, tickLabels);
   left->SetBehavior(vtkAxis::FIXED);
   double top = 0.0;
   if (vtkDataArray* max = vtkDataArray::SafeDownCast(table->GetColumnByName("MaxDisplacement")))
@@ -685,6 +774,11 @@ bool RenderConvergence(
     top = max->GetRange()[1];
   }
   left->SetRange(0.0, top > 0.0 ? 1.08 * top : 1.0);
+  // A margin below, so that the legend does not touch the image's edge.
+  const float margin = static_cast<float>(std::max(4, options.ImageHeight / 80));
+  chart->SetAutoSize(false);
+  chart->SetSize(vtkRectf(0.0f, margin, static_cast<float>(options.ImageWidth) - margin,
+    static_cast<float>(options.ImageHeight) - margin));
   view->GetScene()->AddItem(chart);
   return SavePNG(view->GetRenderWindow(), path, error);
 }
@@ -861,6 +955,14 @@ bool WritePage(const std::string& path, const Options& o, const ReportData& d, c
          << "</td><td class=\"n\">" << Number(f.SmoothedError.Max) << "</td></tr>\n</table>\n";
   }
 
+  html << "<h2>Shaded</h2>\n<figure><img src=\"shaded.png\" width=\"" << o.ImageWidth
+       << "\" height=\"" << o.ImageHeight << "\" alt=\"shaded input and smoothed mesh\">\n"
+       << "<figcaption>Input and smoothed mesh, plainly shaded with one light from the viewer, "
+       << "seen with the camera of every view here: "
+       << (o.HasView ? "along the direction given with --view"
+                     : "along the part's thinnest principal axis, its middle axis up")
+       << ". Noise shows as mottling, waviness as soft bands."
+       << "</figcaption></figure>\n";
   html << "<h2>Mean curvature</h2>\n<figure><img src=\"curvature.png\" width=\"" << o.ImageWidth
        << "\" height=\"" << o.ImageHeight << "\" alt=\"mean curvature\">\n<figcaption>Absolute "
        << "mean curvature |H| from the " << f.CurvatureName << ", on one logarithmic colour "
@@ -950,6 +1052,72 @@ bool CurvatureFigure(const std::string& path, const Options& options, const Repo
     "Absolute mean curvature |H|", error);
 }
 
+// @p mesh with area-weighted vertex normals of its polygons, for smooth shading: the noise
+// shows as mottling, and the smoothed mesh is shaded from its own positions.
+vtkSmartPointer<vtkPolyData> WithVertexNormals(vtkPolyData* mesh)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::vector<double> sums(static_cast<size_t>(3 * n), 0.0);
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    Vector first, a, b, area = { { 0.0, 0.0, 0.0 } };
+    mesh->GetPoint(ids[0], first.data());
+    for (vtkIdType k = 1; k + 1 < npts; ++k)
+    {
+      mesh->GetPoint(ids[k], a.data());
+      mesh->GetPoint(ids[k + 1], b.data());
+      const Vector t = Cross({ { a[0] - first[0], a[1] - first[1], a[2] - first[2] } },
+        { { b[0] - first[0], b[1] - first[1], b[2] - first[2] } });
+      for (int c = 0; c < 3; ++c)
+      {
+        area[c] += t[c];
+      }
+    }
+    if (!std::isfinite(area[0] + area[1] + area[2]))
+    {
+      continue;
+    }
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        sums[3 * ids[k] + c] += area[c];
+      }
+    }
+  }
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    Vector v = { { sums[3 * i], sums[3 * i + 1], sums[3 * i + 2] } };
+    if (vtkMath::Normalize(v.data()) == 0.0)
+    {
+      v = { { 0.0, 0.0, 1.0 } };
+    }
+    normals->SetTuple(i, v.data());
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->CopyStructure(mesh);
+  result->GetPointData()->SetNormals(normals);
+  return result;
+}
+
+// The plain shaded pair: input and smoothed under one light and one camera.
+bool ShadedFigure(const std::string& path, const Options& options, const ReportData& data,
+  const ViewFrame& view, std::string& error)
+{
+  auto input = WithVertexNormals(data.Input);
+  auto smoothed = WithVertexNormals(data.Smoothed);
+  vtkPolyData* meshes[2] = { input, smoothed };
+  const std::string titles[2] = { "Input", "Smoothed" };
+  return RenderPair(path, options, view, meshes, titles, nullptr, nullptr, true, "", error);
+}
+
 // Reflection lines seen along the view direction, light lines across the screen.
 bool ReflectionFigure(const std::string& path, const Options& options, const ReportData& data,
   const ViewFrame& view, PageFigures& figures, std::string& error)
@@ -975,8 +1143,8 @@ bool DisplacementFigure(const std::string& path, const Options& options, const R
   Canvas canvas(options.ImageWidth, options.ImageHeight);
   double aspect;
   vtkRenderer* renderer = AddTitledView(canvas, 0.0, ColourBarFraction, 1.0, 1.0,
-    "Smoothed, coloured by displacement (mean " + Number(figures.Moved.Mean, 3) + ", max " +
-      Number(figures.Moved.Max, 3) + ")",
+    "Smoothed: displacement, mean " + Number(figures.Moved.Mean, 3) + ", max " +
+      Number(figures.Moved.Max, 3),
     aspect);
   vtkNew<vtkCamera> camera;
   PlaceCamera(camera, view, aspect, 1.04);
@@ -984,7 +1152,8 @@ bool DisplacementFigure(const std::string& path, const Options& options, const R
   AddMesh(renderer, moved, "DisplacementMagnitude", lut, true);
   renderer->ResetCameraClippingRange();
   AddScalarBar(canvas.AddRenderer(0.0, 0.0, 1.0, ColourBarFraction), lut,
-    "Displacement |smoothed - input| (red: the 1 % that moved most)", canvas.FontSize(0.024));
+    "Displacement |smoothed - input| (red: the 1 % that moved most)", canvas.FontSize(0.024),
+    canvas.Width, static_cast<int>(ColourBarFraction * canvas.Height));
   return SavePNG(canvas.Window, path, error);
 }
 
@@ -992,7 +1161,8 @@ bool DisplacementFigure(const std::string& path, const Options& options, const R
 bool WriteFigures(const std::function<std::string(const char*)>& file, const Options& options,
   const ReportData& data, const ViewFrame& view, PageFigures& figures, std::string& error)
 {
-  if (!CurvatureFigure(file("curvature.png"), options, data, view, figures, error) ||
+  if (!ShadedFigure(file("shaded.png"), options, data, view, error) ||
+    !CurvatureFigure(file("curvature.png"), options, data, view, figures, error) ||
     !ReflectionFigure(file("reflection.png"), options, data, view, figures, error) ||
     !DisplacementFigure(file("displacement.png"), options, data, view, figures, error))
   {

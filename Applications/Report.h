@@ -9,6 +9,7 @@
 
 #include "vtkType.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,23 @@ struct ReportData
   int Threads = 1;
   std::string Backend;
 };
+
+/// The camera's axes: the direction of view (from the eye into the scene), up and right.
+struct ViewAxes
+{
+  std::array<double, 3> Direction;
+  std::array<double, 3> Up;
+  std::array<double, 3> Right;
+};
+
+/**
+ * The camera of every view of the report. Automatic: the mesh's principal axes (of its points)
+ * with the largest face of its oriented bounding box towards the viewer: the view along the
+ * smallest axis, onto the side its polygons face, the middle axis up and the largest across
+ * the screen. With --view, along that direction, the middle axis up (the largest when the view
+ * is nearly along the middle one).
+ */
+ViewAxes ChooseViewAxes(vtkPolyData* mesh, const Options& options);
 
 /// Whether off-screen rendering can work here; otherwise @p error says why.
 bool CanRender(std::string& error);

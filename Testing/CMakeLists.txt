@@ -109,6 +109,20 @@ set_tests_properties("PolySmooth::CLI::ReportInvalidCells" PROPERTIES
   PASS_REGULAR_EXPRESSION "report written"
   FAIL_REGULAR_EXPRESSION "FAILED")
 
+# The report's automatic camera, a unit test on the report's sources (no display needed).
+add_executable(TestReportCamera CLI/TestReportCamera.cxx
+  "${_polysmooth_app}/Report.cxx" "${_polysmooth_app}/Console.cxx"
+  "${_polysmooth_app}/CommandLine.cxx" "${_polysmooth_app}/OutputFile.cxx"
+  "${_polysmooth_app}/DisplayCheck.cxx")
+target_include_directories(TestReportCamera PRIVATE "${_polysmooth_app}")
+target_link_libraries(TestReportCamera PRIVATE ${_polysmooth_report_libraries})
+target_compile_definitions(TestReportCamera PRIVATE ${_polysmooth_report_definitions})
+vtk_module_autoinit(TARGETS TestReportCamera MODULES ${_polysmooth_report_modules})
+add_test(NAME "PolySmooth::CLI::ReportCamera" COMMAND "$<TARGET_FILE:TestReportCamera>")
+set_tests_properties("PolySmooth::CLI::ReportCamera" PROPERTIES
+  PASS_REGULAR_EXPRESSION "camera checks passed"
+  FAIL_REGULAR_EXPRESSION "FAILED")
+
 # Not in the sanitizer build: the example it builds against the installed prefix is not
 # instrumented, and the sanitizer runtime must come first in a process (cmake/PolySmoothSanitize.cmake).
 if (NOT POLYSMOOTH_SANITIZE)

@@ -19,7 +19,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 from polysmooth_cli_testing import Checker, arguments, read_mesh, run
 
-IMAGES = ("curvature.png", "reflection.png", "displacement.png", "convergence.png")
+IMAGES = ("shaded.png", "curvature.png", "reflection.png", "displacement.png", "convergence.png")
 # vtkImageDifference's thresholded error of the displacement map against the baseline (the Auto
 # preset's). The same run gives 0; the paper preset's smoothing gives 404, Auto with the narrow
 # kernel only (sigma 1.5) 50.
