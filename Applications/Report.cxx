@@ -6,6 +6,7 @@
 #include "Console.h"
 #include "OutputFile.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkActor.h"
 #include "vtkAxis.h"
 #include "vtkCamera.h"
@@ -19,6 +20,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkFieldData.h"
 #include "vtkLookupTable.h"
 #include "vtkMath.h"
 #include "vtkMeshCurvatures.h"
@@ -43,6 +45,7 @@
 #include "vtkTextProperty.h"
 #include "vtkTextRenderer.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVariant.h"
 #include "vtkVertexDisplacementFilter.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -860,24 +863,28 @@ std::string ParameterRows(const Options& o, const ReportData& d)
   { rows << "<tr><th>" << Escape(name) << "</th><td>" << Escape(value) << "</td></tr>\n"; };
   if (o.Preset == 2)
   {
-    // Auto: what it chose from the input.
-    const bool sharp = d.AutoBranch == vtkPolynomialSmoothingFilter::SHARP_BRANCH;
+    // Auto: what it chose from the input, as its output says it.
+    const AutoChoice& a = d.Auto;
+    const bool sharp = a.Branch == vtkPolynomialSmoothingFilter::SHARP_BRANCH;
     row("Preset", "auto (every setting from the input)");
-    row("Estimated noise", Number(d.EstimatedNoiseLevel) + " mean edge lengths (median fit "
-        "residual)");
-    row("Branch kept",
-      (sharp ? "sharp (the robust preset: filtered normals (" +
-              std::to_string(d.AutoSharpFilteringPasses) +
-              " passes, then 5 an iteration), creases kept, order 2, width 6 to 3 rings, 20 "
-              "iterations, erosion 5 degrees widening to 20)"
-            : "smooth (fits to the input: order 2, " +
-              std::string(d.AutoKernelWidth > 2.75 ? "9" : "5") + " rings, Gaussian weights of " +
-              Number(d.AutoKernelWidth) +
-              " mean edge lengths, feature angle 45 degrees, 4 + 1 iterations)") +
-        (d.AutoOtherBranchWeight <= 0.0 ? std::string()
-            : "; " +
-              std::string(d.AutoOtherBranchWeight > 0.125 ? "a quarter" : "one sixteenth") +
-              " of the other branch mixed in"));
+    row("Estimated noise", Number(a.NoiseLevel) + " mean edge lengths (median fit residual)");
+    std::string branch = a.Branch == vtkPolynomialSmoothingFilter::SMOOTH_BRANCH
+      ? "smooth (fits to the input's positions)"
+      : sharp ? "sharp (the robust preset: filtered normals (" +
+          std::to_string(d.AutoSharpFilteringPasses) + " passes, then 5 an iteration), creases kept)"
+              : "none (no iteration was run)";
+    if (a.OtherBranchWeight > 0.0)
+    {
+      branch += "; " + Number(a.OtherBranchWeight) + " of the other branch mixed in";
+    }
+    row("Branch kept", branch);
+    if (std::isfinite(a.KernelWidth) && a.KernelWidth > 0.0)
+    {
+      row("Smooth branch kernel",
+        "Gaussian weights of sigma " + Number(a.KernelWidth) + " mean edge lengths");
+    }
+    row("Widths (rings), iteration by iteration",
+      a.Widths.empty() ? std::string("none") : DescribeWidths(a.Widths));
     row("Residual covariance (smooth, sharp)",
       Number(d.SmoothBranchCovariance) + ", " + Number(d.SharpBranchCovariance) +
         " square mean edge lengths");
@@ -886,6 +893,15 @@ std::string ParameterRows(const Options& o, const ReportData& d)
         " square mean edge lengths; the smooth branch is kept when its covariance is nearer 0 "
         "and its energy the smaller");
     row("Iterations run", std::to_string(d.IterationsRun));
+    std::string fields;
+    for (const auto& field : a.Fields)
+    {
+      fields += (fields.empty() ? "" : "; ") + field.first + " = " + field.second;
+    }
+    if (!fields.empty())
+    {
+      row("Field data of the output", fields);
+    }
     row("Boundary vertices", "smoothed along the border");
     row("Threads", std::to_string(d.Threads) + " (" + d.Backend + " SMP backend)");
     return rows.str();
@@ -1226,6 +1242,143 @@ bool WriteReport(const std::string& directory, const Options& options, const Rep
   const bool written = WriteFigures(file, options, valid, view, figures, error);
   Console::Get().UnmuteVTKWarnings();
   return written;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+
+// The value of a field array as text: its first tuple, components named where they have names.
+std::string FieldValue(vtkAbstractArray* array)
+{
+  const int components = array->GetNumberOfComponents();
+  if (array->GetNumberOfTuples() < 1 || components < 1)
+  {
+    return "(empty)";
+  }
+  vtkDataArray* numbers = vtkDataArray::SafeDownCast(array);
+  std::string text;
+  for (int c = 0; c < components; ++c)
+  {
+    const char* name = array->GetComponentName(c);
+    std::string value = numbers ? Number(numbers->GetComponent(0, c))
+                                : array->GetVariantValue(c).ToString();
+    if (numbers && numbers->GetDataType() != VTK_FLOAT && numbers->GetDataType() != VTK_DOUBLE)
+    {
+      value = std::to_string(static_cast<long long>(numbers->GetComponent(0, c)));
+    }
+    text += (c ? ", " : "") + (name && *name ? std::string(name) + " " : std::string()) + value;
+  }
+  if (components > 1)
+  {
+    text = "(" + text + ")";
+  }
+  if (array->GetNumberOfTuples() > 1)
+  {
+    text += " and " + std::to_string(array->GetNumberOfTuples() - 1) + " more tuples";
+  }
+  return text;
+}
+
+double FieldNumber(vtkFieldData* fields, const char* name)
+{
+  vtkDataArray* array = fields ? fields->GetArray(name) : nullptr;
+  return array && array->GetNumberOfTuples() > 0 ? array->GetComponent(0, 0)
+                                                 : std::numeric_limits<double>::quiet_NaN();
+}
+
+}
+
+AutoChoice ReadAutoChoice(vtkPolynomialSmoothingFilter* filter)
+{
+  AutoChoice choice;
+  choice.NoiseLevel = choice.KernelWidth = choice.OtherBranchWeight =
+    std::numeric_limits<double>::quiet_NaN();
+  vtkPolyData* output = filter ? filter->GetOutput() : nullptr;
+  vtkFieldData* fields = output ? output->GetFieldData() : nullptr;
+  if (!fields || !fields->GetArray("AutoBranch"))
+  {
+    return choice;
+  }
+  choice.Ran = true;
+  choice.Branch = static_cast<int>(FieldNumber(fields, "AutoBranch"));
+  choice.NoiseLevel = FieldNumber(fields, "EstimatedNoiseLevel");
+  choice.OtherBranchWeight = FieldNumber(fields, "AutoOtherBranchWeight");
+  choice.KernelWidth = FieldNumber(fields, "AutoKernelWidth");
+  if (!std::isfinite(choice.KernelWidth))
+  {
+    choice.KernelWidth = filter->GetAutoKernelWidth();
+  }
+  vtkTable* table = filter->GetConvergenceTable();
+  if (table && table->GetColumnByName("Width"))
+  {
+    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+    {
+      choice.Widths.push_back(static_cast<int>(table->GetValueByName(r, "Width").ToDouble()));
+    }
+  }
+  choice.Iterations = filter->GetNumberOfIterationsRun();
+  for (int a = 0; a < fields->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = fields->GetAbstractArray(a);
+    const std::string name = array && array->GetName() ? array->GetName() : "";
+    if (name.compare(0, 4, "Auto") == 0 || name == "EstimatedNoiseLevel" ||
+      name == "ResidualCovariance" || name == "ResidualEnergy")
+    {
+      std::string value = FieldValue(array);
+      if (name == "AutoBranch")
+      {
+        value += choice.Branch == vtkPolynomialSmoothingFilter::SMOOTH_BRANCH ? " (smooth)"
+          : choice.Branch == vtkPolynomialSmoothingFilter::SHARP_BRANCH       ? " (sharp)"
+                                                                              : " (none)";
+      }
+      choice.Fields.emplace_back(name, value);
+    }
+  }
+  return choice;
+}
+
+std::string DescribeWidths(const std::vector<int>& widths)
+{
+  std::string text;
+  for (size_t i = 0; i < widths.size();)
+  {
+    size_t j = i;
+    while (j < widths.size() && widths[j] == widths[i])
+    {
+      ++j;
+    }
+    text += (text.empty() ? "" : ", ") + std::to_string(widths[i]) +
+      (j - i > 1 ? " x" + std::to_string(j - i) : std::string());
+    i = j;
+  }
+  return text;
+}
+
+std::string DescribeAutoChoice(const AutoChoice& choice)
+{
+  std::ostringstream text;
+  text << "noise " << Number(choice.NoiseLevel, 3) << " mean edge lengths; ";
+  const bool smooth = choice.Branch == vtkPolynomialSmoothingFilter::SMOOTH_BRANCH;
+  const bool sharp = choice.Branch == vtkPolynomialSmoothingFilter::SHARP_BRANCH;
+  if (!smooth && !sharp)
+  {
+    text << "no branch kept (no iteration run)";
+    return text.str();
+  }
+  text << (smooth ? "smooth" : "sharp (robust preset)") << " branch kept, "
+       << choice.Iterations << " iterations at widths " << DescribeWidths(choice.Widths);
+  if (std::isfinite(choice.KernelWidth) && choice.KernelWidth > 0.0)
+  {
+    text << "; smooth branch kernel sigma " << Number(choice.KernelWidth, 3)
+         << " mean edge lengths";
+  }
+  if (choice.OtherBranchWeight > 0.0)
+  {
+    text << "; " << Number(choice.OtherBranchWeight, 3) << " of the "
+         << (smooth ? "sharp" : "smooth") << " branch mixed in";
+  }
+  return text.str();
 }
 
 }

@@ -11,13 +11,40 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkPolyData;
+class vtkPolynomialSmoothingFilter;
 class vtkTable;
 
 namespace polysmooth_cli
 {
+
+/// What the Auto preset chose in a run, as the filter's output says it: its field data and
+/// convergence table (and the kernel width from the filter when the field data lacks it).
+struct AutoChoice
+{
+  bool Ran = false; // the output holds the Auto preset's field data
+  double NoiseLevel; // mean edge lengths; NaN when not given
+  int Branch = 0;    // vtkPolynomialSmoothingFilter::SMOOTH_BRANCH or SHARP_BRANCH
+  double KernelWidth; // the smooth branch's Gaussian sigma, mean edge lengths; NaN when unknown
+  double OtherBranchWeight; // NaN when not given
+  std::vector<int> Widths; // of the iterations of the branch kept, from the convergence table
+  int Iterations = 0;
+  /// Every field array of the output named Auto*, and the figures Auto writes beside them
+  /// (EstimatedNoiseLevel, ResidualCovariance, ResidualEnergy), as name and value text.
+  std::vector<std::pair<std::string, std::string>> Fields;
+};
+
+/// Reads what @p filter's last run of the Auto preset chose; Ran is false after another preset.
+AutoChoice ReadAutoChoice(vtkPolynomialSmoothingFilter* filter);
+
+/// The choice in one line: "noise 0.05 mean edge lengths; smooth branch kept: ...".
+std::string DescribeAutoChoice(const AutoChoice& choice);
+
+/// "9 x4, 2": the widths in order, repeats counted.
+std::string DescribeWidths(const std::vector<int>& widths);
 
 /// What the report shows, besides the options.
 struct ReportData
@@ -41,6 +68,7 @@ struct ReportData
   int AutoSharpFilteringPasses = 0; // the sharp branch's first-iteration filtering passes
   double AutoOtherBranchWeight = 0.0; // the share of the other branch mixed in
   double AutoKernelWidth = 0.0; // the smooth branch's Gaussian sigma, mean edge lengths
+  AutoChoice Auto; // the same, as the output says it, with the field data
   double MeanEdgeLength = 0.0;
   double Seconds = 0.0;
   int Threads = 1;

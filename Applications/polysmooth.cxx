@@ -441,6 +441,7 @@ bool Report(const Options& options, const Plan& plan, vtkPolyData* input, vtkPol
   data.AutoSharpFilteringPasses = smoother->GetAutoSharpFilteringPasses();
   data.AutoOtherBranchWeight = smoother->GetAutoOtherBranchWeight();
   data.AutoKernelWidth = smoother->GetAutoKernelWidth();
+  data.Auto = polysmooth_cli::ReadAutoChoice(smoother);
   data.MeanEdgeLength = MeanEdgeLength(smoother->GetOutput());
   data.Seconds = seconds;
   data.Threads = threads;
@@ -585,6 +586,20 @@ int Run(int argc, char* argv[])
     return Failure;
   }
   vtkTable* convergence = smoother->GetConvergenceTable();
+  const polysmooth_cli::AutoChoice choice = polysmooth_cli::ReadAutoChoice(smoother);
+  if (choice.Ran)
+  {
+    console.Print("auto: " + polysmooth_cli::DescribeAutoChoice(choice));
+    std::string fields;
+    for (const auto& field : choice.Fields)
+    {
+      fields += (fields.empty() ? "" : ", ") + field.first + " = " + field.second;
+    }
+    if (!fields.empty())
+    {
+      console.Print("auto: " + fields);
+    }
+  }
   if (convergence && convergence->GetNumberOfRows() > 0)
   {
     console.Print(ConvergenceText(convergence));

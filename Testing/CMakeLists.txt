@@ -73,6 +73,7 @@ polysmooth_cli_test(RoundTrip)
 polysmooth_cli_test(BadInput DISPLAY)
 polysmooth_cli_test(MatchesFilter)
 polysmooth_cli_test(Progress)
+polysmooth_cli_test(Messages)
 polysmooth_cli_test(Report DISPLAY
   ARGS --baseline-dir "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
 polysmooth_cli_test(HostileInput)
