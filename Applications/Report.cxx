@@ -203,10 +203,12 @@ std::array<Vector, 3> PrincipalAxes(vtkPoints* points, Vector& mean)
   return axes;
 }
 
-// The sum of the area vectors of the polygons: where the surface faces, as a whole.
-Vector FacingDirection(vtkPolyData* mesh)
+// The sum of the area vectors of the polygons: where the surface faces, as a whole; @p area
+// receives the sum of their lengths (twice the area).
+Vector FacingDirection(vtkPolyData* mesh, double& area)
 {
   Vector sum = { { 0.0, 0.0, 0.0 } };
+  area = 0.0;
   vtkCellArray* polys = mesh->GetPolys();
   vtkIdType npts;
   const vtkIdType* ids;
@@ -220,13 +222,14 @@ Vector FacingDirection(vtkPolyData* mesh)
       mesh->GetPoint(ids[k + 1], b.data());
       const Vector e1 = { { a[0] - first[0], a[1] - first[1], a[2] - first[2] } };
       const Vector e2 = { { b[0] - first[0], b[1] - first[1], b[2] - first[2] } };
-      const Vector area = Cross(e1, e2);
-      if (std::isfinite(area[0] + area[1] + area[2]))
+      const Vector triangle = Cross(e1, e2);
+      if (std::isfinite(triangle[0] + triangle[1] + triangle[2]))
       {
         for (int c = 0; c < 3; ++c)
         {
-          sum[c] += area[c];
+          sum[c] += triangle[c];
         }
+        area += vtkMath::Norm(triangle.data());
       }
     }
   }
@@ -252,8 +255,11 @@ ViewAxes ChooseViewAxes(vtkPolyData* mesh, const Options& options)
     // The largest face of the oriented bounding box towards the viewer: the view along the
     // smallest principal axis, onto the side the polygons face, the middle axis up and the
     // largest across the screen.
+    // A closed surface faces no side (its area vectors cancel): the axis's own sign then.
     Vector normal = axes[2];
-    if (Dot(FacingDirection(mesh), normal) < 0.0)
+    double area;
+    const double facing = Dot(FacingDirection(mesh, area), normal);
+    if (facing < -1e-9 * area)
     {
       normal = { { -normal[0], -normal[1], -normal[2] } };
     }

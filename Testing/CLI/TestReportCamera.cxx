@@ -1,7 +1,8 @@
 // The report's automatic camera (ChooseViewAxes): on an elongated box turned out of the
 // coordinate axes, the view looks along its thinnest axis, up is its middle axis and its
-// longest axis runs across the screen; on the box without one of its large faces, the view
-// looks onto the side the remaining surface faces; --view sets the direction. Exit 0 when every
+// longest axis runs across the screen, the view's sign set by the axis (a closed surface faces
+// no side); on the box without one of its large faces, the view looks onto the side the
+// remaining surface faces; --view sets the direction. Exit 0 when every
 // check holds, and "FAILED" on the first line that does not.
 #include "CommandLine.h"
 #include "Report.h"
@@ -120,6 +121,16 @@ int main()
     Expect(AbsCosine(view.Direction, z) > 0.999, "closed box: the view is along the thinnest axis");
     Expect(AbsCosine(view.Up, y) > 0.999, "closed box: up is the middle axis");
     Expect(AbsCosine(view.Right, x) > 0.999, "closed box: the longest axis is across the screen");
+    // A closed surface faces no side: the view is along the thinnest axis signed with its
+    // largest component positive, from the eye into the scene reversed, the same every run.
+    int largest = 0;
+    for (int k = 1; k < 3; ++k)
+    {
+      largest = std::abs(z[k]) > std::abs(z[largest]) ? k : largest;
+    }
+    const Vector signedAxis = z[largest] > 0.0 ? z : Scaled(z, -1.0);
+    Expect(vtkMath::Dot(view.Direction.data(), signedAxis.data()) < -0.999,
+      "closed box: the view along the thinnest axis, signed as the axis, not by rounding");
     Vector right;
     vtkMath::Cross(view.Direction.data(), view.Up.data(), right.data());
     Expect(vtkMath::Dot(right.data(), view.Right.data()) > 0.999,
