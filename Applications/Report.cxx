@@ -1298,8 +1298,6 @@ double FieldNumber(vtkFieldData* fields, const char* name)
 AutoChoice ReadAutoChoice(vtkPolynomialSmoothingFilter* filter)
 {
   AutoChoice choice;
-  choice.NoiseLevel = choice.KernelWidth = choice.OtherBranchWeight =
-    std::numeric_limits<double>::quiet_NaN();
   vtkPolyData* output = filter ? filter->GetOutput() : nullptr;
   vtkFieldData* fields = output ? output->GetFieldData() : nullptr;
   if (!fields || !fields->GetArray("AutoBranch"))

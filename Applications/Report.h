@@ -10,6 +10,7 @@
 #include "vtkType.h"
 
 #include <array>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,10 +27,11 @@ namespace polysmooth_cli
 struct AutoChoice
 {
   bool Ran = false; // the output holds the Auto preset's field data
-  double NoiseLevel; // mean edge lengths; NaN when not given
+  double NoiseLevel = std::numeric_limits<double>::quiet_NaN(); // mean edge lengths
   int Branch = 0;    // vtkPolynomialSmoothingFilter::SMOOTH_BRANCH or SHARP_BRANCH
-  double KernelWidth; // the smooth branch's Gaussian sigma, mean edge lengths; NaN when unknown
-  double OtherBranchWeight; // NaN when not given
+  // The smooth branch's Gaussian sigma, mean edge lengths.
+  double KernelWidth = std::numeric_limits<double>::quiet_NaN();
+  double OtherBranchWeight = std::numeric_limits<double>::quiet_NaN();
   std::vector<int> Widths; // of the iterations of the branch kept, from the convergence table
   int Iterations = 0;
   /// Every field array of the output named Auto*, and the figures Auto writes beside them
