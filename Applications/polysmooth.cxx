@@ -119,12 +119,13 @@ struct ProgressState
   vtkIdType Points;
   bool Auto;
   vtkSmartPointer<vtkPolynomialSmoothingFilter> Sharp; // the robust preset's schedule, not run
+  int BarCells = 20;                                   // the bar's width so far
 };
 
 struct ProgressLine
 {
   double Fraction = 0.0; // of the whole run, 0 to 1
-  std::string Stage;     // "iteration 3/10", "smooth branch iteration 2/5", ...
+  std::string Stage;     // "iteration 3/10", "smooth branch 2/5", "sharp branch 7/20"
   int Width = 0;         // of the last iteration done; 0 before the first
   int Done = 0;          // iterations done in the whole run
 };
@@ -159,7 +160,7 @@ ProgressLine DescribeProgress(const ProgressState& state, double progress)
     const int total = line.Fraction > 0.0 && rows > 0
       ? std::max(rows, static_cast<int>(std::lround(0.5 * rows / line.Fraction)))
       : rows;
-    line.Stage = "smooth branch iteration " + std::to_string(rows) + "/" + std::to_string(total);
+    line.Stage = "smooth branch " + std::to_string(rows) + "/" + std::to_string(total);
     line.Width = lastWidth();
     line.Done = rows;
     return line;
@@ -167,40 +168,52 @@ ProgressLine DescribeProgress(const ProgressState& state, double progress)
   const int total = state.Sharp->GetNumberOfIterations();
   const int done = std::max(0,
     std::min(total, static_cast<int>(std::lround(2.0 * (line.Fraction - 0.5) * total))));
-  line.Stage = "sharp branch iteration " + std::to_string(done) + "/" + std::to_string(total);
+  line.Stage = "sharp branch " + std::to_string(done) + "/" + std::to_string(total);
   line.Width = done > 0 ? state.Sharp->GetWidthOfIteration(done - 1) : 0;
   line.Done = rows + done;
   return line;
 }
 
-// The line in @p columns - 1 characters: the first field, then the bar (20 cells, fewer on a
-// narrow terminal, none below 5), then the other fields in order as long as they fit.
-std::string FitProgressLine(const std::vector<std::string>& fields, double fraction, int columns)
+// The line in @p columns - 1 characters: as many fields as fit, in order, beside a bar of 10 to
+// 20 cells; when not even the first field fits beside 10 cells, it alone with what bar fits
+// (none below 5 cells), cut to the width. @p cap, at most 20, is lowered to the bar's cells so
+// that the bar does not grow back and forth from one line to the next.
+std::string FitProgressLine(
+  const std::vector<std::string>& fields, double fraction, int columns, int& cap)
 {
-  const std::string::size_type room = static_cast<std::string::size_type>(std::max(1, columns - 1));
-  std::string text = fields.empty() ? std::string() : fields[0];
-  const std::string::size_type free = text.size() + 3 < room ? room - text.size() - 3 : 0;
-  const std::string::size_type cells = std::min<std::string::size_type>(20, free);
-  if (cells >= 5)
+  using Size = std::string::size_type;
+  const Size room = static_cast<Size>(std::max(1, columns - 1));
+  const auto bar = [fraction](Size cells) {
+    const Size filled =
+      std::min(cells, static_cast<Size>(std::lround(std::max(0.0, fraction) * cells)));
+    return "[" + std::string(filled, '#') + std::string(cells - filled, '.') + "] ";
+  };
+  for (Size count = fields.size(); count > 0; --count)
   {
-    const auto filled = std::min(
-      cells, static_cast<std::string::size_type>(std::lround(std::max(0.0, fraction) * cells)));
-    text = "[" + std::string(filled, '#') + std::string(cells - filled, '.') + "] " + text;
-  }
-  for (size_t f = 1; f < fields.size(); ++f)
-  {
-    if (text.size() + 2 + fields[f].size() > room)
+    std::string text;
+    for (Size f = 0; f < count; ++f)
     {
-      break;
+      text += (f ? ", " : "") + fields[f];
     }
-    text += ", " + fields[f];
+    if (text.size() + 3 + 10 <= room)
+    {
+      const Size cells = std::min<Size>(static_cast<Size>(std::max(10, std::min(20, cap))),
+        room - 3 - text.size());
+      cap = static_cast<int>(cells);
+      return bar(cells) + text;
+    }
+  }
+  std::string text = fields.empty() ? std::string() : fields[0];
+  if (text.size() + 3 + 5 <= room)
+  {
+    text = bar(room - 3 - text.size()) + text;
   }
   return text.substr(0, room);
 }
 
 void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
 {
-  const auto* state = static_cast<ProgressState*>(clientData);
+  auto* state = static_cast<ProgressState*>(clientData);
   const double elapsed = SecondsSince(state->Start);
   if (!callData || elapsed < 1.0 ||
     (!state->Auto && state->Filter->GetNumberOfIterations() <= 0))
@@ -227,7 +240,8 @@ void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
     rate << std::setprecision(3) << line.Done * state->Points / elapsed << " vertices/s";
     fields.push_back(rate.str());
   }
-  Console::Get().Progress(FitProgressLine(fields, line.Fraction, Console::Columns()));
+  Console::Get().Progress(
+    FitProgressLine(fields, line.Fraction, Console::Columns(), state->BarCells));
 }
 
 std::string ConvergenceText(vtkTable* table)

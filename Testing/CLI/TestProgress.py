@@ -12,7 +12,7 @@ import time
 
 from polysmooth_cli_testing import Checker, arguments, run
 
-BAR = re.compile(r"\[[#.]{20}\] iteration (\d+)/(\d+) +(\d+)%, [0-9.]+ s elapsed, [0-9.]+ s left")
+BAR = re.compile(r"\[[#.]{10,20}\] iteration (\d+)/(\d+) +(\d+)%, [0-9.]+ s elapsed, [0-9.]+ s left")
 
 
 def run_on_terminal(command, args, cwd, columns=None):
@@ -86,7 +86,7 @@ def progress_lines(terminal):
     """The progress lines the terminal received: the text between carriage returns, without
     the spaces that pad and clear them."""
     return [part.rstrip(" ") for part in re.split(r"[\r\n]", terminal)
-            if "iteration" in part]
+            if re.search(r"(iteration|branch) \d+/", part)]
 
 
 def check_narrow(check, args, options):
@@ -128,7 +128,7 @@ def check_auto(check, args, sample):
     for row in table:
         if len(row) == 7 and row[0].isdigit():
             widths[int(row[0])] = int(row[1])
-    smooth = [re.search(r"smooth branch iteration (\d+)/(\d+).*width (\d+)", line)
+    smooth = [re.search(r"smooth branch (\d+)/(\d+).*width (\d+)", line)
               for line in lines]
     smooth = [match for match in smooth if match]
     branch = [line for line in stdout.splitlines() if line.startswith("auto: noise ")]
@@ -142,9 +142,18 @@ def check_auto(check, args, sample):
             check.expect(widths.get(done) == width, "smooth branch iteration %d at width %d, "
                          "the table says %s" % (done, width, widths.get(done)))
     for line in lines:
-        check.expect(re.search(r"(smooth|sharp) branch iteration \d+/\d+", line),
+        check.expect(re.search(r"(smooth|sharp) branch \d+/\d+ +\d+%", line),
                      "an Auto progress line does not name its branch: %r" % line)
         check.expect(len(line) <= 199, "an Auto progress line is wider than the terminal")
+    # On 80 columns the Auto line keeps the time left and the width.
+    code, stdout, terminal, seconds = run_on_terminal(
+        args.polysmooth, [sample, "-o", "auto.vtp", "--no-report"], args.work, columns=80)
+    lines = progress_lines(terminal)
+    print("Auto on 80 columns, such as:\n  %s" % "\n  ".join(lines[::6]))
+    for line in lines:
+        check.expect(len(line) <= 79, "an Auto progress line is %d columns on 80" % len(line))
+        check.expect(re.search(r"s left, width \d+", line),
+                     "on 80 columns the Auto line lost the time left or the width: %r" % line)
 
 
 if __name__ == "__main__":
