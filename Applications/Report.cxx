@@ -253,9 +253,9 @@ ViewAxes ChooseViewAxes(vtkPolyData* mesh, const Options& options)
   else
   {
     // The largest face of the oriented bounding box towards the viewer: the view along the
-    // smallest principal axis, onto the side the polygons face, the middle axis up and the
+    // smallest principal axis, onto the side the polygons face (a closed surface faces no
+    // side, its area vectors cancel: the axis's own sign then), the middle axis up and the
     // largest across the screen.
-    // A closed surface faces no side (its area vectors cancel): the axis's own sign then.
     Vector normal = axes[2];
     double area;
     const double facing = Dot(FacingDirection(mesh, area), normal);
