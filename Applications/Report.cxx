@@ -769,8 +769,10 @@ bool RenderConvergence(
   }
   vtkNew<vtkDoubleArray> ticks;
   vtkNew<vtkStringArray> tickLabels;
-  // The first iteration too, so that the axis reads from its start.
-  for (vtkIdType i = step > 1 ? 1 : step; i <= rows; i = (i == 1 && step > 1) ? step : i + step)
+  // The first iteration too when the step leaves room for it, so that the axis reads from its
+  // start (1, 5, 10, ...; but 2, 4, 6, ...).
+  const bool first = step >= 5;
+  for (vtkIdType i = first ? 1 : step; i <= rows; i = (i == 1 && first) ? step : i + step)
   {
     ticks->InsertNextValue(static_cast<double>(i));
     tickLabels->InsertNextValue(std::to_string(i));
