@@ -75,11 +75,22 @@ std::string FindSample(const char* name)
   return std::string();
 }
 
+// The default output: NAME_smoothed.EXT in polysmooth-output/ of the current folder, as the
+// sample run's; never beside the input, which may lie in a source tree or a read-only folder.
 std::string DefaultOutput(const std::string& input)
 {
   const fs::path path(input);
-  return (path.parent_path() / (path.stem().string() + "_smoothed" + path.extension().string()))
+  return (fs::path("polysmooth-output") /
+    (path.stem().string() + "_smoothed" + path.extension().string()))
     .string();
+}
+
+// @p path made absolute and normalised, to tell the user where a file goes.
+std::string FullPath(const std::string& path)
+{
+  std::error_code code;
+  const fs::path full = fs::absolute(path, code);
+  return code ? path : full.lexically_normal().string();
 }
 
 bool SameFile(const std::string& a, const std::string& b)
@@ -96,46 +107,141 @@ std::string Format(double value, int digits = 4)
 }
 
 // The progress bar, once per iteration (vtkPolynomialSmoothingFilter reports progress at the
-// end of each), drawn once the run has taken a second: short runs print nothing more.
+// end of each), drawn once the run has taken a second: short runs print nothing more. It shows
+// the schedule the filter really runs, read from what the filter exposes while it runs: the
+// rows of its convergence table so far (one per iteration done, with its width) and its
+// progress. Auto runs a smooth branch (the first half of its progress, its rows in the table)
+// and then a sharp branch, the robust preset, in a filter of its own (the second half).
 struct ProgressState
 {
   vtkPolynomialSmoothingFilter* Filter;
   Clock::time_point Start;
   vtkIdType Points;
+  bool Auto;
+  vtkSmartPointer<vtkPolynomialSmoothingFilter> Sharp; // the robust preset's schedule, not run
+  int BarCells = 20;                                   // the bar's width so far
 };
+
+struct ProgressLine
+{
+  double Fraction = 0.0; // of the whole run, 0 to 1
+  std::string Stage;     // "iteration 3/10", "smooth branch 2/5", "sharp branch 7/20"
+  int Width = 0;         // of the last iteration done; 0 before the first
+  int Done = 0;          // iterations done in the whole run
+};
+
+ProgressLine DescribeProgress(const ProgressState& state, double progress)
+{
+  ProgressLine line;
+  line.Fraction = std::max(0.0, std::min(1.0, progress));
+  vtkTable* table = state.Filter->GetConvergenceTable();
+  const int rows = table ? static_cast<int>(table->GetNumberOfRows()) : 0;
+  const auto lastWidth = [table, rows]() {
+    return rows > 0 && table->GetColumnByName("Width")
+      ? static_cast<int>(table->GetValueByName(rows - 1, "Width").ToDouble())
+      : 0;
+  };
+  if (!state.Auto)
+  {
+    const int total = std::max(state.Filter->GetNumberOfIterations(), rows);
+    line.Stage = "iteration " + std::to_string(rows) + "/" + std::to_string(total);
+    line.Width = lastWidth();
+    line.Done = rows;
+    if (total > 0)
+    {
+      line.Fraction = static_cast<double>(rows) / total;
+    }
+    return line;
+  }
+  // Tolerance for the progress of the smooth branch's last row, exactly 0.5.
+  if (line.Fraction <= 0.5 + 1e-9)
+  {
+    // The smooth branch reports 0.5 x rows / its iterations after each row.
+    const int total = line.Fraction > 0.0 && rows > 0
+      ? std::max(rows, static_cast<int>(std::lround(0.5 * rows / line.Fraction)))
+      : rows;
+    line.Stage = "smooth branch " + std::to_string(rows) + "/" + std::to_string(total);
+    line.Width = lastWidth();
+    line.Done = rows;
+    return line;
+  }
+  const int total = state.Sharp->GetNumberOfIterations();
+  const int done = std::max(0,
+    std::min(total, static_cast<int>(std::lround(2.0 * (line.Fraction - 0.5) * total))));
+  line.Stage = "sharp branch " + std::to_string(done) + "/" + std::to_string(total);
+  line.Width = done > 0 ? state.Sharp->GetWidthOfIteration(done - 1) : 0;
+  line.Done = rows + done;
+  return line;
+}
+
+// The line in @p columns - 1 characters: as many fields as fit, in order, beside a bar of 10 to
+// 20 cells; when not even the first field fits beside 10 cells, it alone with what bar fits
+// (none below 5 cells), cut to the width. @p cap, at most 20, is lowered to the bar's cells so
+// that the bar does not grow back and forth from one line to the next.
+std::string FitProgressLine(
+  const std::vector<std::string>& fields, double fraction, int columns, int& cap)
+{
+  using Size = std::string::size_type;
+  const Size room = static_cast<Size>(std::max(1, columns - 1));
+  const auto bar = [fraction](Size cells) {
+    const Size filled =
+      std::min(cells, static_cast<Size>(std::lround(std::max(0.0, fraction) * cells)));
+    return "[" + std::string(filled, '#') + std::string(cells - filled, '.') + "] ";
+  };
+  for (Size count = fields.size(); count > 0; --count)
+  {
+    std::string text;
+    for (Size f = 0; f < count; ++f)
+    {
+      text += (f ? ", " : "") + fields[f];
+    }
+    if (text.size() + 3 + 10 <= room)
+    {
+      const Size cells = std::min<Size>(static_cast<Size>(std::max(10, std::min(20, cap))),
+        room - 3 - text.size());
+      cap = static_cast<int>(cells);
+      return bar(cells) + text;
+    }
+  }
+  std::string text = fields.empty() ? std::string() : fields[0];
+  if (text.size() + 3 + 5 <= room)
+  {
+    text = bar(room - 3 - text.size()) + text;
+  }
+  return text.substr(0, room);
+}
 
 void OnProgress(vtkObject*, unsigned long, void* clientData, void* callData)
 {
-  const auto* state = static_cast<ProgressState*>(clientData);
-  const int total = state->Filter->GetNumberOfIterations();
+  auto* state = static_cast<ProgressState*>(clientData);
   const double elapsed = SecondsSince(state->Start);
-  if (!callData || total <= 0 || elapsed < 1.0)
+  if (!callData || elapsed < 1.0 ||
+    (!state->Auto && state->Filter->GetNumberOfIterations() <= 0))
   {
     return;
   }
-  const double progress = *static_cast<double*>(callData);
-  const int done = std::max(0, std::min(total, static_cast<int>(std::lround(progress * total))));
-  const int barWidth = 20;
-  const int filled = done * barWidth / total;
-  // Most important first: a narrow terminal cuts the line's end.
-  std::ostringstream line;
-  line << '[' << std::string(filled, '#') << std::string(barWidth - filled, '.') << "] iteration "
-       << done << '/' << total << ' ' << std::setw(3) << done * 100 / total << "%, " << std::fixed
-       << std::setprecision(1) << elapsed << " s elapsed";
-  if (done > 0)
+  const ProgressLine line = DescribeProgress(*state, *static_cast<double*>(callData));
+  std::ostringstream percent, elapsedText, left, rate;
+  percent << static_cast<int>(std::floor(100.0 * line.Fraction + 1e-9)) << '%';
+  elapsedText << std::fixed << std::setprecision(1) << elapsed << " s elapsed";
+  std::vector<std::string> fields = { line.Stage + ' ' + percent.str(), elapsedText.str() };
+  if (line.Fraction > 0.0)
   {
-    line << ", " << elapsed * (total - done) / done << " s left";
+    left << std::fixed << std::setprecision(1) << elapsed * (1.0 - line.Fraction) / line.Fraction
+         << " s left";
+    fields.push_back(left.str());
   }
-  if (done < total)
+  if (line.Width > 0)
   {
-    line << ", width " << state->Filter->GetWidthOfIteration(done);
+    fields.push_back("width " + std::to_string(line.Width));
   }
-  if (done > 0)
+  if (line.Done > 0)
   {
-    line << ", " << std::defaultfloat << std::setprecision(3) << done * state->Points / elapsed
-         << " vertices/s";
+    rate << std::setprecision(3) << line.Done * state->Points / elapsed << " vertices/s";
+    fields.push_back(rate.str());
   }
-  Console::Get().Progress(line.str());
+  Console::Get().Progress(
+    FitProgressLine(fields, line.Fraction, Console::Columns(), state->BarCells));
 }
 
 std::string ConvergenceText(vtkTable* table)
@@ -174,7 +280,7 @@ struct Plan
   std::string Output;
   std::string ReportFolder;
   std::string Reference;
-  bool MakeSampleFolder = false; // polysmooth-output/ of the sample run
+  bool MakeOutputFolder = false; // polysmooth-output/ of a run without -o
 };
 
 bool MakePlan(const Options& options, Plan& plan, std::string& error)
@@ -188,7 +294,7 @@ bool MakePlan(const Options& options, Plan& plan, std::string& error)
             "<prefix>/share/polysmooth nor in the source tree; give an INPUT mesh";
     return false;
   }
-  plan.MakeSampleFolder = sample && options.Output.empty();
+  plan.MakeOutputFolder = options.Output.empty();
   plan.Output = !options.Output.empty() ? options.Output
     : sample                            ? (sampleFolder / "panel_smoothed.vtp").string()
                                         : DefaultOutput(plan.Input);
@@ -228,7 +334,7 @@ bool MakePlan(const Options& options, Plan& plan, std::string& error)
     return false;
   }
   const fs::path outputFolder = fs::path(plan.Output).parent_path();
-  if (!plan.MakeSampleFolder && !outputFolder.empty() && !fs::is_directory(outputFolder, code))
+  if (!plan.MakeOutputFolder && !outputFolder.empty() && !fs::is_directory(outputFolder, code))
   {
     error = "cannot write '" + plan.Output + "': the folder '" + outputFolder.string() +
       "' does not exist";
@@ -269,7 +375,10 @@ bool Smooth(vtkPolynomialSmoothingFilter* smoother, double& seconds, std::string
 {
   Console& console = Console::Get();
   vtkPolyData* input = vtkPolyData::SafeDownCast(smoother->GetInputDataObject(0, 0));
-  ProgressState progress{ smoother, Clock::now(), input ? input->GetNumberOfPoints() : 0 };
+  ProgressState progress{ smoother, Clock::now(), input ? input->GetNumberOfPoints() : 0,
+    smoother->GetPreset() == vtkPolynomialSmoothingFilter::AUTO,
+    vtkSmartPointer<vtkPolynomialSmoothingFilter>::New() };
+  progress.Sharp->SetPresetToRobust();
   vtkNew<vtkCallbackCommand> progressCommand;
   progressCommand->SetCallback(OnProgress);
   progressCommand->SetClientData(&progress);
@@ -346,6 +455,7 @@ bool Report(const Options& options, const Plan& plan, vtkPolyData* input, vtkPol
   data.AutoSharpFilteringPasses = smoother->GetAutoSharpFilteringPasses();
   data.AutoOtherBranchWeight = smoother->GetAutoOtherBranchWeight();
   data.AutoKernelWidth = smoother->GetAutoKernelWidth();
+  data.Auto = polysmooth_cli::ReadAutoChoice(smoother);
   data.MeanEdgeLength = MeanEdgeLength(smoother->GetOutput());
   data.Seconds = seconds;
   data.Threads = threads;
@@ -362,12 +472,12 @@ bool Report(const Options& options, const Plan& plan, vtkPolyData* input, vtkPol
   return true;
 }
 
-// polysmooth-output/ of the sample run: made before smoothing (the output's temporary file goes
-// there), removed again if the run fails while it is still empty.
-class SampleFolder
+// polysmooth-output/ of a run without -o: made before smoothing (the output's temporary file
+// goes there), removed again if the run fails while it is still empty.
+class OutputFolder
 {
 public:
-  ~SampleFolder()
+  ~OutputFolder()
   {
     std::error_code code;
     if (!this->Folder.empty() && !this->Kept && fs::is_empty(this->Folder, code))
@@ -442,10 +552,10 @@ int Run(int argc, char* argv[])
 
   // The output's temporary file now, before anything is read or smoothed: it proves that the
   // folder is writable, and it is removed on every failure (and on SIGINT or SIGTERM).
-  SampleFolder sampleFolder;
-  if (plan.MakeSampleFolder)
+  OutputFolder outputFolder;
+  if (plan.MakeOutputFolder)
   {
-    sampleFolder.Make(fs::path(plan.Output).parent_path());
+    outputFolder.Make(fs::path(plan.Output).parent_path());
   }
   polysmooth_cli::OutputFile outputFile;
   if (!outputFile.Open(plan.Output, error) || !CheckReportFolder(plan.ReportFolder, error))
@@ -467,6 +577,12 @@ int Run(int argc, char* argv[])
     return Failure;
   }
 
+  // First (once the input is known to be good: a refused input prints only its error): where
+  // everything goes, in full.
+  console.Print("polysmooth: " + plan.Input + " -> " + FullPath(plan.Output) +
+    (plan.ReportFolder.empty()
+        ? std::string()
+        : ", report " + FullPath((fs::path(plan.ReportFolder) / "report.html").string())));
   vtkSMPTools::Initialize(options.Threads);
   const int threads = options.GaussSeidel ? 1 : vtkSMPTools::GetEstimatedNumberOfThreads();
   console.Print("polysmooth: " + plan.Input + ": " + std::to_string(mesh->GetNumberOfPoints()) +
@@ -484,6 +600,20 @@ int Run(int argc, char* argv[])
     return Failure;
   }
   vtkTable* convergence = smoother->GetConvergenceTable();
+  const polysmooth_cli::AutoChoice choice = polysmooth_cli::ReadAutoChoice(smoother);
+  if (choice.Ran)
+  {
+    console.Print("auto: " + polysmooth_cli::DescribeAutoChoice(choice));
+    std::string fields;
+    for (const auto& field : choice.Fields)
+    {
+      fields += (fields.empty() ? "" : ", ") + field.first + " = " + field.second;
+    }
+    if (!fields.empty())
+    {
+      console.Print("auto: " + fields);
+    }
+  }
   if (convergence && convergence->GetNumberOfRows() > 0)
   {
     console.Print(ConvergenceText(convergence));
@@ -495,7 +625,7 @@ int Run(int argc, char* argv[])
     console.Error(error);
     return Failure;
   }
-  sampleFolder.Keep();
+  outputFolder.Keep();
   console.Print(Summary(smoother, seconds, plan));
 
   if (!plan.ReportFolder.empty() &&
