@@ -115,12 +115,19 @@ const std::vector<OptionSpec>& Specs()
       "an integer from 0 to 1000",
       [](const std::string& v, Options& o) { return ParseInt(v, 0, 1000, o.Iterations); } },
     { { "--boundary" }, "fixed|smooth",
-      "keep boundary vertices fixed or smooth them too (default fixed)", "fixed or smooth",
+      "keep boundary vertices fixed or smooth them too (default: smooth with auto, fixed with "
+      "paper and robust)",
+      "fixed or smooth",
       [](const std::string& v, Options& o)
       {
         o.BoundarySmoothing = (v == "smooth");
+        o.BoundaryGiven = true;
         return v == "fixed" || v == "smooth";
       } },
+    { { "--strength" }, "S",
+      "auto: more (up to 2) or less (down to 0.25) smoothing than auto estimates (default 1)",
+      "a number from 0.25 to 2",
+      [](const std::string& v, Options& o) { return ParseDouble(v, 0.25, 2.0, o.Strength); } },
     { { "--tolerance" }, "T",
       "stop when no vertex moves T mean edge lengths, 0-1 (default 0: never)",
       "a number from 0 to 1",
@@ -168,7 +175,7 @@ const std::vector<OptionSpec>& Specs()
         return true;
       } },
     { { "--view" }, "X,Y,Z",
-      "report: direction of view into the scene (default: automatic, oblique)",
+      "report: direction of view into the scene (default: along the thinnest principal axis)",
       "three numbers X,Y,Z, not all zero",
       [](const std::string& v, Options& o)
       {
@@ -329,27 +336,26 @@ bool ParseCommandLine(int argc, char* argv[], Options& options, std::string& err
   }
   auto isGiven = [&](const char* name)
   { return std::find(given.begin(), given.end(), FindSpec(name)) != given.end(); };
-  // The settings Auto chooses itself: given without --preset they select the paper preset (a
-  // command line written for the paper's method keeps its meaning); with --preset auto they
-  // contradict it.
-  for (const char* knob : { "--order", "--width", "--angle", "--iterations", "--boundary",
-         "--tolerance", "--gauss-seidel" })
+  // Each preset takes the options it uses (vtkPolynomialSmoothingFilter::GetPresetsUsingSetting):
+  // the settings auto chooses itself are refused under auto, the default, and --strength under
+  // the paper and robust presets; nothing is silently ignored.
+  for (const char* knob : { "--order", "--width", "--angle", "--iterations", "--tolerance",
+         "--gauss-seidel" })
   {
-    if (!isGiven(knob))
+    if (isGiven(knob) && options.Preset == 2)
     {
-      continue;
-    }
-    if (!isGiven("--preset"))
-    {
-      options.Preset = 0;
-    }
-    else if (options.Preset == 2)
-    {
-      error = std::string(knob) +
-        " is a setting of the paper and robust presets; the auto preset chooses it from the "
-        "input (use --preset paper or --preset robust to set it)";
+      error = std::string(knob) + " is a setting of the paper and robust presets; the auto " +
+        "preset" + (isGiven("--preset") ? "" : " (the default)") +
+        " chooses it from the input: add --preset paper or --preset robust to set it, or adjust "
+        "auto with --strength and --boundary";
       return false;
     }
+  }
+  if (isGiven("--strength") && options.Preset != 2)
+  {
+    error = "--strength is a setting of the auto preset; the paper and robust presets take "
+            "--order, --width, --angle and --iterations instead";
+    return false;
   }
   if (options.Preset == 1)
   {
@@ -416,6 +422,11 @@ std::string HelpText()
     help << spec.Help << "\n";
   }
   help << "\n"
+          "Presets: auto (the default) chooses every setting from the input and takes\n"
+          "--strength and --boundary; paper and robust take --order, --width, --angle,\n"
+          "--iterations, --boundary, --tolerance and --gauss-seidel. An option the chosen\n"
+          "preset does not use is refused (exit status 2), never ignored.\n"
+          "\n"
           "Threads: the STDThread SMP backend on all cores unless --threads or the environment\n"
           "variable VTK_SMP_BACKEND_IN_USE says otherwise. Exit status: 0 on success, 1 on\n"
           "bad input or a failure to write, 2 on a bad command line.\n";
@@ -427,7 +438,8 @@ std::string DescribeSmoothing(const Options& o)
   std::ostringstream text;
   if (o.Preset == 2)
   {
-    text << "auto preset (every setting from the input)";
+    text << "auto preset (every setting from the input), strength " << o.Strength << ", boundary "
+         << (!o.BoundaryGiven || o.BoundarySmoothing ? "smooth" : "fixed");
     return text.str();
   }
   text << (o.Preset == 1 ? "robust" : "paper") << " preset, order " << o.Order << ", width ";

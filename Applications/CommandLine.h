@@ -20,14 +20,18 @@ struct Options
   bool ASCII = false;
 
   // Smoothing (vtkPolynomialSmoothingFilter). With --preset robust, the order, end width and
-  // iterations not given on the command line take the robust preset's values.
+  // iterations not given on the command line take the robust preset's values. The settings of
+  // the paper and robust presets are refused under auto (the default), and --strength under
+  // those two: each preset takes the options it uses.
   int Preset = 2; // vtkPolynomialSmoothingFilter::AUTO
   int Order = 3;
   int StartWidth = 6;
   int EndWidth = 2;
   double ErosionAngle = 5.0;
   int Iterations = 10;
-  bool BoundarySmoothing = false;
+  bool BoundarySmoothing = false; // with BoundaryGiven; else fixed (paper, robust), smooth (auto)
+  bool BoundaryGiven = false;
+  double Strength = 1.0; // the auto preset's AutoStrength
   double Tolerance = 0.0;
   bool GaussSeidel = false;
   int Precision = 2; // vtkAlgorithm::DEFAULT_PRECISION

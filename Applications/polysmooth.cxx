@@ -363,7 +363,15 @@ void Configure(vtkPolynomialSmoothingFilter* smoother, const Options& options)
   smoother->SetEndWidth(options.EndWidth);
   smoother->SetErosionAngle(options.ErosionAngle);
   smoother->SetNumberOfIterations(options.Iterations);
-  smoother->SetBoundarySmoothing(options.BoundarySmoothing);
+  if (options.Preset == vtkPolynomialSmoothingFilter::AUTO)
+  {
+    smoother->SetAutoStrength(options.Strength);
+    smoother->SetAutoBoundarySmoothing(!options.BoundaryGiven || options.BoundarySmoothing);
+  }
+  else
+  {
+    smoother->SetBoundarySmoothing(options.BoundarySmoothing);
+  }
   smoother->SetConvergenceTolerance(options.Tolerance);
   smoother->SetUpdateScheme(options.GaussSeidel ? vtkPolynomialSmoothingFilter::GAUSS_SEIDEL
                                                 : vtkPolynomialSmoothingFilter::JACOBI);
@@ -603,16 +611,13 @@ int Run(int argc, char* argv[])
   const polysmooth_cli::AutoChoice choice = polysmooth_cli::ReadAutoChoice(smoother);
   if (choice.Ran)
   {
-    console.Print("auto: " + polysmooth_cli::DescribeAutoChoice(choice));
-    std::string fields;
-    for (const auto& field : choice.Fields)
+    // The filter's own line (GetAutoChoices(), "Auto: noise ..."); the report has the figures.
+    std::string line = smoother->GetAutoChoices();
+    if (line.rfind("Auto: ", 0) == 0)
     {
-      fields += (fields.empty() ? "" : ", ") + field.first + " = " + field.second;
+      line = line.substr(6);
     }
-    if (!fields.empty())
-    {
-      console.Print("auto: " + fields);
-    }
+    console.Print("auto: " + (line.empty() ? polysmooth_cli::DescribeAutoChoice(choice) : line));
   }
   if (convergence && convergence->GetNumberOfRows() > 0)
   {

@@ -1,7 +1,7 @@
 """The documentation's images of the sample, made from Data/ by the build:
 
 - docs/images/sample.png, the README's before/after image: Data/panel_noisy.vtp beside the same
-  panel smoothed with the paper's settings, mean curvature |H| (top, vtkMeshCurvatures ONE_RING,
+  panel smoothed with the Auto preset, mean curvature |H| (top, vtkMeshCurvatures ONE_RING,
   the paper's noise-sensitive estimate, one logarithmic scale) and reflection lines (bottom,
   vtkReflectionLinesFilter);
 - docs/images/report-*.png, the images of the `polysmooth` command's report on the sample
@@ -191,7 +191,7 @@ def report_images():
         subprocess.run([os.path.join(BUILD, "bin", "polysmooth"), "-o",
                         os.path.join(work, "panel_smoothed.vtp"), "--report", work,
                         "--image-size", "640x480", "--quiet"], check=True)
-        for name in ("curvature", "reflection", "displacement", "convergence"):
+        for name in ("shaded", "curvature", "reflection", "displacement", "convergence"):
             target = os.path.join(IMAGES, "report-%s.png" % name)
             os.replace(os.path.join(work, name + ".png"), target)
             shrink(target)

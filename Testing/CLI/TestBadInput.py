@@ -161,7 +161,7 @@ def main():
 
     # The input is replaced only when asked.
     code, out, err = run(args.polysmooth, [panel, "-o", panel, "--overwrite-input", "-q",
-                                           "--iterations", "1", "--width", "2"], cwd)
+                                           "--preset", "paper", "--iterations", "1", "--width", "2"], cwd)
     check.expect(code == 0, "--overwrite-input failed (%d): %s" % (code, err))
     check.expect(snapshot(inputs)[panel] != before[panel], "--overwrite-input left the input as it was")
     check.expect(read_mesh(panel).GetNumberOfPoints() == 50052, "the overwritten input is unreadable")

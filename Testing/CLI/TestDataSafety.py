@@ -15,7 +15,7 @@ import time
 
 from polysmooth_cli_testing import Checker, arguments, read_mesh, run
 
-QUICK = ["--iterations", "1", "--width", "2", "--no-report", "-q"]
+QUICK = ["--preset", "paper", "--iterations", "1", "--width", "2", "--no-report", "-q"]
 
 
 def digest(path):
@@ -131,7 +131,7 @@ def unwritable(check, args, panel):
         output = os.path.join(folder, "out.vtp")
         start = time.time()
         # Not quiet: the lines printed after reading the input must not appear.
-        code, out, err = run(args.polysmooth, [panel, "-o", output, "--iterations", "30",
+        code, out, err = run(args.polysmooth, [panel, "-o", output, "--preset", "paper", "--iterations", "30",
                                                "--no-report"], args.work)
         check.expect(code == 1 and "cannot write" in err and "cannot create a file" in err,
                      "an unwritable folder (%s) was not refused (%d): %r" % (folder, code, err))
@@ -139,7 +139,7 @@ def unwritable(check, args, panel):
         check.expect(time.time() - start < 20, "refusing took %.1f s" % (time.time() - start))
         check.expect(len(err.strip().splitlines()) == 1, "not one line: %r" % err)
         # The report's folder too (the report is written after the mesh).
-        code, out, err = run(args.polysmooth, [panel, "-o", "out.vtp", "--iterations", "30",
+        code, out, err = run(args.polysmooth, [panel, "-o", "out.vtp", "--preset", "paper", "--iterations", "30",
                                                "--report", os.path.join(folder, "report")],
                              args.work)
         check.expect(code == 1 and "cannot write the report" in err and out == "",
@@ -169,7 +169,7 @@ def signals(check, args, panel):
     old = os.path.join(folder, "out.vtp")
     with open(old, "w") as stream:
         stream.write("the old output\n")
-    slow = ["--iterations", "40", "--no-report", "-q"]
+    slow = ["--preset", "paper", "--iterations", "40", "--no-report", "-q"]
     for number, cases in ((signal.SIGTERM, (["-o", "out.vtp"], ["-o", "panel.vtp",
                                                                  "--overwrite-input"])),
                           (signal.SIGINT, (["-o", "out.vtp"],)),

@@ -10,7 +10,7 @@ import sys
 from polysmooth_cli_testing import Checker, arguments, run
 
 SKIP = 77
-QUICK = ["--iterations", "1", "--width", "2", "--no-report", "-q"]
+QUICK = ["--preset", "paper", "--iterations", "1", "--width", "2", "--no-report", "-q"]
 
 
 def main():

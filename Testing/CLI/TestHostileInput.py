@@ -17,7 +17,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import make_hostile_corpus  # noqa: E402
 from polysmooth_cli_testing import Checker, arguments, without_sanitizer_warnings  # noqa: E402
 
-QUICK = ["--iterations", "1", "--width", "2", "--no-report", "-q"]
+QUICK = ["--preset", "paper", "--iterations", "1", "--width", "2", "--no-report", "-q"]
 
 
 def valid_output(path):

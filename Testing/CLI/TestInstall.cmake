@@ -27,7 +27,7 @@ foreach (file IN ITEMS bin/polysmooth share/polysmooth/panel_noisy.vtp share/pol
   endif ()
 endforeach ()
 
-execute_process(COMMAND "${prefix}/bin/polysmooth" --no-report --iterations 1 --width 2
+execute_process(COMMAND "${prefix}/bin/polysmooth" --no-report --preset paper --iterations 1 --width 2
   WORKING_DIRECTORY "${run}" RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if (NOT code EQUAL 0)
   message(FATAL_ERROR "the installed polysmooth failed (${code}):\n${out}${err}")

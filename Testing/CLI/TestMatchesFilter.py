@@ -66,17 +66,18 @@ def main():
     # (command-line options, the same for the filter: order, start, end, angle, iterations,
     #  boundary, tolerance, Gauss-Seidel, precision[, preset]); the robust preset's order 2,
     #  width 6:3 and 20 iterations apply unless given, wherever on the line; Auto is the
-    #  default, and a smoothing knob given without --preset selects the paper preset)
+    #  default, and takes --strength and --boundary)
     configurations = [
         ([], (3, 6, 2, 5.0, 10, False, 0.0, False, 2, 2)),
         (["--preset", "paper"], (3, 6, 2, 5.0, 10, False, 0.0, False, 2, 0)),
-        (["--order", "2", "--width", "4:1", "--angle", "12", "--iterations", "5",
+        (["--preset", "paper", "--order", "2", "--width", "4:1", "--angle", "12", "--iterations", "5",
           "--boundary", "smooth", "--precision", "single"],
          (2, 4, 1, 12.0, 5, True, 0.0, False, 0)),
-        (["--order", "4", "--width", "3", "--angle", "180", "--iterations", "3",
+        (["--preset", "paper", "--order", "4", "--width", "3", "--angle", "180", "--iterations", "3",
           "--gauss-seidel", "--precision", "double"],
          (4, 3, 3, 180.0, 3, False, 0.0, True, 1)),
-        (["--iterations", "40", "--width", "3", "--tolerance", "0.1", "--threads", "1"],
+        (["--preset", "paper", "--iterations", "40", "--width", "3", "--tolerance", "0.1",
+          "--threads", "1"],
          (3, 3, 3, 5.0, 40, False, 0.1, False, 2)),
         (["--preset", "robust", "--iterations", "3"], (2, 6, 3, 5.0, 3, False, 0.0, False, 2, 1)),
         (["--order", "3", "--width", "4", "--preset", "robust", "--iterations", "2"],
@@ -122,15 +123,39 @@ def main():
                          "`%s`: the tolerance did not stop early (%d iterations)" % (
                              label, iterations_run))
 
-    # With --preset auto a knob that Auto chooses itself is refused, naming it.
-    for knob in (["--order", "2"], ["--width", "3"], ["--angle", "10"], ["--iterations", "4"],
-                 ["--boundary", "fixed"], ["--tolerance", "0.1"], ["--gauss-seidel"]):
+    # Under auto, given or the default, a knob that Auto chooses itself is refused, naming it;
+    # so is --strength under the paper and robust presets.
+    for preset in (["--preset", "auto"], []):
+        for knob in (["--order", "2"], ["--width", "3"], ["--angle", "10"], ["--iterations", "4"],
+                     ["--tolerance", "0.1"], ["--gauss-seidel"]):
+            output = os.path.join(args.work, "refused.vtp")
+            code, out, err = run(args.polysmooth, [panel_path, "-o", output] + preset + knob,
+                                 args.work)
+            check.expect(code == 2 and knob[0] in err and "auto preset" in err and
+                         "--preset paper" in err and not os.path.exists(output),
+                         "`%s`: exit %d, %r" % (" ".join(preset + knob), code, err))
+    for preset in ("paper", "robust"):
         output = os.path.join(args.work, "refused.vtp")
-        code, out, err = run(args.polysmooth, [panel_path, "-o", output, "--preset", "auto"] + knob,
-                             args.work)
-        check.expect(code == 2 and knob[0] in err and "auto preset" in err and
-                     not os.path.exists(output),
-                     "`--preset auto %s`: exit %d, %r" % (" ".join(knob), code, err))
+        code, out, err = run(args.polysmooth, [panel_path, "-o", output, "--preset", preset,
+                                               "--strength", "0.5"], args.work)
+        check.expect(code == 2 and "--strength" in err and not os.path.exists(output),
+                     "`--preset %s --strength 0.5`: exit %d, %r" % (preset, code, err))
+
+    # Auto's own options reach the filter: --strength and --boundary fixed.
+    output = os.path.join(args.work, "auto_options.vtp")
+    code, out, err = run(args.polysmooth, [panel_path, "-o", output, "--strength", "0.5",
+                                           "--boundary", "fixed", "--no-report"], args.work)
+    if check.expect(code == 0, "`--strength 0.5 --boundary fixed` failed (%d): %s" % (code, err)):
+        reference = polysmooth.vtkPolynomialSmoothingFilter()
+        reference.SetInputData(read_mesh(panel_path))
+        reference.SetPresetToAuto()
+        reference.SetAutoStrength(0.5)
+        reference.AutoBoundarySmoothingOff()
+        reference.Update()
+        check.expect(np.array_equal(points(read_mesh(output)), points(reference.GetOutput())),
+                     "`--strength 0.5 --boundary fixed`: not the filter's points")
+        check.expect("strength 0.5" in out and "border fixed" in out,
+                     "the command does not say Auto's strength and border: %s" % out)
 
     # Results do not depend on the thread count, and --quiet prints nothing.
     one = os.path.join(args.work, "one_thread.vtp")

@@ -83,11 +83,12 @@ def main():
     check.expect(len(warnings) == len(set(warnings)), "a warning came twice: %s" % warnings)
 
     choice = [line for line in lines if line.startswith("auto: noise ")]
-    fields = [line for line in lines if line.startswith("auto: ") and " = " in line]
     if check.expect(len(choice) == 1, "no line 'auto: noise ...' with the choice: %s" % out):
         widths = table_widths(out)
         check.expect(widths, "no convergence table with a Width column: %s" % out)
-        match = re.search(r"branch kept, (\d+) iterations at widths ([0-9x, ]+)", choice[0])
+        for part in ("branch kept", "kernel", "strength 1;", "border smoothed"):
+            check.expect(part in choice[0], "the choice does not say %r: %r" % (part, choice[0]))
+        match = re.search(r"; (\d+) iterations at widths ([0-9x, ]+)", choice[0])
         if check.expect(match, "the choice names no iterations and widths: %r" % choice[0]):
             check.expect(int(match.group(1)) == len(widths),
                          "the choice says %s iterations, the table has %d rows"
@@ -98,10 +99,6 @@ def main():
                 expanded += [int(width)] * (int(count) if count else 1)
             check.expect(expanded == widths, "the choice's widths %s are not the table's %s"
                          % (expanded, widths))
-    if check.expect(len(fields) == 1, "no line 'auto: NAME = VALUE, ...': %s" % out):
-        for name in ("AutoBranch = ", "AutoOtherBranchWeight = ", "EstimatedNoiseLevel = "):
-            check.expect(name in fields[0], "%r is not among the field data printed: %r"
-                         % (name, fields[0]))
 
     # Another preset has no Auto choice to print; the paper preset runs one filter, so its
     # warning comes once too.

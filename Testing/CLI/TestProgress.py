@@ -47,7 +47,7 @@ def main():
     check = Checker("TestProgress")
     sample = os.path.join(args.sample_dir, "panel_noisy.vtp")
     # 20 iterations on the sample: about 3 s on the 2-core build machine.
-    options = [sample, "-o", "smoothed.vtp", "--iterations", "20"]
+    options = [sample, "-o", "smoothed.vtp", "--preset", "paper", "--iterations", "20"]
 
     code, stdout, terminal, seconds = run_on_terminal(args.polysmooth, options, args.work)
     check.expect(code == 0, "terminal run exits with 0, got %d" % code)

@@ -142,10 +142,12 @@ def check_options(check, args):
 
     reports = {}
     for name, options in (
-            ("top", ["--image-size", "320x240", "--view", "0,0,-1", "--iterations", "2"]),
-            ("oblique", ["--image-size", "320x240", "--view", "1,1,-1", "--iterations", "2",
+            ("top", ["--image-size", "320x240", "--view", "0,0,-1", "--preset", "paper",
+                     "--iterations", "2"]),
+            ("oblique", ["--image-size", "320x240", "--view", "1,1,-1", "--preset", "paper",
+                         "--iterations", "2",
                          "--curvature", "fitted", "--stripes", "10"]),
-            ("none", ["--image-size", "200x400", "--iterations", "0"])):
+            ("none", ["--image-size", "200x400", "--preset", "paper", "--iterations", "0"])):
         folder = os.path.join(args.work, name)
         code, out, err = run(args.polysmooth, [panel, "-o", os.path.join(args.work, name + ".ply"),
                                                "--report", folder, "-q"] + options, args.work)

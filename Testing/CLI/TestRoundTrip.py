@@ -16,7 +16,7 @@ from polysmooth_cli_testing import (Checker, arguments, corner_points, points, p
 
 FORMATS = (".ply", ".stl", ".obj", ".vtp", ".vtk")
 # One short iteration keeps the test fast; the points still move by a fair part of the noise.
-QUICK = ["--iterations", "1", "--width", "2", "--no-report", "-q"]
+QUICK = ["--preset", "paper", "--iterations", "1", "--width", "2", "--no-report", "-q"]
 
 
 def same_connectivity(a, b):
