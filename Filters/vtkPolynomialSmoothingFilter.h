@@ -203,20 +203,12 @@ public:
   ///@{
   /**
    * The method's preset, PAPER (default), ROBUST or AUTO (see above); other values are
-   * clamped. Under AUTO the knobs below keep the paper's values and are not used. The presets
-   * differ in ten knobs: PAPER has order 3, 10 iterations, EndWidth 2, no AlignmentPasses,
-   * AlignAlongMedianNormal on and NormalFiltering, FaceBasedErosion, ConnectedErosion,
-   * MultiSurfaceUpdate and PreserveVolume off (the paper's method and settings, the
-   * constructor's values); ROBUST has order 2, 20 iterations, EndWidth 3, 10 AlignmentPasses,
-   * AlignAlongMedianNormal off and those five on. Every other knob has the same default in both
-   * (ErosionAngle 5, StartWidth 6, 20 then 5 filtering passes, spatial sigma 1, range sigma 0.5,
-   * ClusterAngle 60, MinimumClusterFaces 2, MaximumSurfaceMove 2, widening up to 20 degrees
-   * below 2 points a coefficient, AlignmentRangeSigma 0.3, AutomaticParameters off,
-   * ResidualTolerance 0).
-   * Changing the preset moves each of the ten knobs that still holds the old preset's value to
-   * the new preset's value and leaves the knobs set to something else alone, so the result does
-   * not depend on whether a knob was set before or after the preset (ParaView pushes
-   * properties in an order of its own).
+   * clamped. Paper and Robust differ in ten settings: order 3 / 2, 10 / 20 iterations, EndWidth
+   * 2 / 3, AlignmentPasses 0 / 10, AlignAlongMedianNormal on / off, and NormalFiltering,
+   * FaceBasedErosion, ConnectedErosion, MultiSurfaceUpdate and PreserveVolume off / on; under
+   * Auto they keep the paper's values and are not used. Changing the preset moves each of the
+   * ten that still holds the old preset's value to the new one's and leaves the others alone, so
+   * the order in which the preset and the settings are set does not matter.
    */
   void SetPreset(int preset);
   vtkGetMacro(Preset, int);
@@ -324,15 +316,12 @@ public:
 
   ///@{
   /**
-   * Multi-surface update at creases and corners (default off). ClusterAngle (degrees, 1 to 90,
-   * default 60) separates the clusters of incident face normals (shallower creases do better
-   * with the single-surface update). MinimumClusterFaces (1 to 100, default 2) is the fewest
-   * incident faces a second or third cluster needs: one face whose filtered normal has gone to
-   * the other side of a nearby crease (a thin face next to it, at strong noise) does not make
-   * a crease of a vertex on a flat side, which would be pulled onto the crease line.
-   * MaximumSurfaceMove (mean edge
-   * lengths, 0 to 100, default 2) bounds the move to the planes' intersection, beyond which the
-   * single-surface update is used.
+   * Multi-surface update at creases and corners (default off): where the faces around a vertex
+   * fall into two or three clusters of normals more than ClusterAngle apart (degrees, 1 to 90,
+   * default 60; each further cluster of at least MinimumClusterFaces faces, 1 to 100, default
+   * 2), one polynomial is fitted per cluster and the vertex moves to the intersection of their
+   * tangent planes, unless that is more than MaximumSurfaceMove mean edge lengths away (0 to
+   * 100, default 2).
    */
   vtkSetMacro(MultiSurfaceUpdate, vtkTypeBool);
   vtkGetMacro(MultiSurfaceUpdate, vtkTypeBool);
@@ -349,10 +338,8 @@ public:
   /**
    * Erosion widening (robust code path only): when erosion leaves fewer than
    * MinimumPointsPerCoefficient points per polynomial coefficient (1 to 100, default 2), the
-   * erosion angle is doubled, up to MaximumErosionAngle degrees (0 to 180, default 20), before
-   * the neighbourhood grows or the order is lowered. A lopsided handful of neighbours on a
-   * coarse curved patch pulls the vertex off the surface. A MaximumErosionAngle at or below
-   * ErosionAngle disables the widening.
+   * erosion angle is doubled, up to MaximumErosionAngle degrees (0 to 180, default 20; at or
+   * below ErosionAngle: no widening), before the neighbourhood grows or the order is lowered.
    */
   vtkPolySmoothSetClampMacro(MaximumErosionAngle, double, 0.0, 180.0);
   vtkGetMacro(MaximumErosionAngle, double);
@@ -362,15 +349,11 @@ public:
 
   ///@{
   /**
-   * Final alignment (robust path): after the last iteration the face normals of the positions
-   * are filtered again (NormalFilteringPasses passes, range sigma AlignmentRangeSigma, 0.01 to
-   * 2, default 0.3: narrower than the iterations' so the creases stay sharp), then
-   * AlignmentPasses passes (0 to 1000, default 0; 10 in the Robust preset) of the vertex update
-   * of bilateral normal filtering (Sun et al. 2007) move every vertex by the mean over its
-   * faces f of n_f (n_f . (c_f - x_i)), turning each face towards its filtered normal whatever
-   * its size. The fits leave offsets of a tenth of the noise, and those turn sliver triangles
-   * by degrees. With AlignAlongMedianNormal (default on, off in the Robust preset) only the
-   * move along the median normal is kept. The passes are not rows of the convergence table.
+   * Final alignment (robust path): after the last iteration, AlignmentPasses passes (0 to 1000,
+   * default 0; 10 in the Robust preset) turn every face towards its filtered normal (filtered
+   * with range sigma AlignmentRangeSigma, 0.01 to 2, default 0.3), which calms sliver triangles.
+   * With AlignAlongMedianNormal (default on, off in the Robust preset) vertices move along their
+   * median normal only. The passes are not rows of the convergence table.
    */
   vtkSetClampMacro(AlignmentPasses, int, 0, 1000);
   vtkGetMacro(AlignmentPasses, int);
@@ -383,17 +366,9 @@ public:
 
   ///@{
   /**
-   * Restore the enclosed volume of a closed input (default off; on in the Robust preset; either
-   * code path). After the last iteration and the alignment, every vertex moves by t along its
-   * area-weighted vertex normal, with the one t (found by secant steps) that gives the output the
-   * input's signed volume. The vertices of sliver faces (altitude below a tenth of the longest
-   * edge) stay: a sliver's normal turns by tens of degrees when its vertices move by a hundredth of
-   * an edge relative to each other. This undoes the slow creep of the robust iterations towards the
-   * centres of curvature (a noisy sphere shrank by 1.1 %, the curved patches of the benchmark's
-   * Block moved outwards), but it restores the noisy input's volume, not the clean one: on the
-   * benchmark's Block the noise alone changes it by up to 0.5 %. Ignored when the surface is not
-   * closed (a boundary or non-manifold edge, a face left out). Distributed, the volume is summed
-   * over the owned faces of all ranks and every rank takes the same t.
+   * Restore the enclosed volume of a closed input (default off; on in the Robust preset): at the
+   * end the surface is offset along its vertex normals until it encloses the input's volume
+   * (the vertices of sliver faces stay). Ignored when the surface is not closed.
    */
   vtkSetMacro(PreserveVolume, vtkTypeBool);
   vtkGetMacro(PreserveVolume, vtkTypeBool);
@@ -453,15 +428,10 @@ public:
   ///@{
   /**
    * What the Auto preset chose in the last execution: the branch, and for each branch two
-   * figures of its residual r = (input - output) . n along the output's vertex normals, in
-   * square mean edge lengths: its lag-one covariance, the mean of r_i r_j over neighbouring
-   * vertices, and its energy, the mean of r_i^2. Noise is white: a smoothing that removed the
-   * noise and nothing else leaves a residual whose neighbours do not covary; one that also
-   * removed shape (a crease rounded off) or kept noise as shape (spurious creases) leaves a
-   * residual that covaries along them, and removing shape adds its energy. Auto keeps the smooth
-   * branch when its residual is both the whiter (covariance nearer 0) and the smaller, and the
-   * sharp branch otherwise. GetResidualCovariance() and GetResidualEnergy() are those of the
-   * output, for every preset.
+   * figures of its residual (input - output along the output's normals, square mean edge
+   * lengths): its lag-one covariance between neighbouring vertices (0 for pure noise) and its
+   * energy. Auto keeps the smooth branch when its residual is both the whiter and the smaller.
+   * GetResidualCovariance() and GetResidualEnergy() are those of the output, for every preset.
    */
   vtkGetMacro(AutoBranch, int);
   vtkGetMacro(ResidualCovariance, double);

@@ -18,6 +18,9 @@ import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_docs import documents  # noqa: E402 (the same pages as the runnable blocks' check)
+
 HASH = re.compile(r"(?<![\w.\-/#])[0-9a-f]{7,40}(?![\w\-/]|\.\w)")
 ISSUE = re.compile(r"\b(?:issues?|pull requests?|PRs?)\s+#?\d+"
                    r"|(?<![\w&#/])#\d{1,5}(?![\w#-])", re.I)
@@ -34,13 +37,6 @@ SETUP_COMMANDS = [
 ]
 
 
-def documents(source):
-    yield os.path.join(source, "README.md")
-    folder = os.path.join(source, "docs")
-    for entry in sorted(os.listdir(folder)):
-        if entry.endswith(".md"):
-            yield os.path.join(folder, entry)
-    yield os.path.join(source, "Applications", "README.md")
 
 
 def looks_like_hash(word):

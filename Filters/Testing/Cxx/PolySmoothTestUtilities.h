@@ -2,7 +2,9 @@
 #ifndef PolySmoothTestUtilities_h
 #define PolySmoothTestUtilities_h
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -67,6 +69,38 @@ inline std::string Format(const char* fmt, double a, double b = 0.0, double c = 
   std::snprintf(buffer, sizeof(buffer), fmt, a, b, c);
   return buffer;
 }
+
+/// Every warning an object emits (its WarningEvent observer), one string each.
+class WarningLog
+{
+public:
+  explicit WarningLog(vtkObject* object)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+      static_cast<WarningLog*>(self)->Texts.emplace_back(
+        data ? static_cast<const char*>(data) : "");
+    });
+    object->AddObserver(vtkCommand::WarningEvent, this->Command);
+  }
+  /// The warnings that contain @p text.
+  std::vector<std::string> Containing(const std::string& text) const
+  {
+    std::vector<std::string> found;
+    for (const std::string& warning : this->Texts)
+    {
+      if (warning.find(text) != std::string::npos)
+      {
+        found.push_back(warning);
+      }
+    }
+    return found;
+  }
+  std::vector<std::string> Texts;
+
+private:
+  vtkNew<vtkCallbackCommand> Command;
+};
 
 /// Deterministic standard normal numbers (splitmix64 + Box-Muller), the same on every platform.
 class Gaussian

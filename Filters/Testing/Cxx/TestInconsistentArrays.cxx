@@ -29,28 +29,10 @@ using namespace polysmooth_test;
 
 namespace
 {
-struct Warnings
+int Naming(const WarningLog& warnings, const std::string& what)
 {
-  std::vector<std::string> Texts;
-  vtkNew<vtkCallbackCommand> Command;
-  explicit Warnings(vtkObject* object)
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
-      static_cast<Warnings*>(self)->Texts.emplace_back(data ? static_cast<const char*>(data) : "");
-    });
-    object->AddObserver(vtkCommand::WarningEvent, this->Command);
-  }
-  int Naming(const std::string& what) const
-  {
-    int n = 0;
-    for (const std::string& text : this->Texts)
-    {
-      n += text.find(what) != std::string::npos ? 1 : 0;
-    }
-    return n;
-  }
-};
+  return static_cast<int>(warnings.Containing(what).size());
+}
 
 // A wavy height field with the four bad arrays added.
 vtkSmartPointer<vtkPolyData> WithBadArrays(vtkPolyData* clean)
@@ -117,11 +99,11 @@ int TestInconsistentArrays(int, char*[])
     reference->Update();
     vtkNew<vtkPolynomialSmoothingFilter> filter;
     filter->SetPreset(preset);
-    Warnings warnings(filter);
+    WarningLog warnings(filter);
     filter->SetInputData(bad);
     filter->Update();
-    check.Expect(warnings.Naming("vtkGhostType") == 1 && warnings.Naming("Normals") == 1 &&
-        warnings.Naming("GlobalIds") == 1 && warnings.Naming("Quality") == 1,
+    check.Expect(Naming(warnings, "vtkGhostType") == 1 && Naming(warnings, "Normals") == 1 &&
+        Naming(warnings, "GlobalIds") == 1 && Naming(warnings, "Quality") == 1,
       name + ": one warning that names each bad array");
     check.Expect(HasNoBadArray(filter->GetOutput()), name + ": no bad array in the output");
     check.Expect(BitIdentical(filter->GetOutput(), reference->GetOutput()),
@@ -129,28 +111,28 @@ int TestInconsistentArrays(int, char*[])
   }
   {
     vtkNew<vtkMeshCurvatures> curvatures;
-    Warnings warnings(curvatures);
+    WarningLog warnings(curvatures);
     curvatures->SetInputData(bad);
     curvatures->Update();
-    check.Expect(warnings.Naming("vtkGhostType") == 1 && HasNoBadArray(curvatures->GetOutput()),
+    check.Expect(Naming(warnings, "vtkGhostType") == 1 && HasNoBadArray(curvatures->GetOutput()),
       "vtkMeshCurvatures: warned, bad arrays left out");
   }
   {
     vtkNew<vtkReflectionLinesFilter> lines;
-    Warnings warnings(lines);
+    WarningLog warnings(lines);
     lines->SetInputData(bad);
     lines->Update();
-    check.Expect(warnings.Naming("Normals") == 1 && HasNoBadArray(lines->GetOutput()),
+    check.Expect(Naming(warnings, "Normals") == 1 && HasNoBadArray(lines->GetOutput()),
       "vtkReflectionLinesFilter: warned, bad arrays left out");
   }
   {
     vtkNew<vtkVertexDisplacementFilter> displacement;
-    Warnings warnings(displacement);
+    WarningLog warnings(displacement);
     displacement->SetReferenceData(bad);
     displacement->SetDeformedData(bad);
     displacement->Update();
-    check.Expect(warnings.Naming("The reference surface") >= 1 &&
-        warnings.Naming("The deformed surface") >= 1,
+    check.Expect(Naming(warnings, "The reference surface") >= 1 &&
+        Naming(warnings, "The deformed surface") >= 1,
       "vtkVertexDisplacementFilter: both inputs' bad arrays named");
   }
   check.Expect(bad->GetPointData()->GetNumberOfArrays() == arraysBefore &&

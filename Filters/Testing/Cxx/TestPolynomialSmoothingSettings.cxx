@@ -27,33 +27,6 @@ using namespace polysmooth_test;
 
 namespace
 {
-struct Warnings
-{
-  std::vector<std::string> Texts;
-  vtkNew<vtkCallbackCommand> Command;
-  explicit Warnings(vtkObject* object)
-  {
-    this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
-      static_cast<Warnings*>(self)->Texts.emplace_back(data ? static_cast<const char*>(data) : "");
-    });
-    object->AddObserver(vtkCommand::WarningEvent, this->Command);
-  }
-  // The warnings about settings the preset does not use.
-  std::vector<std::string> Unused() const
-  {
-    std::vector<std::string> found;
-    for (const std::string& text : this->Texts)
-    {
-      if (text.find("does not use") != std::string::npos)
-      {
-        found.push_back(text);
-      }
-    }
-    return found;
-  }
-};
-
 using F = vtkPolynomialSmoothingFilter;
 // Every setting, and a change that moves it off its default.
 struct Change
@@ -147,13 +120,13 @@ Run Smooth(vtkPolyData* input, int preset, const std::function<void(F*)>& change
   {
     change(filter);
   }
-  Warnings warnings(filter);
+  WarningLog warnings(filter);
   filter->SetInputData(input);
   filter->Update();
   Run run;
   run.Output = vtkSmartPointer<vtkPolyData>::New();
   run.Output->DeepCopy(filter->GetOutput());
-  run.Unused = warnings.Unused();
+  run.Unused = warnings.Containing("does not use");
   run.Choices = filter->GetAutoChoices();
   run.Iterations = filter->GetNumberOfIterationsRun();
   return run;
