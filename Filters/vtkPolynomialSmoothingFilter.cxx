@@ -1313,78 +1313,59 @@ constexpr int RobustMask = 1 << vtkPolynomialSmoothingFilter::ROBUST;
 constexpr int AutoMask = 1 << vtkPolynomialSmoothingFilter::AUTO;
 constexpr int AllPresets = PaperMask | RobustMask | AutoMask;
 
-// Every setting of the filter, the presets that use it, and whether it holds its default (the
-// paper's value, which the Paper and Robust knobs keep under Auto; Auto's own for the Auto
-// settings).
+// Every setting of the filter and the presets that use it; a setting holds its default when it
+// equals a new filter's (the paper's values, which the Paper and Robust settings keep under Auto,
+// and Auto's own defaults).
 struct SettingUse
 {
   const char* Name;
   int Presets;
-  bool (*AtDefault)(vtkPolynomialSmoothingFilter*);
+  bool (*Same)(vtkPolynomialSmoothingFilter*, vtkPolynomialSmoothingFilter*);
 };
 
 using F = vtkPolynomialSmoothingFilter;
+#define POLYSMOOTH_SETTING(name, presets)                                                        \
+  {                                                                                              \
+    #name, presets, [](F* a, F* b) { return a->Get##name() == b->Get##name(); }                  \
+  }
 const SettingUse SettingUses[] = {
-  { "Preset", AllPresets, [](F*) { return true; } },
-  { "PolynomialOrder", PaperMask | RobustMask,
-    [](F* f) { return f->GetPolynomialOrder() == 3; } },
-  { "ErosionAngle", PaperMask | RobustMask, [](F* f) { return f->GetErosionAngle() == 5.0; } },
-  { "NumberOfIterations", PaperMask | RobustMask,
-    [](F* f) { return f->GetNumberOfIterations() == 10; } },
-  { "StartWidth", PaperMask | RobustMask, [](F* f) { return f->GetStartWidth() == 6; } },
-  { "EndWidth", PaperMask | RobustMask, [](F* f) { return f->GetEndWidth() == 2; } },
-  { "BoundarySmoothing", PaperMask | RobustMask,
-    [](F* f) { return !f->GetBoundarySmoothing(); } },
-  { "ConvergenceTolerance", PaperMask | RobustMask,
-    [](F* f) { return f->GetConvergenceTolerance() == 0.0; } },
-  { "UpdateScheme", PaperMask | RobustMask,
-    [](F* f) { return f->GetUpdateScheme() == F::JACOBI; } },
-  { "OutputPointsPrecision", AllPresets, [](F*) { return true; } },
-  { "GenerateDisplacement", AllPresets, [](F*) { return true; } },
-  { "GenerateFitResidual", AllPresets, [](F*) { return true; } },
-  { "GenerateNeighborhoodSize", AllPresets, [](F*) { return true; } },
-  { "AutoStrength", AutoMask, [](F* f) { return f->GetAutoStrength() == 1.0; } },
-  { "AutoBoundarySmoothing", AutoMask,
-    [](F* f) { return f->GetAutoBoundarySmoothing() != 0; } },
-  { "ReportAutoChoices", AllPresets, [](F*) { return true; } },
-  { "NormalFiltering", PaperMask | RobustMask,
-    [](F* f) { return !f->GetNormalFiltering(); } },
-  { "NormalFilteringFirstPasses", PaperMask | RobustMask,
-    [](F* f) { return f->GetNormalFilteringFirstPasses() == 20; } },
-  { "NormalFilteringPasses", PaperMask | RobustMask,
-    [](F* f) { return f->GetNormalFilteringPasses() == 5; } },
-  { "NormalFilteringSpatialSigma", PaperMask | RobustMask,
-    [](F* f) { return f->GetNormalFilteringSpatialSigma() == 1.0; } },
-  { "NormalFilteringRangeSigma", PaperMask | RobustMask,
-    [](F* f) { return f->GetNormalFilteringRangeSigma() == 0.5; } },
-  { "FaceBasedErosion", PaperMask | RobustMask,
-    [](F* f) { return !f->GetFaceBasedErosion(); } },
-  { "ConnectedErosion", PaperMask | RobustMask,
-    [](F* f) { return !f->GetConnectedErosion(); } },
-  { "MultiSurfaceUpdate", PaperMask | RobustMask,
-    [](F* f) { return !f->GetMultiSurfaceUpdate(); } },
-  { "ClusterAngle", PaperMask | RobustMask, [](F* f) { return f->GetClusterAngle() == 60.0; } },
-  { "MinimumClusterFaces", PaperMask | RobustMask,
-    [](F* f) { return f->GetMinimumClusterFaces() == 2; } },
-  { "MaximumSurfaceMove", PaperMask | RobustMask,
-    [](F* f) { return f->GetMaximumSurfaceMove() == 2.0; } },
-  { "MaximumErosionAngle", PaperMask | RobustMask,
-    [](F* f) { return f->GetMaximumErosionAngle() == 20.0; } },
-  { "MinimumPointsPerCoefficient", PaperMask | RobustMask,
-    [](F* f) { return f->GetMinimumPointsPerCoefficient() == 2; } },
-  { "AlignmentPasses", PaperMask | RobustMask,
-    [](F* f) { return f->GetAlignmentPasses() == 0; } },
-  { "AlignmentRangeSigma", PaperMask | RobustMask,
-    [](F* f) { return f->GetAlignmentRangeSigma() == 0.3; } },
-  { "AlignAlongMedianNormal", PaperMask | RobustMask,
-    [](F* f) { return f->GetAlignAlongMedianNormal() != 0; } },
-  { "PreserveVolume", PaperMask | RobustMask,
-    [](F* f) { return !f->GetPreserveVolume(); } },
-  { "AutomaticParameters", PaperMask | RobustMask,
-    [](F* f) { return !f->GetAutomaticParameters(); } },
-  { "ResidualTolerance", PaperMask | RobustMask,
-    [](F* f) { return f->GetResidualTolerance() == 0.0; } },
+  POLYSMOOTH_SETTING(Preset, AllPresets),
+  POLYSMOOTH_SETTING(PolynomialOrder, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(ErosionAngle, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(NumberOfIterations, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(StartWidth, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(EndWidth, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(BoundarySmoothing, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(ConvergenceTolerance, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(UpdateScheme, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(OutputPointsPrecision, AllPresets),
+  POLYSMOOTH_SETTING(GenerateDisplacement, AllPresets),
+  POLYSMOOTH_SETTING(GenerateFitResidual, AllPresets),
+  POLYSMOOTH_SETTING(GenerateNeighborhoodSize, AllPresets),
+  POLYSMOOTH_SETTING(AutoStrength, AutoMask),
+  POLYSMOOTH_SETTING(AutoBoundarySmoothing, AutoMask),
+  POLYSMOOTH_SETTING(ReportAutoChoices, AllPresets),
+  POLYSMOOTH_SETTING(NormalFiltering, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(NormalFilteringFirstPasses, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(NormalFilteringPasses, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(NormalFilteringSpatialSigma, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(NormalFilteringRangeSigma, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(FaceBasedErosion, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(ConnectedErosion, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(MultiSurfaceUpdate, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(ClusterAngle, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(MinimumClusterFaces, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(MaximumSurfaceMove, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(MaximumErosionAngle, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(MinimumPointsPerCoefficient, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(AlignmentPasses, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(AlignmentRangeSigma, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(AlignAlongMedianNormal, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(PreserveVolume, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(AutomaticParameters, PaperMask | RobustMask),
+  POLYSMOOTH_SETTING(ResidualTolerance, PaperMask | RobustMask),
 };
+#undef POLYSMOOTH_SETTING
 
 const char* PresetName(int preset)
 {
@@ -1467,10 +1448,12 @@ int vtkPolynomialSmoothingFilter::GetPresetsUsingSetting(const char* name)
 //------------------------------------------------------------------------------
 std::string vtkPolynomialSmoothingFilter::GetIgnoredSettings() const
 {
+  static const vtkNew<vtkPolynomialSmoothingFilter> defaults;
   std::string names;
   for (const SettingUse& setting : SettingUses)
   {
-    if (!(setting.Presets & (1 << this->Preset)) && !setting.AtDefault(const_cast<vtkPolynomialSmoothingFilter*>(this)))
+    if (!(setting.Presets & (1 << this->Preset)) &&
+      !setting.Same(const_cast<vtkPolynomialSmoothingFilter*>(this), defaults.GetPointer()))
     {
       names += (names.empty() ? "" : ", ") + std::string(setting.Name);
     }
