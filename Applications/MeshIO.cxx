@@ -79,6 +79,12 @@ bool CheckReadableFile(const std::string& path, std::string& error)
     error = Quote(path) + " is a directory, not a mesh file";
     return false;
   }
+  if (!fs::is_regular_file(status))
+  {
+    // A FIFO or a device would block the reader or never end.
+    error = Quote(path) + " is not a regular file (a FIFO, socket or device), not a mesh file";
+    return false;
+  }
   std::ifstream stream(path, std::ios::binary);
   if (!stream)
   {
@@ -98,10 +104,8 @@ bool CheckReadableFile(const std::string& path, std::string& error)
 bool RunReader(vtkAlgorithm* reader, const std::string& path, MeshFormat format, std::string& error)
 {
   Console::Get().BeginCapture(true);
-  // VTK 9.2's readers abort on some sizes they cannot allocate (a VTP's offsets far beyond its
-  // data, say): the last resort turns that into a refusal of the file.
-  SetCrashMessage("polysmooth: error: cannot read " + Quote(path) + " as " + FormatName(format) +
-    ": VTK's reader failed on it (malformed, or it declares more data than it holds)");
+  // Should VTK's reader crash all the same, the crash line names the file.
+  SetCrashMessage(std::string("while VTK's ") + FormatName(format) + " reader read " + Quote(path));
   reader->Update();
   ClearCrashMessage();
   const std::string messages = Console::Get().EndCapture();
@@ -155,6 +159,12 @@ vtkSmartPointer<vtkPolyData> SurfaceOfDataSet(
     error = Quote(path) + " is not a surface: it is a " + data->GetClassName() +
       " with volume cells (" + cells.str() +
       "); extract its boundary surface first (vtkGeometryFilter, ParaView's Extract Surface)";
+    return nullptr;
+  }
+  if (cellCount == 0)
+  {
+    error = Quote(path) + " is not a surface: its " + data->GetClassName() + " has " +
+      std::to_string(data->GetNumberOfPoints()) + " points and no cells";
     return nullptr;
   }
   if (surfaceCells == 0)

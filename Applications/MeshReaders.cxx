@@ -3,17 +3,26 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellType.h"
+#include "vtkCellData.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
+#include "vtkDataCompressor.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkRectilinearGrid.h"
+#include "vtkStructuredGrid.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkLZ4DataCompressor.h"
+#include "vtkLZMADataCompressor.h"
+#include "vtkZLibDataCompressor.h"
 
 #include <algorithm>
 #include <cctype>
@@ -400,6 +409,14 @@ public:
         break;
     }
     return true;
+  }
+
+  /// What follows the values read so far.
+  std::string_view Rest() const
+  {
+    const size_t at = this->Format == PlyFormat::ASCII ? this->Bytes.size() - this->Text.Remaining()
+                                                       : this->Position;
+    return std::string_view(this->Bytes).substr(std::min(at, this->Bytes.size()));
   }
 
   std::string BadToken;
@@ -801,6 +818,16 @@ vtkSmartPointer<vtkPolyData> ReadPLYFile(const std::string& path, std::string& e
         points->SetPoint(static_cast<vtkIdType>(item), point);
       }
     }
+  }
+  // Data past the declared counts means the header is wrong about the file: refused rather
+  // than dropped (whitespace, such as a final newline, is not data).
+  const std::string_view rest = values.Rest();
+  const size_t extra = rest.find_first_not_of(" \t\r\n\f\v");
+  if (extra != std::string_view::npos)
+  {
+    error = "data past the declared counts: " + std::to_string(rest.size() - extra) +
+      " bytes follow the last element the header declares (its counts are too small)";
+    return nullptr;
   }
   return MakePolyData(points, offsets, connectivity);
 }
@@ -1269,14 +1296,14 @@ private:
       return false;
     }
     long double bytesNeeded = 0;
+    const size_t size = TypeSize(type);
+    if (size == 0)
+    {
+      this->Stopped = true; // strings and other variable-length data: VTK checks the rest
+      return true;
+    }
     if (this->Binary)
     {
-      const size_t size = TypeSize(type);
-      if (size == 0)
-      {
-        this->Stopped = true; // strings and other variable-length data: VTK checks the rest
-        return true;
-      }
       bytesNeeded = type == "bit" ? std::ceil(values / 8) : values * size;
     }
     else
@@ -1309,6 +1336,21 @@ private:
       {
         error = "truncated: " + what + " ends after " + std::to_string(i) + " of " +
           std::to_string(static_cast<std::uint64_t>(values)) + " values";
+        return false;
+      }
+      double number = 0.0;
+      if (!ParseDouble(token, number))
+      {
+        error = what + " declares " + std::to_string(static_cast<std::uint64_t>(values)) +
+          " values, but value " + std::to_string(i + 1) + " is '" + Shown(token) +
+          "', not a number: fewer values than declared, or a bad one";
+        return false;
+      }
+      if (!std::isfinite(number))
+      {
+        // VTK's reader cannot read these either; coordinates must be finite anyway.
+        error = what + ": value " + std::to_string(i + 1) + " is '" + Shown(token) +
+          "', which is not finite";
         return false;
       }
     }
@@ -1428,6 +1470,9 @@ private:
   size_t Position = 0;
   bool Binary = false;
   bool Stopped = false;
+  std::string DataSet;             // the DATASET line's type, lower case
+  long double CellsDeclared = -1;  // the cells of an unstructured grid's CELLS line
+  bool HasCellTypes = false;
 };
 
 bool LegacyWalker::Run(std::string& error)
@@ -1481,8 +1526,26 @@ bool LegacyWalker::Run(std::string& error)
     auto word = [&](size_t i) { return i < words.size() ? words[i] : std::string_view(); };
     auto type = [&](size_t i) { return LowerCase(word(i)); };
     long double a = 0, b = 0;
+    if (!keyword.empty() && (std::isdigit(static_cast<unsigned char>(keyword[0])) ||
+                              keyword[0] == '-' || keyword[0] == '+' || keyword[0] == '.'))
+    {
+      error = "a number ('" + Shown(words[0]) + "') where a keyword was expected: the section " +
+        "before it holds more values than it declares";
+      return false;
+    }
     if (keyword == "dataset")
     {
+      static const char* const known[] = { "polydata", "unstructured_grid", "structured_grid",
+        "rectilinear_grid", "structured_points" };
+      this->DataSet = type(1);
+      if (std::find_if(std::begin(known), std::end(known),
+            [this](const char* name) { return this->DataSet == name; }) == std::end(known))
+      {
+        error = "unknown dataset type '" + Shown(word(1)) +
+          "' (polysmooth reads POLYDATA, UNSTRUCTURED_GRID, STRUCTURED_GRID, RECTILINEAR_GRID "
+          "and STRUCTURED_POINTS)";
+        return false;
+      }
       continue;
     }
     if (keyword == "dimensions")
@@ -1510,6 +1573,16 @@ bool LegacyWalker::Run(std::string& error)
     }
     if (keyword == "origin" || keyword == "spacing" || keyword == "aspect_ratio")
     {
+      // An image's points come from these: three finite numbers.
+      for (size_t i = 1; i <= 3; ++i)
+      {
+        double number = 0.0;
+        if (!ParseDouble(word(i), number) || !std::isfinite(number))
+        {
+          error = what + " needs three finite numbers, but has '" + Shown(word(i)) + "'";
+          return false;
+        }
+      }
       continue;
     }
     if (keyword == "points")
@@ -1534,6 +1607,11 @@ bool LegacyWalker::Run(std::string& error)
       if (!this->Count(word(1), a, what, error) || !this->Count(word(2), b, what, error))
       {
         return false;
+      }
+      if (keyword == "cells")
+      {
+        // Version 5 and later: the count of offsets, one more than the cells.
+        this->CellsDeclared = version >= 5.0 ? std::max<long double>(a - 1, 0) : a;
       }
       if (version >= 5.0)
       {
@@ -1566,6 +1644,15 @@ bool LegacyWalker::Run(std::string& error)
       {
         return false;
       }
+      if (this->CellsDeclared >= 0 && a != this->CellsDeclared)
+      {
+        error = "CELL_TYPES declares " + std::to_string(static_cast<std::uint64_t>(a)) +
+          " types, but CELLS declares " +
+          std::to_string(static_cast<std::uint64_t>(this->CellsDeclared)) +
+          " cells: each cell needs one type";
+        return false;
+      }
+      this->HasCellTypes = true;
       continue;
     }
     if (keyword == "point_data" || keyword == "cell_data")
@@ -1687,6 +1774,14 @@ bool LegacyWalker::Run(std::string& error)
     }
     this->Stopped = true; // a keyword this check does not know: VTK's reader judges the rest
   }
+  if (!this->Stopped && this->DataSet == "unstructured_grid" && this->CellsDeclared > 0 &&
+    !this->HasCellTypes)
+  {
+    error = "its CELLS section declares " +
+      std::to_string(static_cast<std::uint64_t>(this->CellsDeclared)) +
+      " cells, but no CELL_TYPES section follows (each cell needs a type)";
+    return false;
+  }
   return true;
 }
 
@@ -1704,15 +1799,377 @@ bool PrecheckLegacyVTK(const std::string& path, std::string& error)
 }
 
 // ---------------------------------------------------------------------------------------------
-// VTP: the piece sizes against the file's size.
+// VTP: the piece sizes, the headers of the binary data blocks and the cell offsets, against the
+// file's size, before VTK's reader allocates what they declare.
 
-bool PrecheckVTP(const std::string& path, std::string& error)
+namespace
 {
-  std::string bytes;
-  if (!ReadBytes(path, bytes, error))
+
+// The value of attribute @p name in a tag's text; false when it has none.
+bool TagAttribute(std::string_view tag, std::string_view name, std::string_view& value)
+{
+  for (size_t at = tag.find(name); at != std::string_view::npos; at = tag.find(name, at + 1))
   {
+    if (at == 0 || !IsSpace(tag[at - 1]))
+    {
+      continue;
+    }
+    size_t p = at + name.size();
+    while (p < tag.size() && IsSpace(tag[p]))
+    {
+      ++p;
+    }
+    if (p >= tag.size() || tag[p] != '=')
+    {
+      continue;
+    }
+    ++p;
+    while (p < tag.size() && IsSpace(tag[p]))
+    {
+      ++p;
+    }
+    if (p >= tag.size() || (tag[p] != '"' && tag[p] != '\''))
+    {
+      continue;
+    }
+    const size_t close = tag.find(tag[p], p + 1);
+    if (close == std::string_view::npos)
+    {
+      return false;
+    }
+    value = tag.substr(p + 1, close - p - 1);
+    return true;
+  }
+  return false;
+}
+
+int Base64Digit(char c)
+{
+  if (c >= 'A' && c <= 'Z')
+  {
+    return c - 'A';
+  }
+  if (c >= 'a' && c <= 'z')
+  {
+    return c - 'a' + 26;
+  }
+  if (c >= '0' && c <= '9')
+  {
+    return c - '0' + 52;
+  }
+  return c == '+' ? 62 : c == '/' ? 63 : -1;
+}
+
+// Decodes the base64 characters @p text (groups of 4, '=' padding) into @p bytes; false on a
+// character that is not base64.
+bool DecodeBase64(std::string_view text, std::string& bytes)
+{
+  bytes.clear();
+  bytes.reserve(text.size() / 4 * 3);
+  for (size_t i = 0; i + 4 <= text.size(); i += 4)
+  {
+    int digits[4];
+    int count = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (text[i + k] == '=')
+      {
+        break;
+      }
+      digits[k] = Base64Digit(text[i + k]);
+      if (digits[k] < 0)
+      {
+        return false;
+      }
+      ++count;
+    }
+    if (count < 2)
+    {
+      return count == 0;
+    }
+    const std::uint32_t group = (std::uint32_t(digits[0]) << 18) |
+      (std::uint32_t(digits[1]) << 12) | (count > 2 ? std::uint32_t(digits[2]) << 6 : 0) |
+      (count > 3 ? std::uint32_t(digits[3]) : 0);
+    bytes += static_cast<char>((group >> 16) & 0xff);
+    if (count > 2)
+    {
+      bytes += static_cast<char>((group >> 8) & 0xff);
+    }
+    if (count > 3)
+    {
+      bytes += static_cast<char>(group & 0xff);
+    }
+    if (count < 4)
+    {
+      break;
+    }
+  }
+  return true;
+}
+
+size_t XMLTypeSize(std::string_view type)
+{
+  static const std::pair<const char*, size_t> sizes[] = { { "Int8", 1 }, { "UInt8", 1 },
+    { "Int16", 2 }, { "UInt16", 2 }, { "Int32", 4 }, { "UInt32", 4 }, { "Int64", 8 },
+    { "UInt64", 8 }, { "Float32", 4 }, { "Float64", 8 } };
+  for (const auto& entry : sizes)
+  {
+    if (type == entry.first)
+    {
+      return entry.second;
+    }
+  }
+  return 0; // String, Bit and others: their sizes are not checked here
+}
+
+// One <DataArray> of a VTP, as far as the checks need it.
+struct XMLArray
+{
+  std::string Name;
+  std::string Section;    // Points, PointData, CellData, Verts, Lines, Strips, Polys, FieldData
+  std::string Format;     // ascii, binary, appended
+  size_t TypeSize = 0;    // 0: not a fixed-size number type
+  std::uint64_t Offset = 0;
+  std::string_view Text;  // inline data (ascii or base64)
+  long double Values = -1; // the values it must hold (components times tuples), -1: not known
+  size_t Piece = 0;
+};
+
+// The VTP's structure: its arrays and appended data, the header words' size and byte order.
+class VTPCheck
+{
+public:
+  explicit VTPCheck(const std::string& bytes)
+    : Bytes(bytes)
+  {
+  }
+
+  bool Run(std::string& error);
+
+private:
+  // A header word at @p raw (WordSize bytes, in the file's byte order).
+  std::uint64_t Word(const char* raw) const
+  {
+    std::uint64_t value = 0;
+    for (size_t i = 0; i < this->WordSize; ++i)
+    {
+      const size_t k = this->BigEndian ? i : this->WordSize - 1 - i;
+      value = (value << 8) | static_cast<unsigned char>(raw[k]);
+    }
+    return value;
+  }
+
+  bool CheckArray(const XMLArray& array, std::string* decoded, std::string& error) const;
+
+  const std::string& Bytes;
+  size_t WordSize = 4;
+  bool BigEndian = false;
+  std::string Compressor;
+  std::string_view Appended; // after the '_' of <AppendedData>
+  bool AppendedBase64 = false;
+  std::vector<XMLArray> Arrays;
+  std::vector<std::pair<long double, long double>> Pieces; // points, cells
+};
+
+// The header of a binary array's data and, when @p decoded is given, its bytes (uncompressed).
+bool VTPCheck::CheckArray(const XMLArray& array, std::string* decoded, std::string& error) const
+{
+  const std::string what = "the " + array.Section + " array '" + Shown(array.Name) + "'";
+  std::string_view stored;
+  bool base64 = true;
+  if (array.Format == "binary")
+  {
+    stored = array.Text;
+  }
+  else
+  {
+    if (this->Appended.data() == nullptr)
+    {
+      error = what + " is appended, but the file has no <AppendedData>";
+      return false;
+    }
+    if (array.Offset >= this->Appended.size())
+    {
+      error = what + " starts at offset " + std::to_string(array.Offset) +
+        ", beyond the appended data (" + std::to_string(this->Appended.size()) + " bytes)";
+      return false;
+    }
+    stored = this->Appended.substr(static_cast<size_t>(array.Offset));
+    base64 = this->AppendedBase64;
+  }
+  // The header's words: 1 (the byte count) uncompressed; 3 then one per block compressed.
+  const size_t w = this->WordSize;
+  const bool compressed = !this->Compressor.empty();
+  const size_t first = compressed ? 3 : 1;
+  std::string header;
+  size_t used = 0; // characters or bytes of the header
+  auto take = [&](size_t words, std::string& out) -> bool
+  {
+    const size_t size = words * w;
+    if (!base64)
+    {
+      if (stored.size() - used < size)
+      {
+        return false;
+      }
+      out.assign(stored.data() + used, size);
+      used += size;
+      return true;
+    }
+    const size_t chars = (size + 2) / 3 * 4;
+    if (stored.size() - used < chars || !DecodeBase64(stored.substr(used, chars), out) ||
+      out.size() < size)
+    {
+      return false;
+    }
+    used += compressed ? chars : 0; // uncompressed: header and data are one base64 stream
+    return true;
+  };
+  if (!take(first, header))
+  {
+    error = "truncated: " + what + " ends inside the header of its binary data";
     return false;
   }
+  const long double available =
+    base64 ? static_cast<long double>(stored.size() - used) * 3 / 4 : stored.size() - used;
+  if (!compressed)
+  {
+    const std::uint64_t size = this->Word(header.data());
+    const long double held = base64 ? available - w : available;
+    if (static_cast<long double>(size) > held + (base64 ? 3 : 0))
+    {
+      error = "truncated, or a count beyond the data: " + what + " declares " +
+        std::to_string(size) + " bytes of data, but " +
+        std::to_string(static_cast<std::uint64_t>(std::max<long double>(held, 0))) + " follow";
+      return false;
+    }
+    if (decoded)
+    {
+      if (base64)
+      {
+        std::string all;
+        DecodeBase64(stored.substr(0, std::min(stored.size(), (w + size + 2) / 3 * 4)), all);
+        *decoded = all.substr(std::min(all.size(), w), static_cast<size_t>(size));
+      }
+      else
+      {
+        decoded->assign(stored.data() + w, static_cast<size_t>(size));
+      }
+    }
+    return true;
+  }
+  const std::uint64_t blocks = this->Word(header.data());
+  const std::uint64_t blockSize = this->Word(header.data() + w);
+  const std::uint64_t lastSize = this->Word(header.data() + 2 * w);
+  // The block sizes must fit in the file before they are read (VTK allocates them first).
+  const long double headerBytes = static_cast<long double>(blocks) * w;
+  if (headerBytes > (base64 ? available : static_cast<long double>(stored.size() - used)))
+  {
+    error = "a corrupt compression header: " + what + " declares " + std::to_string(blocks) +
+      " compressed blocks, whose sizes alone need " +
+      std::to_string(static_cast<std::uint64_t>(std::min<long double>(headerBytes, 1e19L))) +
+      " bytes, more than the rest of the file";
+    return false;
+  }
+  std::string sizes;
+  if (!take(static_cast<size_t>(blocks), sizes))
+  {
+    error = "truncated: " + what + " ends inside its compression header";
+    return false;
+  }
+  long double compressedTotal = 0;
+  for (std::uint64_t b = 0; b < blocks; ++b)
+  {
+    compressedTotal += this->Word(sizes.data() + b * w);
+  }
+  const long double rest =
+    base64 ? static_cast<long double>(stored.size() - used) * 3 / 4 : stored.size() - used;
+  if (compressedTotal > rest + (base64 ? 3 : 0))
+  {
+    error = "truncated, or a corrupt compression header: " + what + " declares " +
+      std::to_string(static_cast<std::uint64_t>(compressedTotal)) +
+      " compressed bytes, but " + std::to_string(static_cast<std::uint64_t>(rest)) + " follow";
+    return false;
+  }
+  if (lastSize > blockSize)
+  {
+    error = "a corrupt compression header: " + what + " declares a last block of " +
+      std::to_string(lastSize) + " bytes, larger than its blocks of " + std::to_string(blockSize);
+    return false;
+  }
+  const long double total = blocks == 0 ? 0
+    : lastSize > 0 ? static_cast<long double>(blocks - 1) * blockSize + lastSize
+                   : static_cast<long double>(blocks) * blockSize;
+  // What the blocks inflate to: at most the array's declared size, or (not declared: the
+  // connectivity) zlib's largest ratio, about 1032, over the compressed bytes.
+  const long double declared =
+    array.Values >= 0 && array.TypeSize > 0 ? array.Values * array.TypeSize : -1;
+  const long double bound =
+    declared >= 0 ? declared : 1032.0L * compressedTotal + 64.0L * (blocks + 1);
+  // (The block size itself matters only for full blocks, which count in the total.)
+  if (total > bound)
+  {
+    error = "a corrupt compression header: " + what + " declares " +
+      std::to_string(blocks) + " blocks of " + std::to_string(blockSize) + " bytes (" +
+      std::to_string(static_cast<std::uint64_t>(std::min<long double>(total, 1e19L))) +
+      " in all), but " +
+      (declared >= 0 ? "the array holds " + std::to_string(static_cast<std::uint64_t>(declared))
+                     : "its " + std::to_string(static_cast<std::uint64_t>(compressedTotal)) +
+            " compressed bytes inflate to at most " +
+            std::to_string(static_cast<std::uint64_t>(bound))) +
+      " bytes";
+    return false;
+  }
+  if (decoded)
+  {
+    vtkSmartPointer<vtkDataCompressor> compressor;
+    if (this->Compressor == "vtkZLibDataCompressor")
+    {
+      compressor = vtkSmartPointer<vtkZLibDataCompressor>::New();
+    }
+    else if (this->Compressor == "vtkLZ4DataCompressor")
+    {
+      compressor = vtkSmartPointer<vtkLZ4DataCompressor>::New();
+    }
+    else
+    {
+      compressor = vtkSmartPointer<vtkLZMADataCompressor>::New();
+    }
+    std::string data;
+    if (base64)
+    {
+      const size_t chars = (static_cast<size_t>(compressedTotal) + 2) / 3 * 4;
+      DecodeBase64(stored.substr(used, std::min(chars, stored.size() - used)), data);
+    }
+    else
+    {
+      data.assign(stored.data() + used,
+        std::min(static_cast<size_t>(compressedTotal), stored.size() - used));
+    }
+    decoded->assign(static_cast<size_t>(total), '\0');
+    size_t in = 0, out = 0;
+    for (std::uint64_t b = 0; b < blocks; ++b)
+    {
+      const auto size = static_cast<size_t>(this->Word(sizes.data() + b * w));
+      const size_t expect =
+        b + 1 == blocks && lastSize > 0 ? static_cast<size_t>(lastSize) : static_cast<size_t>(blockSize);
+      if (in + size > data.size() ||
+        compressor->Uncompress(reinterpret_cast<const unsigned char*>(data.data() + in), size,
+          reinterpret_cast<unsigned char*>(&(*decoded)[out]), expect) != expect)
+      {
+        error = "corrupt compressed data in " + what + " (block " + std::to_string(b) + ")";
+        return false;
+      }
+      in += size;
+      out += expect;
+    }
+  }
+  return true;
+}
+
+bool VTPCheck::Run(std::string& error)
+{
+  const std::string& bytes = this->Bytes;
   const size_t file = bytes.find("<VTKFile");
   if (file == std::string::npos)
   {
@@ -1720,38 +2177,214 @@ bool PrecheckVTP(const std::string& path, std::string& error)
     return false;
   }
   const size_t fileEnd = bytes.find('>', file);
-  const bool compressed = fileEnd != std::string::npos &&
-    bytes.substr(file, fileEnd - file).find("compressor=") != std::string::npos;
-  // zlib inflates at most about 1032 to 1; each point needs at least 3 bytes, each cell 1.
-  const long double budget = static_cast<long double>(bytes.size()) * (compressed ? 1032 : 1);
-  long double points = 0, cells = 0;
-  for (size_t piece = bytes.find("<Piece"); piece != std::string::npos;
-       piece = bytes.find("<Piece", piece + 6))
+  if (fileEnd == std::string::npos)
   {
-    const size_t end = bytes.find('>', piece);
-    const std::string tag = bytes.substr(piece, end == std::string::npos ? 4096 : end - piece);
-    for (const char* name :
-      { "NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
+    error = "truncated: the file ends inside its <VTKFile> tag";
+    return false;
+  }
+  const std::string_view fileTag(bytes.data() + file, fileEnd - file);
+  std::string_view value;
+  if (!TagAttribute(fileTag, "type", value) || value != "PolyData")
+  {
+    error = "it is not VTK XML PolyData: its <VTKFile> has type=\"" + Shown(value) +
+      "\" (a .vtp holds PolyData; polysmooth reads no other VTK XML type)";
+    return false;
+  }
+  if (TagAttribute(fileTag, "header_type", value) && value != "UInt32" && value != "UInt64")
+  {
+    error = "bad <VTKFile>: header_type=\"" + Shown(value) + "\" (UInt32 or UInt64)";
+    return false;
+  }
+  this->WordSize = value == "UInt64" ? 8 : 4;
+  if (!TagAttribute(fileTag, "header_type", value))
+  {
+    this->WordSize = 4;
+  }
+  this->BigEndian = TagAttribute(fileTag, "byte_order", value) && value == "BigEndian";
+  if (TagAttribute(fileTag, "compressor", value))
+  {
+    this->Compressor = std::string(value);
+    if (this->Compressor != "vtkZLibDataCompressor" && this->Compressor != "vtkLZ4DataCompressor" &&
+      this->Compressor != "vtkLZMADataCompressor")
     {
-      const std::string key = std::string(" ") + name + "=\"";
-      const size_t at = tag.find(key);
-      if (at == std::string::npos)
+      error = "bad <VTKFile>: unknown compressor \"" + Shown(value) + "\"";
+      return false;
+    }
+  }
+
+  // The tags in order, up to the appended data (raw bytes, not XML).
+  std::string section;
+  bool sawPolyData = false;
+  size_t position = fileEnd + 1;
+  while (true)
+  {
+    const size_t open = bytes.find('<', position);
+    if (open == std::string::npos)
+    {
+      break;
+    }
+    if (bytes.compare(open, 4, "<!--") == 0)
+    {
+      const size_t close = bytes.find("-->", open);
+      position = close == std::string::npos ? bytes.size() : close + 3;
+      continue;
+    }
+    const size_t close = bytes.find('>', open);
+    if (close == std::string::npos)
+    {
+      error = "truncated: the file ends inside a tag";
+      return false;
+    }
+    position = close + 1;
+    const std::string_view tag(bytes.data() + open + 1, close - open - 1);
+    const bool closing = !tag.empty() && tag[0] == '/';
+    size_t nameEnd = closing ? 1 : 0;
+    while (nameEnd < tag.size() && !IsSpace(tag[nameEnd]) && tag[nameEnd] != '/')
+    {
+      ++nameEnd;
+    }
+    const std::string name(tag.substr(closing ? 1 : 0, nameEnd - (closing ? 1 : 0)));
+    if (name == "PolyData" && !closing)
+    {
+      sawPolyData = true;
+    }
+    if (name == "Piece" && !closing)
+    {
+      long double counts[2] = { 0, 0 };
+      for (const char* key :
+        { "NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
       {
-        continue;
+        if (!TagAttribute(tag, key, value))
+        {
+          continue;
+        }
+        std::uint64_t count = 0;
+        if (!ParseCount(value, count))
+        {
+          error = "bad <Piece>: " + std::string(key) + "=\"" + Shown(value, 30) +
+            "\" is not a count";
+          return false;
+        }
+        counts[std::strcmp(key, "NumberOfPoints") == 0 ? 0 : 1] += count;
       }
-      const size_t begin = at + key.size();
-      const size_t close = tag.find('"', begin);
-      std::uint64_t value = 0;
-      if (close == std::string::npos ||
-        !ParseCount(std::string_view(tag).substr(begin, close - begin), value))
+      this->Pieces.emplace_back(counts[0], counts[1]);
+    }
+    else if (name == "Points" || name == "PointData" || name == "CellData" || name == "Verts" ||
+      name == "Lines" || name == "Strips" || name == "Polys" || name == "FieldData")
+    {
+      section = closing || (!tag.empty() && tag.back() == '/') ? std::string() : name;
+    }
+    else if (name == "DataArray" && !closing)
+    {
+      XMLArray array;
+      array.Section = section.empty() ? "unplaced" : section;
+      array.Piece = this->Pieces.empty() ? 0 : this->Pieces.size() - 1;
+      if (TagAttribute(tag, "Name", value))
       {
-        const size_t shown = close == std::string::npos ? 30 : close - begin;
-        error = "bad <Piece>: " + std::string(name) + "=\"" +
-          Shown(std::string_view(tag).substr(begin, shown)) + "\" is not a count";
+        array.Name = std::string(value);
+      }
+      array.Format = TagAttribute(tag, "format", value) ? std::string(value) : "ascii";
+      array.TypeSize = TagAttribute(tag, "type", value) ? XMLTypeSize(value) : 0;
+      long double components = 1, tuples = -1;
+      for (const char* key : { "NumberOfComponents", "NumberOfTuples", "offset" })
+      {
+        if (!TagAttribute(tag, key, value))
+        {
+          continue;
+        }
+        std::uint64_t count = 0;
+        if (!ParseCount(value, count))
+        {
+          error = "bad <DataArray>: its " + std::string(key) + " is not a count";
+          return false;
+        }
+        if (std::strcmp(key, "offset") == 0)
+        {
+          array.Offset = count;
+        }
+        else if (std::strcmp(key, "NumberOfComponents") == 0)
+        {
+          components = count;
+        }
+        else
+        {
+          tuples = count;
+        }
+      }
+      if (tuples < 0 && !this->Pieces.empty())
+      {
+        const auto& piece = this->Pieces.back();
+        if (section == "Points" || section == "PointData")
+        {
+          tuples = piece.first;
+        }
+        else if (section == "CellData")
+        {
+          tuples = piece.second;
+        }
+      }
+      array.Values = tuples >= 0 ? components * tuples : -1;
+      if (!tag.empty() && tag.back() != '/')
+      {
+        // Inline data: up to the next tag (an InformationKey may follow it), trimmed.
+        const size_t next = bytes.find('<', position);
+        size_t begin = position, end = next == std::string::npos ? bytes.size() : next;
+        while (begin < end && IsSpace(bytes[begin]))
+        {
+          ++begin;
+        }
+        while (end > begin && IsSpace(bytes[end - 1]))
+        {
+          --end;
+        }
+        array.Text = std::string_view(bytes.data() + begin, end - begin);
+      }
+      if (array.Format != "ascii" && array.Format != "binary" && array.Format != "appended")
+      {
+        error = "bad <DataArray>: format=\"" + Shown(array.Format) + "\"";
         return false;
       }
-      (std::strcmp(name, "NumberOfPoints") == 0 ? points : cells) += value;
+      this->Arrays.push_back(array);
     }
+    else if (name == "AppendedData" && !closing)
+    {
+      this->AppendedBase64 = !TagAttribute(tag, "encoding", value) || value != "raw";
+      const size_t underscore = bytes.find('_', position);
+      if (underscore == std::string::npos)
+      {
+        error = "bad <AppendedData>: no '_' before its data";
+        return false;
+      }
+      size_t end = bytes.rfind("</AppendedData>");
+      if (end == std::string::npos || end < underscore)
+      {
+        end = bytes.size();
+      }
+      this->Appended = std::string_view(bytes.data() + underscore + 1, end - underscore - 1);
+      if (this->AppendedBase64)
+      {
+        while (!this->Appended.empty() && IsSpace(this->Appended.back()))
+        {
+          this->Appended.remove_suffix(1);
+        }
+      }
+      break;
+    }
+  }
+  if (!sawPolyData)
+  {
+    error = "it is not VTK XML PolyData: it has no <PolyData> element";
+    return false;
+  }
+
+  // zlib inflates at most about 1032 to 1; each point needs at least 3 bytes, each cell 1.
+  const long double budget =
+    static_cast<long double>(bytes.size()) * (this->Compressor.empty() ? 1 : 1032);
+  long double points = 0, cells = 0;
+  for (const auto& piece : this->Pieces)
+  {
+    points += piece.first;
+    cells += piece.second;
   }
   if (3 * points > budget || cells > budget)
   {
@@ -1761,46 +2394,130 @@ bool PrecheckVTP(const std::string& path, std::string& error)
       std::to_string(bytes.size()) + " bytes";
     return false;
   }
-  // Each array's values: its components times its tuples (NumberOfTuples, else at most the
-  // points or cells of the pieces).
-  const long double tuplesAtMost = std::max<long double>({ points, cells, 1 });
-  for (size_t array = bytes.find("<DataArray"); array != std::string::npos;
-       array = bytes.find("<DataArray", array + 10))
+  for (const auto& array : this->Arrays)
   {
-    const size_t end = bytes.find('>', array);
-    const std::string tag = bytes.substr(array, end == std::string::npos ? 4096 : end - array);
-    long double values[2] = { 1, tuplesAtMost };
-    const char* names[2] = { "NumberOfComponents", "NumberOfTuples" };
-    for (int i = 0; i < 2; ++i)
+    if (array.Values > budget)
     {
-      const std::string key = std::string(" ") + names[i] + "=\"";
-      const size_t at = tag.find(key);
-      if (at == std::string::npos)
-      {
-        continue;
-      }
-      const size_t begin = at + key.size();
-      const size_t close = tag.find('"', begin);
-      std::uint64_t value = 0;
-      if (close == std::string::npos ||
-        !ParseCount(std::string_view(tag).substr(begin, close - begin), value))
-      {
-        error = "bad <DataArray>: its " + std::string(names[i]) + " is not a count";
-        return false;
-      }
-      values[i] = static_cast<long double>(value);
-    }
-    if (values[0] * values[1] > budget)
-    {
-      error = "truncated, or counts beyond the data: a <DataArray> declares " +
-        std::to_string(static_cast<std::uint64_t>(std::min<long double>(values[0], 1e19L))) +
-        " components of " +
-        std::to_string(static_cast<std::uint64_t>(std::min<long double>(values[1], 1e19L))) +
-        " tuples in " + std::to_string(bytes.size()) + " bytes";
+      error = "truncated, or counts beyond the data: the " + array.Section + " array '" +
+        Shown(array.Name) + "' declares " +
+        std::to_string(static_cast<std::uint64_t>(std::min<long double>(array.Values, 1e19L))) +
+        " values in " + std::to_string(bytes.size()) + " bytes";
       return false;
     }
   }
+
+  // The binary headers; the offsets of each cell array (VTK sizes the connectivity by the last
+  // one) non-decreasing and within the connectivity.
+  for (size_t a = 0; a < this->Arrays.size(); ++a)
+  {
+    const XMLArray& array = this->Arrays[a];
+    const bool cellArray = array.Section == "Verts" || array.Section == "Lines" ||
+      array.Section == "Strips" || array.Section == "Polys";
+    const bool offsets = cellArray && array.Name == "offsets";
+    if (array.Format != "ascii" && !this->CheckArray(array, nullptr, error))
+    {
+      return false;
+    }
+    if (!offsets)
+    {
+      continue;
+    }
+    // Its connectivity's number of values.
+    long double connectivity = -1;
+    for (const auto& other : this->Arrays)
+    {
+      if (other.Piece != array.Piece || other.Section != array.Section ||
+        other.Name != "connectivity")
+      {
+        continue;
+      }
+      if (other.Format == "ascii")
+      {
+        Tokens tokens(other.Text.data(), other.Text.size());
+        std::string_view token;
+        connectivity = 0;
+        while (tokens.Next(token))
+        {
+          ++connectivity;
+        }
+      }
+      else if (other.TypeSize > 0)
+      {
+        std::string data;
+        if (!this->CheckArray(other, &data, error))
+        {
+          return false;
+        }
+        connectivity = static_cast<long double>(data.size() / other.TypeSize);
+      }
+    }
+    std::vector<long double> values;
+    if (array.Format == "ascii")
+    {
+      Tokens tokens(array.Text.data(), array.Text.size());
+      std::string_view token;
+      while (tokens.Next(token))
+      {
+        std::int64_t number = 0;
+        if (!ParseInteger(token, number))
+        {
+          error = "the " + array.Section + " offsets hold '" + Shown(token) + "', not an integer";
+          return false;
+        }
+        values.push_back(static_cast<long double>(number));
+      }
+    }
+    else if (array.TypeSize == 4 || array.TypeSize == 8)
+    {
+      std::string data;
+      if (!this->CheckArray(array, &data, error))
+      {
+        return false;
+      }
+      for (size_t i = 0; i + array.TypeSize <= data.size(); i += array.TypeSize)
+      {
+        std::uint64_t raw = 0;
+        for (size_t k = 0; k < array.TypeSize; ++k)
+        {
+          const size_t at = this->BigEndian ? k : array.TypeSize - 1 - k;
+          raw = (raw << 8) | static_cast<unsigned char>(data[i + at]);
+        }
+        const long double number = array.TypeSize == 4
+          ? static_cast<long double>(static_cast<std::int32_t>(raw))
+          : static_cast<long double>(static_cast<std::int64_t>(raw));
+        values.push_back(number);
+      }
+    }
+    long double previous = 0;
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      if (values[i] < previous || (connectivity >= 0 && values[i] > connectivity))
+      {
+        error = "the " + array.Section + " offsets are corrupt: offset " + std::to_string(i) +
+          " is " + std::to_string(static_cast<long long>(values[i])) +
+          (values[i] < previous ? ", less than the one before"
+                                : ", beyond the " +
+                 std::to_string(static_cast<std::uint64_t>(connectivity)) +
+                 " point ids of the connectivity");
+        return false;
+      }
+      previous = values[i];
+    }
+  }
   return true;
+}
+
+}
+
+bool PrecheckVTP(const std::string& path, std::string& error)
+{
+  std::string bytes;
+  if (!ReadBytes(path, bytes, error))
+  {
+    return false;
+  }
+  VTPCheck check(bytes);
+  return check.Run(error);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1836,8 +2553,225 @@ bool CheckPoints(vtkPoints* points, std::string& error)
   return true;
 }
 
+// p such that (p+1)(p+2)/2 == n (a triangle of order p), else -1.
+int TriangleOrder(vtkIdType n)
+{
+  for (int p = 1; p < 1000; ++p)
+  {
+    const vtkIdType size = static_cast<vtkIdType>(p + 1) * (p + 2) / 2;
+    if (size == n)
+    {
+      return p;
+    }
+    if (size > n)
+    {
+      break;
+    }
+  }
+  return -1;
+}
+
+// Whether @p n is a size of the uniform-order cell sizes(p) = @p size (p = 1, 2, ...).
+template <typename F>
+bool IsOrderSize(vtkIdType n, F size)
+{
+  for (vtkIdType p = 1; p < 1000; ++p)
+  {
+    const vtkIdType s = size(p);
+    if (s == n)
+    {
+      return true;
+    }
+    if (s > n)
+    {
+      break;
+    }
+  }
+  return false;
+}
+
+// The class of a cell type, for messages (VTK 9.2's table names some higher-order types wrong).
+std::string CellTypeName(int type)
+{
+  static const char* const higherOrder[] = { "vtkLagrangeCurve", "vtkLagrangeTriangle",
+    "vtkLagrangeQuadrilateral", "vtkLagrangeTetra", "vtkLagrangeHexahedron", "vtkLagrangeWedge",
+    "vtkLagrangePyramid", "vtkBezierCurve", "vtkBezierTriangle", "vtkBezierQuadrilateral",
+    "vtkBezierTetra", "vtkBezierHexahedron", "vtkBezierWedge", "vtkBezierPyramid" };
+  if (type >= VTK_LAGRANGE_CURVE && type <= VTK_BEZIER_PYRAMID)
+  {
+    return higherOrder[type - VTK_LAGRANGE_CURVE];
+  }
+  return vtkCellTypes::GetClassNameFromTypeId(type);
+}
+
+// CellSizeProblem's answer for a type without a size rule here: no surface is made of it.
+const char* const UnsupportedType = "a cell type polysmooth reads";
+
+// Empty when a cell of @p type may have @p size point ids (VTK's own sizes: every fixed-size
+// type exactly its number, the variable ones their minimum and valid sizes), else what a cell
+// of that type needs, for a message. @p degrees: the cell's orders from a HigherOrderDegrees
+// array (Lagrange and Bezier cells), or nullptr for uniform orders.
+std::string CellSizeProblem(int type, vtkIdType size, const double* degrees)
+{
+  auto exactly = [size](vtkIdType n)
+  { return size == n ? std::string() : "exactly " + std::to_string(n) + " points"; };
+  auto atLeast = [size](vtkIdType n)
+  { return size >= n ? std::string() : "at least " + std::to_string(n) + " points"; };
+  switch (type)
+  {
+    case VTK_EMPTY_CELL:
+      return exactly(0);
+    case VTK_VERTEX:
+      return exactly(1);
+    case VTK_POLY_VERTEX:
+      return atLeast(1);
+    case VTK_LINE:
+      return exactly(2);
+    case VTK_POLY_LINE:
+      return atLeast(2);
+    case VTK_TRIANGLE:
+      return exactly(3);
+    case VTK_TRIANGLE_STRIP:
+    case VTK_POLYGON:
+      return atLeast(3);
+    case VTK_PIXEL:
+    case VTK_QUAD:
+    case VTK_TETRA:
+      return exactly(4);
+    case VTK_VOXEL:
+    case VTK_HEXAHEDRON:
+      return exactly(8);
+    case VTK_WEDGE:
+      return exactly(6);
+    case VTK_PYRAMID:
+      return exactly(5);
+    case VTK_PENTAGONAL_PRISM:
+      return exactly(10);
+    case VTK_HEXAGONAL_PRISM:
+      return exactly(12);
+    case VTK_QUADRATIC_EDGE:
+      return exactly(3);
+    case VTK_QUADRATIC_TRIANGLE:
+      return exactly(6);
+    case VTK_QUADRATIC_QUAD:
+      return exactly(8);
+    case VTK_QUADRATIC_POLYGON:
+      return size >= 6 && size % 2 == 0 ? std::string()
+                                        : "an even number of points, at least 6 (corners, then "
+                                          "mid-edge points)";
+    case VTK_QUADRATIC_TETRA:
+      return exactly(10);
+    case VTK_QUADRATIC_HEXAHEDRON:
+      return exactly(20);
+    case VTK_QUADRATIC_WEDGE:
+      return exactly(15);
+    case VTK_QUADRATIC_PYRAMID:
+      return exactly(13);
+    case VTK_BIQUADRATIC_QUAD:
+      return exactly(9);
+    case VTK_TRIQUADRATIC_HEXAHEDRON:
+      return exactly(27);
+    case VTK_TRIQUADRATIC_PYRAMID:
+      return exactly(19);
+    case VTK_QUADRATIC_LINEAR_QUAD:
+      return exactly(6);
+    case VTK_QUADRATIC_LINEAR_WEDGE:
+      return exactly(12);
+    case VTK_BIQUADRATIC_QUADRATIC_WEDGE:
+      return exactly(18);
+    case VTK_BIQUADRATIC_QUADRATIC_HEXAHEDRON:
+      return exactly(24);
+    case VTK_BIQUADRATIC_TRIANGLE:
+      return exactly(7);
+    case VTK_CUBIC_LINE:
+      return exactly(4);
+    case VTK_CONVEX_POINT_SET:
+      return atLeast(4);
+    case VTK_LAGRANGE_CURVE:
+    case VTK_BEZIER_CURVE:
+      if (degrees)
+      {
+        return exactly(static_cast<vtkIdType>(degrees[0]) + 1);
+      }
+      return atLeast(2);
+    case VTK_LAGRANGE_TRIANGLE:
+    case VTK_BEZIER_TRIANGLE:
+      if (degrees)
+      {
+        const auto p = static_cast<vtkIdType>(degrees[0]);
+        return exactly((p + 1) * (p + 2) / 2);
+      }
+      return size == 7 || TriangleOrder(size) > 0
+        ? std::string()
+        : "(p+1)(p+2)/2 points for an order p of 1 or more (3, 6, 10, ...), or 7";
+    case VTK_LAGRANGE_QUADRILATERAL:
+    case VTK_BEZIER_QUADRILATERAL:
+      if (degrees)
+      {
+        return exactly(
+          (static_cast<vtkIdType>(degrees[0]) + 1) * (static_cast<vtkIdType>(degrees[1]) + 1));
+      }
+      return IsOrderSize(size, [](vtkIdType p) { return (p + 1) * (p + 1); })
+        ? std::string()
+        : "(p+1)^2 points for an order p of 1 or more (4, 9, 16, ...)";
+    case VTK_LAGRANGE_TETRAHEDRON:
+    case VTK_BEZIER_TETRAHEDRON:
+      return size == 15 ||
+          IsOrderSize(size, [](vtkIdType p) { return (p + 1) * (p + 2) * (p + 3) / 6; })
+        ? std::string()
+        : "(p+1)(p+2)(p+3)/6 points for an order p of 1 or more (4, 10, 20, ...), or 15";
+    case VTK_LAGRANGE_HEXAHEDRON:
+    case VTK_BEZIER_HEXAHEDRON:
+      if (degrees)
+      {
+        return exactly((static_cast<vtkIdType>(degrees[0]) + 1) *
+          (static_cast<vtkIdType>(degrees[1]) + 1) * (static_cast<vtkIdType>(degrees[2]) + 1));
+      }
+      return IsOrderSize(size, [](vtkIdType p) { return (p + 1) * (p + 1) * (p + 1); })
+        ? std::string()
+        : "(p+1)^3 points for an order p of 1 or more (8, 27, 64, ...)";
+    case VTK_LAGRANGE_WEDGE:
+    case VTK_BEZIER_WEDGE:
+      return size == 21 ||
+          IsOrderSize(size, [](vtkIdType p) { return (p + 1) * (p + 1) * (p + 2) / 2; })
+        ? std::string()
+        : "(p+1)^2(p+2)/2 points for an order p of 1 or more (6, 18, 40, ...), or 21";
+    default:
+      return UnsupportedType;
+  }
+}
+
+// The degrees of cell @p cell from a HigherOrderDegrees array (3 whole values from 1 to 999),
+// nullptr without one; false with @p error for a bad one.
+bool CellDegrees(vtkDataArray* array, vtkIdType cell, double degrees[3], bool& has,
+  std::string& error)
+{
+  has = false;
+  if (!array)
+  {
+    return true;
+  }
+  if (array->GetNumberOfComponents() != 3 || cell >= array->GetNumberOfTuples())
+  {
+    error = "its HigherOrderDegrees cell array does not have 3 values for every cell";
+    return false;
+  }
+  array->GetTuple(cell, degrees);
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!(degrees[i] >= 0 && degrees[i] <= 999) || degrees[i] != std::floor(degrees[i]))
+    {
+      error = "cell " + std::to_string(cell) + " has a HigherOrderDegrees value that is not a "
+                                               "whole order from 0 to 999";
+      return false;
+    }
+  }
+  has = true;
+  return true;
+}
+
 bool CheckCells(vtkCellArray* cells, vtkIdType points, vtkIdType minimum, const char* what,
-  std::string& error, vtkUnsignedCharArray* types = nullptr)
+  std::string& error, vtkUnsignedCharArray* types = nullptr, vtkDataArray* degreesArray = nullptr)
 {
   if (!cells || cells->GetNumberOfCells() == 0)
   {
@@ -1856,26 +2790,29 @@ bool CheckCells(vtkCellArray* cells, vtkIdType points, vtkIdType minimum, const 
        iterator->GoToNextCell(), ++cell)
   {
     iterator->GetCurrentCell(size, ids);
-    vtkIdType needed = minimum;
     if (types)
     {
       const int type = types->GetValue(cell);
-      needed = type == VTK_EMPTY_CELL                   ? 0
-        : type == VTK_VERTEX || type == VTK_POLY_VERTEX ? 1
-        : type == VTK_LINE || type == VTK_POLY_LINE     ? 2
-                                                        : 3;
-      if ((type == VTK_TRIANGLE && size != 3) ||
-        ((type == VTK_QUAD || type == VTK_PIXEL) && size != 4))
+      double degrees[3];
+      bool hasDegrees = false;
+      const bool higherOrder = type >= VTK_LAGRANGE_CURVE && type <= VTK_BEZIER_PYRAMID;
+      if (higherOrder && !CellDegrees(degreesArray, cell, degrees, hasDegrees, error))
       {
-        error = "cell " + std::to_string(cell) + " is a " +
-          vtkCellTypes::GetClassNameFromTypeId(type) + " with " + std::to_string(size) + " points";
+        return false;
+      }
+      const std::string problem = CellSizeProblem(type, size, hasDegrees ? degrees : nullptr);
+      if (!problem.empty() && problem != UnsupportedType)
+      {
+        error = "cell " + std::to_string(cell) + " is a " + CellTypeName(type) + " (type " +
+          std::to_string(type) +
+          ") with " + std::to_string(size) + " points; it needs " + problem;
         return false;
       }
     }
-    if (size < needed)
+    else if (size < minimum)
     {
       error = std::string(what) + " " + std::to_string(cell) + " has " + std::to_string(size) +
-        " points; it needs at least " + std::to_string(needed);
+        " points; it needs at least " + std::to_string(minimum);
       return false;
     }
     for (vtkIdType i = 0; i < size; ++i)
@@ -1884,6 +2821,115 @@ bool CheckCells(vtkCellArray* cells, vtkIdType points, vtkIdType minimum, const 
       {
         error = std::string(what) + " " + std::to_string(cell) + " refers to point " +
           std::to_string(ids[i]) + ", but there are " + std::to_string(points) + " points";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Every point data array has a value for each point, every cell data array one for each cell
+// (VTK's filters copy them by point and cell id, without checking).
+bool CheckAttributes(vtkDataSet* data, std::string& error)
+{
+  const struct
+  {
+    vtkDataSetAttributes* Attributes;
+    vtkIdType Count;
+    const char* What;
+  } groups[] = { { data->GetPointData(), data->GetNumberOfPoints(), "point" },
+    { data->GetCellData(), data->GetNumberOfCells(), "cell" } };
+  for (const auto& group : groups)
+  {
+    for (int a = 0; group.Attributes && a < group.Attributes->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* array = group.Attributes->GetAbstractArray(a);
+      if (array && array->GetNumberOfTuples() < group.Count)
+      {
+        const char* name = array->GetName();
+        error = std::string("its ") + group.What + " data array '" +
+          Shown(name ? name : "(unnamed)") + "' has " + std::to_string(array->GetNumberOfTuples()) +
+          " values, but there are " + std::to_string(group.Count) + " " + group.What + "s";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+std::string Dimensions(const int dimensions[3])
+{
+  return "DIMENSIONS " + std::to_string(dimensions[0]) + " " + std::to_string(dimensions[1]) +
+    " " + std::to_string(dimensions[2]);
+}
+
+bool CheckFiniteValues(vtkDataArray* array, const char* what, std::string& error)
+{
+  for (vtkIdType i = 0; array && i < array->GetNumberOfValues(); ++i)
+  {
+    if (!std::isfinite(array->GetComponent(i / array->GetNumberOfComponents(),
+          static_cast<int>(i % array->GetNumberOfComponents()))))
+    {
+      error = std::string(what) + " value " + std::to_string(i) + " is not finite";
+      return false;
+    }
+  }
+  return true;
+}
+
+// The implicit grids: their points or coordinates against their DIMENSIONS.
+bool CheckGrid(vtkDataSet* data, std::string& error)
+{
+  if (auto* grid = vtkStructuredGrid::SafeDownCast(data))
+  {
+    int dimensions[3];
+    grid->GetDimensions(dimensions);
+    const long double declared = static_cast<long double>(dimensions[0]) * dimensions[1] *
+      dimensions[2];
+    const vtkIdType points = grid->GetPoints() ? grid->GetPoints()->GetNumberOfPoints() : 0;
+    if (dimensions[0] < 0 || dimensions[1] < 0 || dimensions[2] < 0 ||
+      declared != static_cast<long double>(points))
+    {
+      error = "its " + Dimensions(dimensions) + " declare " +
+        std::to_string(static_cast<long long>(declared)) + " points, but it has " +
+        std::to_string(points);
+      return false;
+    }
+    return true;
+  }
+  if (auto* grid = vtkRectilinearGrid::SafeDownCast(data))
+  {
+    int dimensions[3];
+    grid->GetDimensions(dimensions);
+    vtkDataArray* coordinates[3] = { grid->GetXCoordinates(), grid->GetYCoordinates(),
+      grid->GetZCoordinates() };
+    const char* names[3] = { "X_COORDINATES", "Y_COORDINATES", "Z_COORDINATES" };
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType count = coordinates[i] ? coordinates[i]->GetNumberOfValues() : 0;
+      if (dimensions[i] < 0 || count != dimensions[i] ||
+        (coordinates[i] && coordinates[i]->GetNumberOfComponents() != 1))
+      {
+        error = "its " + Dimensions(dimensions) + " declare " + std::to_string(dimensions[i]) +
+          " " + names[i] + ", but it has " + std::to_string(count);
+        return false;
+      }
+      if (!CheckFiniteValues(coordinates[i], names[i], error))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  if (auto* image = vtkImageData::SafeDownCast(data))
+  {
+    const double* origin = image->GetOrigin();
+    const double* spacing = image->GetSpacing();
+    for (int i = 0; i < 3; ++i)
+    {
+      if (!std::isfinite(origin[i]) || !std::isfinite(spacing[i]))
+      {
+        error = "its ORIGIN or SPACING has a value that is not finite (its points would not be)";
         return false;
       }
     }
@@ -1900,21 +2946,29 @@ bool ValidateDataSet(vtkDataSet* data, std::string& error)
   {
     return false;
   }
+  if (!CheckGrid(data, error))
+  {
+    return false;
+  }
   const vtkIdType points = data->GetNumberOfPoints();
   if (auto* mesh = vtkPolyData::SafeDownCast(data))
   {
     return CheckCells(mesh->GetVerts(), points, 1, "vertex cell", error) &&
       CheckCells(mesh->GetLines(), points, 2, "line", error) &&
       CheckCells(mesh->GetPolys(), points, 3, "polygon", error) &&
-      CheckCells(mesh->GetStrips(), points, 3, "triangle strip", error);
+      CheckCells(mesh->GetStrips(), points, 3, "triangle strip", error) &&
+      CheckAttributes(data, error);
   }
   if (auto* grid = vtkUnstructuredGrid::SafeDownCast(data))
   {
     vtkCellArray* cells = grid->GetCells();
     vtkUnsignedCharArray* types = grid->GetCellTypesArray();
-    if (cells && (!types || types->GetNumberOfTuples() != cells->GetNumberOfCells()))
+    const vtkIdType cellCount = cells ? cells->GetNumberOfCells() : 0;
+    if (cellCount > 0 && (!types || types->GetNumberOfTuples() != cellCount))
     {
-      error = "its cell types do not match its cells in number";
+      error = "it has " + std::to_string(cellCount) + " cells but " +
+        std::to_string(types ? types->GetNumberOfTuples() : 0) +
+        " cell types (CELL_TYPES must give one type for each cell)";
       return false;
     }
     for (vtkIdType c = 0; types && c < types->GetNumberOfTuples(); ++c)
@@ -1930,10 +2984,24 @@ bool ValidateDataSet(vtkDataSet* data, std::string& error)
         error = "cell " + std::to_string(c) + " has the unknown cell type " + std::to_string(type);
         return false;
       }
+      // A type without a size rule here is refused, except the two higher-order pyramids:
+      // volume cells, refused as not a surface without being touched. (VTK itself reports
+      // some of the others, the parametric types, as unsupported when it meets them.)
+      if (CellSizeProblem(type, 0, nullptr) == UnsupportedType && type != VTK_LAGRANGE_PYRAMID &&
+        type != VTK_BEZIER_PYRAMID)
+      {
+        error = "cell " + std::to_string(c) + " has the cell type " + std::to_string(type) + " (" +
+          CellTypeName(type) +
+          "), which polysmooth does not read: only linear, quadratic, cubic, Lagrange and "
+          "Bezier cells";
+        return false;
+      }
     }
-    return CheckCells(cells, points, 1, "cell", error, types);
+    return CheckCells(cells, points, 1, "cell", error, types,
+             grid->GetCellData()->GetHigherOrderDegrees()) &&
+      CheckAttributes(data, error);
   }
-  return true;
+  return CheckAttributes(data, error);
 }
 
 }

@@ -1,7 +1,8 @@
 """The command on every file of the hostile-input corpus (make_hostile_corpus.py): each is either
 refused (exit 1, one line on stderr that names the file, printable, and nothing written) or
 accepted (exit 0 and a valid output: re-read, point ids in range, 3 or more per polygon), as the
-corpus expects, within 30 s. A crash (death by a signal, exit 134 or 139) or a hang fails the
+corpus expects, within 30 s; a refusal's message holds the entry's "reason" where it has one. A
+crash (death by a signal, exit 134 or 139, or the command's crash status 3) or a hang fails the
 test. A table of the outcomes by class ends the output."""
 import collections
 import os
@@ -69,7 +70,7 @@ def main():
         if code is None:
             check.expect(False, "%s: the command hung (no exit within 120 s)" % name)
             row["hung"] += 1
-        elif code < 0 or code in (134, 139):
+        elif code < 0 or code in (3, 134, 139):
             check.expect(False, "%s: the command crashed (exit %d): %s" % (name, code, err[-300:]))
             row["crashed"] += 1
         elif code == 1:
@@ -80,6 +81,9 @@ def main():
             check.expect(len(lines) == 1 and lines[0].startswith("polysmooth: error: "),
                          "%s: expected one error line, got %r" % (name, err))
             check.expect(name in err, "%s: the message does not name the file: %r" % (name, err))
+            if "reason" in entry:
+                check.expect(entry["reason"] in err, "%s: the message does not say %r: %r"
+                             % (name, entry["reason"], err))
             check.expect(all(32 <= ord(c) < 127 for c in err.strip()),
                          "%s: the message holds unprintable bytes: %r" % (name, err))
             check.expect(not written, "%s: refused, but wrote %s" % (name, written))

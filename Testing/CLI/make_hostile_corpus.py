@@ -35,12 +35,16 @@ class Corpus:
         self.entries = []
         os.makedirs(folder, exist_ok=True)
 
-    def add(self, name, klass, expect, content, note=""):
+    def add(self, name, klass, expect, content, note="", reason=None):
+        """reason: a text the refusal's message must hold (the check it fails, named)."""
         if isinstance(content, str):
             content = content.encode("latin-1")
         with open(os.path.join(self.folder, name), "wb") as stream:
             stream.write(content)
-        self.entries.append({"file": name, "class": klass, "expect": expect, "note": note})
+        entry = {"file": name, "class": klass, "expect": expect, "note": note}
+        if reason:
+            entry["reason"] = reason
+        self.entries.append(entry)
 
     def finish(self):
         with open(os.path.join(self.folder, "manifest.json"), "w") as stream:
@@ -183,6 +187,209 @@ def vtp_binary(points, faces):
                 array("Int64", 0, struct.pack("<%dq" % len(connectivity), *connectivity),
                       "connectivity"),
                 array("Int64", 0, struct.pack("<%dq" % len(offsets), *offsets), "offsets"))
+
+
+# --- Legacy grids, compressed VTP (the checks of cell sizes, DIMENSIONS and zlib headers) ------
+
+# Every cell type with a fixed number of points, by VTK's numbers.
+FIXED_SIZES = {1: 1, 3: 2, 5: 3, 8: 4, 9: 4, 10: 4, 11: 8, 12: 8, 13: 6, 14: 5, 15: 10, 16: 12,
+               21: 3, 22: 6, 23: 8, 24: 10, 25: 20, 26: 15, 27: 13, 28: 9, 29: 27, 30: 6,
+               31: 12, 32: 18, 33: 24, 34: 7, 35: 4, 37: 19}
+# The variable ones: a size that is not one of theirs.
+BAD_VARIABLE_SIZES = {2: 0, 4: 1, 6: 2, 7: 2, 36: 5, 68: 1, 69: 5, 70: 5, 75: 1, 76: 8, 77: 6}
+
+
+def vtk_grid(points, cells, version="4.2", types=True):
+    """A legacy unstructured grid (ASCII) of cells given as (type, ids)."""
+    text = "# vtk DataFile Version %s\ncorpus\nASCII\nDATASET UNSTRUCTURED_GRID\n" % version
+    text += "POINTS %d float\n" % len(points) + "".join("%r %r %r\n" % p for p in points)
+    size = sum(len(ids) + 1 for _, ids in cells)
+    text += "CELLS %d %d\n" % (len(cells), size)
+    text += "".join("%d %s\n" % (len(ids), " ".join(str(i) for i in ids)) for _, ids in cells)
+    if types:
+        text += "CELL_TYPES %d\n" % len(cells) + "".join("%d\n" % t for t, _ in cells)
+    return text
+
+
+def vtk_structured(dims, points):
+    text = "# vtk DataFile Version 4.2\ncorpus\nASCII\nDATASET STRUCTURED_GRID\n"
+    text += "DIMENSIONS %d %d %d\n" % dims
+    return text + "POINTS %d float\n" % len(points) + "".join("%r %r %r\n" % p for p in points)
+
+
+def vtk_rectilinear(dims, coordinates):
+    text = "# vtk DataFile Version 4.2\ncorpus\nASCII\nDATASET RECTILINEAR_GRID\n"
+    text += "DIMENSIONS %d %d %d\n" % dims
+    for axis, values in zip("XYZ", coordinates):
+        text += "%s_COORDINATES %d float\n%s\n" % (axis, len(values),
+                                                     " ".join("%r" % v for v in values))
+    return text
+
+
+def vtp_compressed(points, faces, appended=False, header=None, word="Q"):
+    """zlib-compressed binary VTP, inline (base64) or appended raw, with VTK's block headers
+    (nblocks, block size, last block size, compressed sizes). header(name, words) may change
+    an array's header words before they are written."""
+    import zlib
+    offsets, connectivity = [], []
+    for f in faces:
+        connectivity += list(f)
+        offsets.append(len(connectivity))
+    arrays = [("Points", "Float32", 3, b"".join(struct.pack("<3f", *p) for p in points)),
+              ("connectivity", "Int64", 1, struct.pack("<%dq" % len(connectivity), *connectivity)),
+              ("offsets", "Int64", 1, struct.pack("<%dq" % len(offsets), *offsets))]
+    block = 32768
+    tags, blob = {}, b""
+    for name, kind, components, raw in arrays:
+        chunks = [raw[k:k + block] for k in range(0, len(raw), block)] or [b""]
+        packed = [zlib.compress(c) for c in chunks]
+        words = [len(chunks), block, len(chunks[-1]) % block] + [len(c) for c in packed]
+        if header:
+            words = header(name, words)
+        head = struct.pack("<%d%s" % (len(words), word), *words)
+        data = b"".join(packed)
+        attributes = 'type="%s" Name="%s" NumberOfComponents="%d"' % (kind, name, components)
+        if appended:
+            tags[name] = '<DataArray %s format="appended" offset="%d"/>' % (attributes, len(blob))
+            blob += head + data
+        else:
+            tags[name] = '<DataArray %s format="binary">%s%s</DataArray>' % (
+                attributes, base64.b64encode(head).decode(), base64.b64encode(data).decode())
+    text = ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" '
+            'byte_order="LittleEndian" header_type="%s" compressor="vtkZLibDataCompressor">\n'
+            ' <PolyData>\n  <Piece NumberOfPoints="%d" NumberOfPolys="%d">\n'
+            '   <Points>%s</Points>\n   <Polys>%s%s</Polys>\n  </Piece>\n </PolyData>\n') % (
+                "UInt64" if word == "Q" else "UInt32", len(points), len(faces), tags["Points"],
+                tags["connectivity"], tags["offsets"])
+    data = text.encode()
+    if appended:
+        data += b' <AppendedData encoding="raw">\n  _' + blob + b"\n </AppendedData>\n"
+    return data + b"</VTKFile>\n"
+
+
+def add_reliability_cases(corpus, points, triangles):
+    """The checks before VTK's filters: cell sizes of every type, DIMENSIONS against the points
+    or coordinates, compression headers, the XML type, data past the counts, clear messages."""
+    n = len(points)
+    ids = list(range(n))
+    klass = "wrong cell sizes"
+    for cell_type, size in sorted(FIXED_SIZES.items()):
+        for bad in (size - 1, size + 1):
+            corpus.add("grid_type%d_%d_ids.vtk" % (cell_type, bad), klass, "refuse",
+                       vtk_grid(points, [(5, triangles[0]), (cell_type, ids[:bad])]),
+                       "a cell of type %d with %d ids (it has %d)" % (cell_type, bad, size),
+                       reason="it needs")
+    for cell_type, bad in sorted(BAD_VARIABLE_SIZES.items()):
+        corpus.add("grid_type%d_%d_ids.vtk" % (cell_type, bad), klass, "refuse",
+                   vtk_grid(points, [(5, triangles[0]), (cell_type, ids[:bad])]),
+                   reason="it needs")
+    # The same in the version 5 layout (offsets and connectivity).
+    text = ("# vtk DataFile Version 5.1\ncorpus\nASCII\nDATASET UNSTRUCTURED_GRID\n"
+            "POINTS %d float\n" % n + "".join("%r %r %r\n" % p for p in points) +
+            "CELLS 3 8\nOFFSETS vtktypeint64\n0 3 8\nCONNECTIVITY vtktypeint64\n"
+            "0 1 7 2 3 4 5 6\nCELL_TYPES 2\n5\n22\n")
+    corpus.add("grid_v5_quadratic_triangle_5_ids.vtk", klass, "refuse", text, reason="it needs")
+    corpus.add("grid_parametric_type.vtk", klass, "refuse",
+               vtk_grid(points, [(5, triangles[0]), (52, ids[:4])]),
+               "a cell type VTK cannot instantiate", reason="does not read")
+    # Valid higher-order surface cells: accepted, their surface linear.
+    quadratic = [(22, (0, 2, 12, 1, 7, 6)), (22, (2, 14, 12, 8, 13, 7)),
+                 (23, (2, 4, 16, 14, 3, 10, 15, 8)), (28, (12, 14, 26, 24, 13, 20, 25, 18, 19))]
+    corpus.add("valid_quadratic_grid.vtk", "valid", "accept", vtk_grid(points, quadratic))
+    corpus.add("valid_lagrange_grid.vtk", "valid", "accept",
+               vtk_grid(points, [(69, (0, 2, 12, 1, 7, 6)), (70, (2, 4, 16, 14, 3, 10, 15, 8, 9))]))
+
+    klass = "grids against DIMENSIONS"
+    corpus.add("grid_no_cell_types.vtk", klass, "refuse",
+               vtk_grid(points, [(5, t) for t in triangles], types=False), reason="CELL_TYPES")
+    text = vtk_grid(points, [(5, t) for t in triangles])
+    corpus.add("grid_too_few_cell_types.vtk", klass, "refuse",
+               text.replace("CELL_TYPES %d\n" % len(triangles),
+                            "CELL_TYPES %d\n" % (len(triangles) - 1)).rsplit("5\n", 1)[0],
+               reason="CELL_TYPES")
+    corpus.add("structured_too_few_points.vtk", klass, "refuse",
+               vtk_structured((300, 300, 1), points[:3]), "DIMENSIONS 300 300 1, 3 points",
+               reason="DIMENSIONS")
+    corpus.add("structured_too_many_points.vtk", klass, "refuse",
+               vtk_structured((NX, NY - 1, 1), points), reason="DIMENSIONS")
+    corpus.add("valid_structured.vtk", "valid", "accept", vtk_structured((NX, NY, 1), points))
+    xs, ys = [float(i) for i in range(NX)], [float(j) for j in range(NY)]
+    corpus.add("rectilinear_too_few_x.vtk", klass, "refuse",
+               vtk_rectilinear((NX, NY, 1), (xs[:2], ys, [0.0])), reason="X_COORDINATES")
+    corpus.add("rectilinear_too_few_y.vtk", klass, "refuse",
+               vtk_rectilinear((NX, NY, 1), (xs, ys[:3], [0.0])), reason="Y_COORDINATES")
+    corpus.add("rectilinear_nan.vtk", "non-finite coordinates", "refuse",
+               vtk_rectilinear((NX, NY, 1), (xs[:-1] + [float("nan")], ys, [0.0])),
+               reason="not finite")
+    corpus.add("nan_binary_points.vtk", "non-finite coordinates", "refuse",
+               vtk_binary([(float("nan"), 0.0, 0.0)] + points[1:], triangles),
+               reason="not finite")
+    corpus.add("valid_rectilinear.vtk", "valid", "accept",
+               vtk_rectilinear((NX, NY, 1), (xs, ys, [0.0])))
+    image = "# vtk DataFile Version 3.0\ncorpus\nASCII\nDATASET STRUCTURED_POINTS\n"
+    corpus.add("image_nan_spacing.vtk", "non-finite coordinates", "refuse",
+               image + "DIMENSIONS 6 5 1\nORIGIN 0 0 0\nSPACING 1 nan 1\n", reason="finite")
+    corpus.add("short_point_data.vtk", klass, "refuse",
+               vtk_ascii(points, triangles) + "POINT_DATA 5\nSCALARS s float 1\n"
+               "LOOKUP_TABLE default\n0 1 2 3 4\n", "5 values for 30 points")
+
+    klass = "clear messages"
+    corpus.add("unknown_dataset.vtk", klass, "refuse",
+               vtk_ascii(points, triangles).replace("POLYDATA", "HYPERCUBE"),
+               reason="unknown dataset type")
+    corpus.add("fewer_points_than_declared.vtk", klass, "refuse",
+               vtk_ascii(points[:-1], triangles, points_line="POINTS %d float" % n),
+               reason="fewer values than declared")
+    corpus.add("more_points_than_declared.vtk", klass, "refuse",
+               vtk_ascii(points, triangles, points_line="POINTS %d float" % (n - 1)),
+               reason="more values than it declares")
+    corpus.add("unstructured_type.vtp", klass, "refuse",
+               vtp_ascii(points, triangles).replace('type="PolyData"', 'type="UnstructuredGrid"'),
+               "a VTKFile type that is not PolyData around PolyData", reason="not VTK XML PolyData")
+    corpus.add("data_past_counts.ply", klass, "refuse",
+               ply_ascii(points, triangles, ply_header("ascii", n, len(triangles) - 2)),
+               "two faces beyond the declared count", reason="past the declared counts")
+    corpus.add("data_past_counts_le.ply", klass, "refuse",
+               ply_binary(points, triangles, header=ply_header("binary_little_endian", n,
+                                                               len(triangles) - 2)),
+               reason="past the declared counts")
+
+    klass = "compression headers"
+    corpus.add("valid_zlib.vtp", "valid", "accept", vtp_compressed(points, triangles))
+    corpus.add("valid_zlib_uint32.vtp", "valid", "accept",
+               vtp_compressed(points, triangles, word="I"))
+    corpus.add("valid_zlib_appended.vtp", "valid", "accept",
+               vtp_compressed(points, triangles, appended=True))
+
+    def corrupt(target, changes):
+        def change(name, words):
+            if name == target:
+                words = list(words)
+                for index, value in changes:
+                    words[index] = value
+            return words
+        return change
+    for label, target, changes, reason in (
+            ("blocks", "Points", [(0, 0x7fffffff)], "compression header"),
+            ("blocks_huge", "connectivity", [(0, 2 ** 62)], "compression header"),
+            ("block_size", "Points", [(1, 2 ** 40), (2, 0)], "compression header"),
+            ("connectivity_block_size", "connectivity", [(1, 2 ** 36), (2, 0)],
+             "compression header"),
+            ("last_block", "offsets", [(2, 2 ** 40)], "compression header"),
+            ("compressed_size", "Points", [(3, 2 ** 40)], "compressed bytes")):
+        for appended in (False, True):
+            corpus.add("zlib_%s%s.vtp" % (label, "_appended" if appended else ""), klass,
+                       "refuse", vtp_compressed(points, triangles, appended=appended,
+                                                header=corrupt(target, changes)),
+                       reason=reason)
+    offsets = [3 * (k + 1) for k in range(len(triangles))]
+    binary = vtp_binary(points, triangles)
+    raw = struct.pack("<%dq" % len(offsets), *offsets)
+    bad = struct.pack("<%dq" % len(offsets), *(offsets[:-1] + [2 ** 40]))
+    encoded = base64.b64encode(struct.pack("<Q", len(raw)) + raw).decode()
+    corpus.add("huge_offset_binary.vtp", "huge counts", "refuse",
+               binary.replace(encoded, base64.b64encode(struct.pack("<Q", len(bad)) + bad)
+                              .decode()), "the last offset 2^40 in binary", reason="offsets")
 
 
 def make(folder):
@@ -474,6 +681,7 @@ def make(folder):
     for name, start in starts:
         corpus.add(name, "random bytes", "refuse",
                    start + bytes(random.getrandbits(8) for _ in range(4096)))
+    add_reliability_cases(corpus, points, triangles)
     corpus.finish()
     return corpus.entries
 
