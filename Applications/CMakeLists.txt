@@ -8,6 +8,7 @@ set(_polysmooth_cli_components
   CommonDataModel
   CommonExecutionModel
   FiltersGeometry
+  IOCore
   IOGeometry
   IOImage
   IOLegacy
@@ -51,6 +52,10 @@ target_link_libraries(polysmooth PRIVATE PolySmooth::Filters ${_polysmooth_cli_t
 target_compile_definitions(polysmooth PRIVATE
   "POLYSMOOTH_VERSION=\"${PROJECT_VERSION}\""
   "POLYSMOOTH_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+if (POLYSMOOTH_SANITIZE)
+  # The crash signals are left to the sanitizers' handlers (OutputFile.cxx).
+  target_compile_definitions(polysmooth PRIVATE POLYSMOOTH_SANITIZE)
+endif ()
 if (X11_FOUND)
   target_link_libraries(polysmooth PRIVATE X11::X11)
   target_compile_definitions(polysmooth PRIVATE POLYSMOOTH_HAS_X11)

@@ -49,18 +49,21 @@ void Unregister(int slot)
   }
 }
 
-// The line SetCrashMessage gave, written by the handler while CrashMessageSet is 1.
+// What was running when a crash came (SetCrashMessage: VTK reading a file), written by the
+// handler while CrashMessageSet is 1.
 constexpr size_t CrashMessageSize = 2 * PATH_MAX + 512;
 volatile sig_atomic_t CrashMessageSet = 0;
 char CrashMessage[CrashMessageSize];
 size_t CrashMessageLength = 0;
 
-// Async-signal-safe: unlink, then either the crash message and exit status 1, or the default
-// action of the signal (SA_RESETHAND restored it; the signal is blocked in the handler, so it
-// is delivered on return).
-void OnSignal(int signalNumber)
+void WriteText(const char* text)
 {
-  const int savedErrno = errno;
+  const ssize_t ignored = write(STDERR_FILENO, text, std::strlen(text));
+  (void)ignored;
+}
+
+void RemoveRegistered()
+{
   for (int slot = 0; slot < SlotCount; ++slot)
   {
     if (SlotUsed[slot])
@@ -68,13 +71,40 @@ void OnSignal(int signalNumber)
       unlink(SlotPath[slot]);
     }
   }
-  const bool crash = signalNumber == SIGSEGV || signalNumber == SIGBUS || signalNumber == SIGFPE ||
+}
+
+bool IsCrashSignal(int signalNumber)
+{
+  return signalNumber == SIGSEGV || signalNumber == SIGBUS || signalNumber == SIGFPE ||
     signalNumber == SIGILL || signalNumber == SIGABRT;
-  if (crash && CrashMessageSet)
+}
+
+// Async-signal-safe: unlink; for a crash, one line saying so (not an input error: memory may be
+// corrupt, nothing more is done) and exit status CrashExitStatus; otherwise the default action
+// of the signal (SA_RESETHAND restored it; the signal is blocked in the handler, so it is
+// delivered on return).
+void OnSignal(int signalNumber)
+{
+  const int savedErrno = errno;
+  RemoveRegistered();
+  if (IsCrashSignal(signalNumber))
   {
-    const ssize_t ignored = write(STDERR_FILENO, CrashMessage, CrashMessageLength);
-    (void)ignored;
-    _exit(1);
+    const char* name = signalNumber == SIGSEGV ? "SIGSEGV"
+      : signalNumber == SIGBUS                 ? "SIGBUS"
+      : signalNumber == SIGFPE                 ? "SIGFPE"
+      : signalNumber == SIGILL                 ? "SIGILL"
+                                               : "SIGABRT";
+    WriteText("polysmooth: crash: ");
+    WriteText(name);
+    if (CrashMessageSet)
+    {
+      WriteText(" ");
+      const ssize_t ignored = write(STDERR_FILENO, CrashMessage, CrashMessageLength);
+      (void)ignored;
+    }
+    WriteText(": a bug in polysmooth or VTK, not a verdict on the input (please report it with "
+              "the input); the temporary output was removed\n");
+    _exit(CrashExitStatus);
   }
   errno = savedErrno;
   raise(signalNumber);
@@ -110,6 +140,13 @@ void InstallTemporaryFileCleanup()
   for (const int signalNumber : { SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1,
          SIGUSR2, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT })
   {
+#ifdef POLYSMOOTH_SANITIZE
+    // The sanitizers' own handlers report a crash (exit status 86): not replaced.
+    if (IsCrashSignal(signalNumber))
+    {
+      continue;
+    }
+#endif
     struct sigaction previous;
     // A signal ignored by the parent (nohup, a shell's background job) stays ignored.
     if (sigaction(signalNumber, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN)
@@ -123,10 +160,18 @@ void InstallTemporaryFileCleanup()
   signal(SIGXFSZ, SIG_IGN);
 }
 
+void ExitOutOfMemory()
+{
+  RemoveRegistered();
+  WriteText("polysmooth: error: out of memory (the mesh is too large for this machine, or a file "
+            "declares more data than it holds); an output not complete was removed\n");
+  _exit(1);
+}
+
 void SetCrashMessage(const std::string& line)
 {
   CrashMessageSet = 0;
-  std::string text = line.substr(0, CrashMessageSize - 2) + "\n";
+  std::string text = line.substr(0, CrashMessageSize - 1);
   std::memcpy(CrashMessage, text.data(), text.size());
   CrashMessageLength = text.size();
   CrashMessageSet = 1;
@@ -147,6 +192,21 @@ bool OutputFile::Open(const std::string& target, std::string& error)
   namespace fs = std::filesystem;
   this->Discard();
   this->Target = target;
+  // Only a regular file (or a symbolic link, which the rename replaces) is replaced: a FIFO, a
+  // device, a socket or a folder of that name is refused.
+  struct stat existing;
+  if (lstat(target.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode) &&
+    !S_ISLNK(existing.st_mode))
+  {
+    const char* kind = S_ISDIR(existing.st_mode) ? "a folder"
+      : S_ISFIFO(existing.st_mode)               ? "a FIFO"
+      : S_ISSOCK(existing.st_mode)               ? "a socket"
+      : S_ISCHR(existing.st_mode) || S_ISBLK(existing.st_mode) ? "a device"
+                                                               : "not a regular file";
+    error = "cannot write " + Quote(target) + ": it is " + kind +
+      ", not a regular file (polysmooth replaces only regular files)";
+    return false;
+  }
   const fs::path path(target);
   const fs::path folder = path.parent_path();
   // A hidden name that mkstemp completes with 6 random characters and creates with O_EXCL.

@@ -8,19 +8,27 @@
 namespace polysmooth_cli
 {
 
+/// The exit status after a crash (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT): a bug in
+/// polysmooth or VTK, never an input error (those are 1).
+constexpr int CrashExitStatus = 3;
+
 /**
  * Removes registered temporary files when the process gets a signal that ends it (SIGINT,
- * SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1, SIGUSR2) or crashes (SIGSEGV, SIGBUS,
- * SIGFPE, SIGILL, SIGABRT), then dies of the same signal; ignores SIGXFSZ, so that a write
- * beyond the file size limit fails and is reported. Call once, early in main.
+ * SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGALRM, SIGUSR1, SIGUSR2), then dies of the same signal;
+ * on a crash (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) removes them, prints one line saying
+ * it is a crash and exits with CrashExitStatus (in a POLYSMOOTH_SANITIZE build the crash signals
+ * are left to the sanitizers, which report them). Ignores SIGXFSZ, so that a write beyond the
+ * file size limit fails and is reported. Call once, early in main.
  */
 void InstallTemporaryFileCleanup();
 
+/// Removes the temporary files, prints that memory ran out and exits with status 1 (for an
+/// uncaught std::bad_alloc: a failed allocation is not a corruption of memory).
+[[noreturn]] void ExitOutOfMemory();
+
 ///@{
 /**
- * A last resort around code that cannot be checked from outside (VTK's readers): while a
- * message is set, a crash (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) writes it as one line on
- * stderr, removes the temporary files and exits with status 1 instead of dying of the signal.
+ * What is running, for the crash line (one line without a newline: "while VTK read 'x.vtp'").
  */
 void SetCrashMessage(const std::string& line);
 void ClearCrashMessage();

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -42,6 +43,7 @@ enum ExitCode
   Success = 0,
   Failure = 1,   // bad input, failure to write
   BadCommand = 2 // bad option or value
+  // 3: a crash (polysmooth_cli::CrashExitStatus, from the signal handler)
 };
 
 using Clock = std::chrono::steady_clock;
@@ -518,6 +520,28 @@ int main(int argc, char* argv[])
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   Console::Get().InstallVTKOutputWindow();
   polysmooth_cli::InstallTemporaryFileCleanup();
+  // An exception that cannot reach main's handlers (thrown through VTK's C callbacks, as a
+  // failed allocation in the XML reader's expat handlers) ends in std::terminate: out of memory
+  // is still a refusal (exit 1), anything else the crash it is.
+  std::set_terminate(
+    []()
+    {
+      if (const std::exception_ptr current = std::current_exception())
+      {
+        try
+        {
+          std::rethrow_exception(current);
+        }
+        catch (const std::bad_alloc&)
+        {
+          polysmooth_cli::ExitOutOfMemory();
+        }
+        catch (...)
+        {
+        }
+      }
+      std::abort();
+    });
   // Whatever goes wrong, one line and exit status 1; the temporary file is gone by then (its
   // owner's destructor ran during unwinding).
   try
