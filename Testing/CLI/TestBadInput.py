@@ -28,6 +28,7 @@ def make_inputs(folder, sample):
     write("garbage.vtk", "this is not a mesh\n")
     write("mesh.xyz", "0 0 0\n")
     os.makedirs(os.path.join(folder, "folder.ply"))
+    os.mkfifo(os.path.join(folder, "fifo.ply"))  # never opened: it would block
 
     corners = vtkPoints()
     for p in ((0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)):
@@ -109,6 +110,8 @@ def main():
         ([panel, "-o", os.path.join(inputs, "..", "inputs", "panel.vtp")], 1, "is the input"),
         ([panel, "-o", "no/such/folder/out.vtp"], 1, "does not exist"),
         ([panel, "-o", inputs], 1, "folder"),
+        ([f("fifo.ply")], 1, "not a regular file"),
+        ([panel, "-o", f("fifo.ply")], 1, "not a regular file"),
         ([panel, "--reference", f("lines.vtp"), "--report", "report"], 1, "not a surface"),
         ([panel, f("cloud.ply")], 2, "more than one INPUT"),
         ([panel, "--report", "report"], 1, "needs an X display", {"DISPLAY": ""}),
