@@ -1417,6 +1417,37 @@ private:
     return true;
   }
 
+  // The index of the first of the ints from @p start to @p end (a section skipped already) that
+  // is @p value, -1 if none is.
+  std::int64_t FindValue(size_t start, size_t end, std::int64_t value) const
+  {
+    if (this->Binary)
+    {
+      for (size_t at = start, index = 0; at + 4 <= end; at += 4, ++index)
+      {
+        const auto* raw = reinterpret_cast<const unsigned char*>(this->Bytes.data() + at);
+        const auto number = static_cast<std::int32_t>((std::uint32_t(raw[0]) << 24) |
+          (std::uint32_t(raw[1]) << 16) | (std::uint32_t(raw[2]) << 8) | raw[3]);
+        if (number == value)
+        {
+          return static_cast<std::int64_t>(index);
+        }
+      }
+      return -1;
+    }
+    Tokens tokens(this->Bytes.data(), end, start);
+    std::string_view token;
+    for (std::int64_t index = 0; tokens.Next(token); ++index)
+    {
+      std::int64_t number = 0;
+      if (ParseInteger(token, number) && number == value)
+      {
+        return index;
+      }
+    }
+    return -1;
+  }
+
   // METADATA: lines up to an empty one.
   void SkipMetadata()
   {
@@ -1640,8 +1671,19 @@ bool LegacyWalker::Run(std::string& error)
     }
     if (keyword == "cell_types")
     {
+      const size_t start = this->Position;
       if (!this->Count(word(1), a, what, error) || !this->Skip(a, "int", what, error))
       {
+        return false;
+      }
+      // VTK's reader takes a polyhedron's faces apart while it reads (and crashes on a bad face
+      // stream): a volume cell, refused here before that.
+      const std::int64_t polyhedron = this->FindValue(start, this->Position, VTK_POLYHEDRON);
+      if (polyhedron >= 0)
+      {
+        error = "cell " + std::to_string(polyhedron) +
+          " is a polyhedron (CELL_TYPES 42), a volume cell: polysmooth reads surfaces; extract "
+          "its boundary surface first (vtkGeometryFilter, ParaView's Extract Surface)";
         return false;
       }
       if (this->CellsDeclared >= 0 && a != this->CellsDeclared)
@@ -1932,6 +1974,7 @@ struct XMLArray
   std::uint64_t Offset = 0;
   std::string_view Text;  // inline data (ascii or base64)
   long double Values = -1; // the values it must hold (components times tuples), -1: not known
+  long double Components = 1;
   size_t Piece = 0;
 };
 
@@ -2089,6 +2132,19 @@ bool VTPCheck::CheckArray(const XMLArray& array, std::string* decoded, std::stri
     error = "truncated, or a corrupt compression header: " + what + " declares " +
       std::to_string(static_cast<std::uint64_t>(compressedTotal)) +
       " compressed bytes, but " + std::to_string(static_cast<std::uint64_t>(rest)) + " follow";
+    return false;
+  }
+  // VTK divides by the block size and counts the last block as partial when its size is not 0.
+  if (blocks > 0 && blockSize == 0)
+  {
+    error = "a corrupt compression header: " + what + " declares " + std::to_string(blocks) +
+      " blocks of 0 bytes";
+    return false;
+  }
+  if (blocks == 0 && lastSize != 0)
+  {
+    error = "a corrupt compression header: " + what + " declares no blocks but a last block of " +
+      std::to_string(lastSize) + " bytes";
     return false;
   }
   if (lastSize > blockSize)
@@ -2324,6 +2380,7 @@ bool VTPCheck::Run(std::string& error)
         }
       }
       array.Values = tuples >= 0 ? components * tuples : -1;
+      array.Components = components;
       if (!tag.empty() && tag.back() != '/')
       {
         // Inline data: up to the next tag (an InformationKey may follow it), trimmed.
@@ -2394,14 +2451,21 @@ bool VTPCheck::Run(std::string& error)
       std::to_string(bytes.size()) + " bytes";
     return false;
   }
+  // An array without a declared size holds at most a value per component for each point or
+  // cell of all pieces (a connectivity: fewer than 1032 ids per byte, see the budget).
+  const long double tuplesAtMost = std::max<long double>({ points, cells, 1 });
   for (const auto& array : this->Arrays)
   {
-    if (array.Values > budget)
+    const long double values =
+      array.Values >= 0 ? array.Values : array.Components * tuplesAtMost;
+    if (values > budget)
     {
       error = "truncated, or counts beyond the data: the " + array.Section + " array '" +
         Shown(array.Name) + "' declares " +
-        std::to_string(static_cast<std::uint64_t>(std::min<long double>(array.Values, 1e19L))) +
-        " values in " + std::to_string(bytes.size()) + " bytes";
+        std::to_string(static_cast<std::uint64_t>(std::min<long double>(values, 1e19L))) +
+        " values (" +
+        std::to_string(static_cast<std::uint64_t>(std::min<long double>(array.Components, 1e19L))) +
+        " components) in " + std::to_string(bytes.size()) + " bytes";
       return false;
     }
   }

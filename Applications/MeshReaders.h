@@ -28,8 +28,10 @@ vtkSmartPointer<vtkPolyData> ReadOBJFile(const std::string& path, std::string& e
 ///@{
 /**
  * Before VTK's reader: the counts the file declares (legacy VTK: POINTS, POLYGONS, CELLS,
- * array sizes; VTP: a Piece's NumberOfPoints, NumberOfPolys, ...) against the file's size, so
- * that a small file cannot make the reader allocate gigabytes. False with @p error.
+ * CELL_TYPES, array sizes, each ASCII value a finite number; VTP: a Piece's NumberOfPoints,
+ * NumberOfPolys, ..., every binary array's header, compressed or not, and the cell offsets)
+ * against the file's size, so that a small file cannot make the reader allocate gigabytes.
+ * False with @p error.
  */
 bool PrecheckLegacyVTK(const std::string& path, std::string& error);
 bool PrecheckVTP(const std::string& path, std::string& error);
@@ -37,8 +39,10 @@ bool PrecheckVTP(const std::string& path, std::string& error);
 
 /**
  * After a reader: finite points, every cell's point ids in range, at least 3 points per
- * polygon and strip (2 per line, 1 per vertex cell). For any dataset: polydata and
- * unstructured grids are checked cell by cell, others have implicit cells.
+ * polygon and strip (2 per line, 1 per vertex cell), in an unstructured grid every cell's
+ * number of points one its type takes (VTK's sizes, linear and higher-order) and no type
+ * without such a rule, a structured grid's points and a rectilinear grid's coordinates as
+ * many as its dimensions, every point and cell data array as long as the points and cells.
  */
 bool ValidateDataSet(vtkDataSet* data, std::string& error);
 

@@ -82,6 +82,28 @@ polysmooth_cli_test(DataSafety DISPLAY)
 polysmooth_cli_test(FullDisk)
 set_tests_properties("PolySmooth::CLI::FullDisk" PROPERTIES SKIP_RETURN_CODE 77)
 
+# The mutation fuzzer of the command's readers (Testing/Fuzz): the regression inputs it found,
+# replayed in every build; a fixed number of new cases in the sanitizer build, where a memory
+# error is reported (run it longer by hand: fuzz_polysmooth.py --seconds 3600).
+add_test(NAME "PolySmooth::Fuzz::Regressions"
+  COMMAND "${POLYSMOOTH_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/fuzz_polysmooth.py"
+    --polysmooth "$<TARGET_FILE:polysmooth>"
+    --work "${POLYSMOOTH_TEST_OUTPUT_DIR}/Fuzz/Regressions"
+    --replay "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/regressions")
+set_tests_properties("PolySmooth::Fuzz::Regressions" PROPERTIES
+  ENVIRONMENT "${_polysmooth_cli_environment}" TIMEOUT ${_polysmooth_cli_timeout})
+if (POLYSMOOTH_SANITIZE)
+  set(POLYSMOOTH_FUZZ_CASES 300 CACHE STRING
+    "Cases of PolySmooth::Fuzz::Mutation (the sanitizer build's fuzzing in CI)")
+  add_test(NAME "PolySmooth::Fuzz::Mutation"
+    COMMAND "${POLYSMOOTH_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/fuzz_polysmooth.py"
+      --polysmooth "$<TARGET_FILE:polysmooth>"
+      --work "${POLYSMOOTH_TEST_OUTPUT_DIR}/Fuzz/Mutation"
+      --cases ${POLYSMOOTH_FUZZ_CASES} --seed 1)
+  set_tests_properties("PolySmooth::Fuzz::Mutation" PROPERTIES
+    ENVIRONMENT "${_polysmooth_cli_environment}" TIMEOUT 300)
+endif ()
+
 # The report's code path on meshes with invalid cells, which the command itself refuses to read:
 # the report's sources with a main of their own.
 set(_polysmooth_app "${PROJECT_SOURCE_DIR}/Applications")

@@ -289,6 +289,10 @@ def add_reliability_cases(corpus, points, triangles):
             "CELLS 3 8\nOFFSETS vtktypeint64\n0 3 8\nCONNECTIVITY vtktypeint64\n"
             "0 1 7 2 3 4 5 6\nCELL_TYPES 2\n5\n22\n")
     corpus.add("grid_v5_quadratic_triangle_5_ids.vtk", klass, "refuse", text, reason="it needs")
+    corpus.add("grid_polyhedron_bad_faces.vtk", klass, "refuse",
+               vtk_grid(points, [(5, triangles[0]), (42, [9, 4, 0, 1, 2])]),
+               "a polyhedron whose face stream declares 9 faces in 5 values",
+               reason="polyhedron")
     corpus.add("grid_parametric_type.vtk", klass, "refuse",
                vtk_grid(points, [(5, triangles[0]), (52, ids[:4])]),
                "a cell type VTK cannot instantiate", reason="does not read")
