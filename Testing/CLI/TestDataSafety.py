@@ -2,8 +2,8 @@
 files named like a temporary file survive, upper-case extensions work, an unwritable output folder
 is refused before anything is read or smoothed, SIGTERM and SIGINT during a run (and, in gdb, at the
 write, fsync and rename steps) remove the temporary file and leave the old output (or the input,
-with --overwrite-input) as it was, and after SIGKILL the old output is intact; a write beyond the
-file size limit fails cleanly. (A full disk: TestFullDisk.py.)"""
+with --overwrite-input) as it was, and after SIGKILL the old output is intact; a crash signal is
+reported as a crash (exit status 3); a write beyond the file size limit fails cleanly. (A full disk: TestFullDisk.py.)"""
 import hashlib
 import os
 import resource
@@ -198,6 +198,47 @@ def signals(check, args, panel):
     check.expect(listing(folder) == ["out.vtp", "panel.vtp"], "files: %s" % listing(folder))
 
 
+def crash_signals(check, args, panel):
+    """A crash (SIGSEGV or SIGBUS, sent from outside as a stand-in) is reported as one: one line
+    saying so, exit status 3, the temporary file removed, the old output intact. In a sanitizer
+    build the sanitizer reports it instead (exit status 86)."""
+    folder = os.path.join(args.work, "crash")
+    os.makedirs(folder)
+    shutil.copy(panel, os.path.join(folder, "panel.vtp"))
+    old = os.path.join(folder, "out.vtp")
+    with open(old, "w") as stream:
+        stream.write("the old output\n")
+    for number in (signal.SIGSEGV, signal.SIGBUS):
+        label = signal.Signals(number).name
+        process = subprocess.Popen([args.polysmooth, "panel.vtp", "-o", "out.vtp", "--iterations",
+                                    "40", "--no-report", "-q"], cwd=folder,
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        check.expect(wait_for_temporary(folder, process),
+                     label + ": no temporary file appeared while the command ran")
+        time.sleep(0.5)
+        process.send_signal(number)
+        try:
+            _, err = process.communicate(timeout=60)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            _, err = process.communicate()
+            check.expect(False, label + ": the command did not stop")
+        err = err.decode("latin-1")
+        if process.returncode == 86 and "Sanitizer" in err:
+            for name in temporaries(folder):  # the sanitizer's handler does not remove it
+                os.remove(os.path.join(folder, name))
+        else:
+            lines = [line for line in err.splitlines() if line.startswith("polysmooth: crash: ")]
+            check.expect(process.returncode == 3, "%s: exit status %s, expected 3 (a crash)"
+                         % (label, process.returncode))
+            check.expect(len(lines) == 1 and label in lines[0] and "not a verdict" in lines[0],
+                         "%s: expected one crash line naming the signal: %r" % (label, err))
+            check.expect(not temporaries(folder), "%s: temporary files left: %s"
+                         % (label, temporaries(folder)))
+        check.expect(content(old) == "the old output\n", label + ": the old output was changed")
+    check.expect(listing(folder) == ["out.vtp", "panel.vtp"], "files: %s" % listing(folder))
+
+
 def signals_while_writing(check, args, panel):
     """A signal at the steps of the write itself, each stopped at in gdb: SIGTERM inside the
     write() of the temporary file, SIGINT at its fsync, SIGTERM and SIGKILL at the rename. The
@@ -317,6 +358,7 @@ def main():
     upper_case(check, args, panel)
     unwritable(check, args, panel)
     signals(check, args, panel)
+    crash_signals(check, args, panel)
     signals_while_writing(check, args, panel)
     file_size_limit(check, args, panel)
     overwrite_input(check, args, panel)
