@@ -94,6 +94,39 @@ def seeds():
         " ".join(str(i) for i in connectivity))
     text += "CELL_TYPES %d\n%s\n" % (len(triangles), " ".join(["5"] * len(triangles)))
     out.append(("grid_v5.vtk", text))
+    # Attributes of every kind in a legacy file; a binary grid; every cell array of a VTP.
+    attributes = corpus.vtk_ascii(points, triangles) + "POINT_DATA %d\n" % n
+    attributes += "SCALARS s float 1\nLOOKUP_TABLE table\n" + " ".join(["0.5"] * n) + "\n"
+    attributes += "LOOKUP_TABLE table 2\n0 0 0 1\n1 1 1 1\n"
+    attributes += "NORMALS nrm float\n" + " ".join(["0 0 1"] * n) + "\n"
+    attributes += "CELL_DATA %d\nVECTORS v double\n" % len(triangles)
+    attributes += " ".join(["1 0 0"] * len(triangles)) + "\n"
+    attributes += "FIELD FieldData 2\nids 1 %d int\n%s\nw 2 %d float\n%s\n" % (
+        len(triangles), " ".join(str(k) for k in range(len(triangles))), len(triangles),
+        " ".join(["0.25"] * (2 * len(triangles))))
+    out.append(("attributes.vtk", attributes))
+    binary = b"# vtk DataFile Version 4.2\nbin\nBINARY\nDATASET UNSTRUCTURED_GRID\n"
+    binary += b"POINTS %d float\n" % n + b"".join(struct.pack(">3f", *p) for p in points)
+    binary += b"\nCELLS %d %d\n" % (len(higher), sum(len(c) + 1 for _, c in higher))
+    binary += b"".join(struct.pack(">%di" % (len(c) + 1), len(c), *c) for _, c in higher)
+    binary += b"\nCELL_TYPES %d\n" % len(higher)
+    binary += b"".join(struct.pack(">i", t) for t, _ in higher) + b"\n"
+    out.append(("binary_grid.vtk", binary))
+    mixed = corpus.vtp_ascii(points, triangles).replace(
+        'NumberOfVerts="0" NumberOfLines="0" NumberOfStrips="0"',
+        'NumberOfVerts="1" NumberOfLines="1" NumberOfStrips="1"').replace(
+        "   <Polys>",
+        '   <PointData Scalars="s"><DataArray type="Float64" Name="s" format="ascii">%s'
+        '</DataArray></PointData>\n'
+        '   <CellData><DataArray type="Int32" Name="c" format="ascii">%s</DataArray></CellData>\n'
+        '   <Verts><DataArray type="Int64" Name="connectivity" format="ascii">0</DataArray>'
+        '<DataArray type="Int64" Name="offsets" format="ascii">1</DataArray></Verts>\n'
+        '   <Lines><DataArray type="Int64" Name="connectivity" format="ascii">0 1 2</DataArray>'
+        '<DataArray type="Int64" Name="offsets" format="ascii">3</DataArray></Lines>\n'
+        '   <Strips><DataArray type="Int64" Name="connectivity" format="ascii">0 1 6 7'
+        '</DataArray><DataArray type="Int64" Name="offsets" format="ascii">4</DataArray>'
+        '</Strips>\n   <Polys>' % (" ".join(["1.5"] * n), " ".join(["3"] * (len(triangles) + 3))))
+    out.append(("mixed.vtp", mixed))
     return [(name, content.encode("latin-1") if isinstance(content, str) else content)
             for name, content in out]
 
