@@ -336,6 +336,11 @@ def add_reliability_cases(corpus, points, triangles):
     corpus.add("short_point_data.vtk", klass, "refuse",
                vtk_ascii(points, triangles) + "POINT_DATA 5\nSCALARS s float 1\n"
                "LOOKUP_TABLE default\n0 1 2 3 4\n", "5 values for 30 points")
+    corpus.add("short_field_cell_data.vtk", klass, "refuse",
+               vtk_ascii(points, triangles) + "CELL_DATA %d\nFIELD FieldData 1\n"
+               "w 1 2 float\n0.5 0.25\n" % len(triangles),
+               "a cell data array of 2 values for 40 cells, which VTK's reader takes",
+               reason="cell data array")
 
     klass = "clear messages"
     corpus.add("unknown_dataset.vtk", klass, "refuse",
