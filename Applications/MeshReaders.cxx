@@ -1297,6 +1297,12 @@ private:
     }
     long double bytesNeeded = 0;
     const size_t size = TypeSize(type);
+    if (size == 0 && type != "string" && type != "utf8_string" && type != "variant")
+    {
+      // (VTK's reader would match the type by its first letters, or fail on it.)
+      error = what + ": unknown data type '" + Shown(type) + "'";
+      return false;
+    }
     if (size == 0)
     {
       this->Stopped = true; // strings and other variable-length data: VTK checks the rest
@@ -1330,6 +1336,9 @@ private:
     }
     Tokens tokens(this->Bytes.data(), this->Bytes.size(), this->Position);
     std::string_view token;
+    // VTK reads the values of an integer type as integers: "5.5" or "1e-400" there, or a value
+    // beyond the type, sends its reader down error paths that leak or misread.
+    const bool integers = type != "float" && type != "double";
     for (std::uint64_t i = 0; i < static_cast<std::uint64_t>(values); ++i)
     {
       if (!tokens.Next(token))
@@ -1339,6 +1348,12 @@ private:
         return false;
       }
       double number = 0.0;
+      if (integers && !this->IsInteger(token, size, type))
+      {
+        error = what + ": value " + std::to_string(i + 1) + " is '" + Shown(token) +
+          "', not a whole number that fits its type (" + type + ")";
+        return false;
+      }
       if (!ParseDouble(token, number))
       {
         error = what + " declares " + std::to_string(static_cast<std::uint64_t>(values)) +
@@ -1446,6 +1461,39 @@ private:
       }
     }
     return -1;
+  }
+
+  // Whether @p token is a whole number within the integer type @p type of @p size bytes (the
+  // unsigned ones from 0; "long" as wide as on this machine).
+  static bool IsInteger(std::string_view token, size_t size, const std::string& type)
+  {
+    const bool isUnsigned = type.compare(0, 8, "unsigned") == 0 || type == "vtktypeuint64";
+    std::int64_t value = 0;
+    if (!ParseInteger(token, value))
+    {
+      // Beyond the int64s: only an unsigned 64-bit type holds it.
+      std::uint64_t big = 0;
+      const auto result = std::from_chars(token.data(), token.data() + token.size(), big);
+      return isUnsigned && (type == "unsigned_long" || size >= 8) && result.ec == std::errc() &&
+        result.ptr == token.data() + token.size();
+    }
+    if (isUnsigned && value < 0)
+    {
+      return false;
+    }
+    if (type == "bit")
+    {
+      return value == 0 || value == 1;
+    }
+    if (type == "long" || type == "unsigned_long" || type == "vtkidtype" || size >= 8)
+    {
+      return true;
+    }
+    const int bits = static_cast<int>(8 * size);
+    const std::int64_t low = isUnsigned ? 0 : -(std::int64_t(1) << (bits - 1));
+    const std::int64_t high =
+      isUnsigned ? (std::int64_t(1) << bits) - 1 : (std::int64_t(1) << (bits - 1)) - 1;
+    return value >= low && value <= high;
   }
 
   // METADATA: lines up to an empty one.
@@ -1563,6 +1611,28 @@ bool LegacyWalker::Run(std::string& error)
       error = "a number ('" + Shown(words[0]) + "') where a keyword was expected: the section " +
         "before it holds more values than it declares";
       return false;
+    }
+    // VTK's reader matches a keyword by its first letters ("CELLSxyz" is CELLS to it), then
+    // trusts the numbers after it: a word that only starts with a keyword is refused.
+    static const char* const keywords[] = { "dataset", "dimensions", "origin", "spacing",
+      "aspect_ratio", "points", "x_coordinates", "y_coordinates", "z_coordinates", "vertices",
+      "lines", "polygons", "triangle_strips", "cells", "offsets", "connectivity", "cell_types",
+      "point_data", "cell_data", "scalars", "lookup_table", "color_scalars", "vectors",
+      "normals", "tensors", "texture_coordinates", "global_ids", "pedigree_ids", "edge_flags",
+      "field", "metadata" };
+    for (const char* known : keywords)
+    {
+      const size_t length = std::strlen(known);
+      if (keyword.size() > length && keyword.compare(0, length, known) == 0 &&
+        !(std::strcmp(known, "tensors") == 0 && keyword == "tensors6"))
+      {
+        error = "'" + Shown(words[0]) + "' is not a keyword (VTK's reader would take it for " +
+          LowerCase(known) + ")";
+        std::transform(error.end() - static_cast<std::ptrdiff_t>(length) - 1, error.end() - 1,
+          error.end() - static_cast<std::ptrdiff_t>(length) - 1,
+          [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+        return false;
+      }
     }
     if (keyword == "dataset")
     {

@@ -352,6 +352,18 @@ def add_reliability_cases(corpus, points, triangles):
     corpus.add("more_points_than_declared.vtk", klass, "refuse",
                vtk_ascii(points, triangles, points_line="POINTS %d float" % (n - 1)),
                reason="more values than it declares")
+    grid_text = vtk_grid(points, [(5, t) for t in triangles])
+    corpus.add("keyword_prefix.vtk", klass, "refuse",
+               grid_text.replace("CELLS %d" % len(triangles), "CELLSX %d" % len(triangles)),
+               "a word VTK's reader takes for CELLS", reason="is not a keyword")
+    corpus.add("fractional_cell_type.vtk", klass, "refuse",
+               grid_text.replace("CELL_TYPES %d\n5\n" % len(triangles),
+                                 "CELL_TYPES %d\n5.5\n" % len(triangles)),
+               "a cell type of 5.5, which VTK's reader fails on (and leaks)",
+               reason="not a whole number")
+    corpus.add("unknown_data_type.vtk", klass, "refuse",
+               vtk_ascii(points, triangles, points_line="POINTS %d floaty" % n),
+               reason="unknown data type")
     corpus.add("unstructured_type.vtp", klass, "refuse",
                vtp_ascii(points, triangles).replace('type="PolyData"', 'type="UnstructuredGrid"'),
                "a VTKFile type that is not PolyData around PolyData", reason="not VTK XML PolyData")
