@@ -416,7 +416,7 @@ std::string HelpText()
           "Threads: the STDThread SMP backend on all cores unless --threads or the environment\n"
           "variable VTK_SMP_BACKEND_IN_USE says otherwise. Exit status: 0 on success, 1 on\n"
           "bad input, a failure to write or too little memory, 2 on a bad command line, 3 on a\n"
-          "crash (a bug in polysmooth or VTK, not an input error; the line before says so).\n";
+          "crash (a bug in polysmooth or VTK, never a judgement of the input).\n";
   return help.str();
 }
 

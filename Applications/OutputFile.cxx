@@ -163,8 +163,16 @@ void InstallTemporaryFileCleanup()
 void ExitOutOfMemory()
 {
   RemoveRegistered();
-  WriteText("polysmooth: error: out of memory (the mesh is too large for this machine, or a file "
-            "declares more data than it holds); an output not complete was removed\n");
+  WriteText("polysmooth: error: out of memory");
+  if (CrashMessageSet)
+  {
+    // "while VTK's ... reader read 'x.vtp'": the file is named.
+    WriteText(" ");
+    const ssize_t ignored = write(STDERR_FILENO, CrashMessage, CrashMessageLength);
+    (void)ignored;
+  }
+  WriteText(" (the mesh is too large for this machine, or a file declares more data than it "
+            "holds); an output not complete was removed\n");
   _exit(1);
 }
 
