@@ -93,7 +93,7 @@ add_test(NAME "PolySmooth::Fuzz::Regressions"
 set_tests_properties("PolySmooth::Fuzz::Regressions" PROPERTIES
   ENVIRONMENT "${_polysmooth_cli_environment}" TIMEOUT ${_polysmooth_cli_timeout})
 if (POLYSMOOTH_SANITIZE)
-  set(POLYSMOOTH_FUZZ_CASES 300 CACHE STRING
+  set(POLYSMOOTH_FUZZ_CASES 600 CACHE STRING
     "Cases of PolySmooth::Fuzz::Mutation (the sanitizer build's fuzzing in CI)")
   add_test(NAME "PolySmooth::Fuzz::Mutation"
     COMMAND "${POLYSMOOTH_TEST_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/fuzz_polysmooth.py"
