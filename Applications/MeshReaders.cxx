@@ -1884,7 +1884,17 @@ bool LegacyWalker::Run(std::string& error)
       this->SkipMetadata();
       continue;
     }
-    this->Stopped = true; // a keyword this check does not know: VTK's reader judges the rest
+    if (keyword == "edge_flags")
+    {
+      this->Stopped = true; // an attribute this check does not walk: VTK's reader judges the rest
+      continue;
+    }
+    // VTK's reader knows no other keyword either: it would refuse the file too, down error
+    // paths that leak what it read so far (and here the walk may have lost its place after a
+    // binary section of the wrong size).
+    error = "unknown keyword '" + Shown(words[0]) +
+      "' (or the section before it has a wrong size)";
+    return false;
   }
   if (!this->Stopped && this->DataSet == "unstructured_grid" && this->CellsDeclared > 0 &&
     !this->HasCellTypes)

@@ -361,6 +361,9 @@ def add_reliability_cases(corpus, points, triangles):
                                  "CELL_TYPES %d\n5.5\n" % len(triangles)),
                "a cell type of 5.5, which VTK's reader fails on (and leaks)",
                reason="not a whole number")
+    corpus.add("unknown_keyword.vtk", klass, "refuse",
+               vtk_ascii(points, triangles) + "WIBBLE 3\n1 2 3\n",
+               "a keyword neither VTK nor polysmooth knows", reason="unknown keyword")
     corpus.add("unknown_data_type.vtk", klass, "refuse",
                vtk_ascii(points, triangles, points_line="POINTS %d floaty" % n),
                reason="unknown data type")
