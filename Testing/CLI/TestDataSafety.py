@@ -216,8 +216,8 @@ def crash_signals(check, args, panel):
         stream.write("the old output\n")
     for number in (signal.SIGSEGV, signal.SIGBUS):
         label = signal.Signals(number).name
-        process = subprocess.Popen([args.polysmooth, "panel.vtp", "-o", "out.vtp", "--iterations",
-                                    "40", "--no-report", "-q"], cwd=folder,
+        process = subprocess.Popen([args.polysmooth, "panel.vtp", "-o", "out.vtp", "--preset", "paper",
+                                    "--iterations", "40", "--no-report", "-q"], cwd=folder,
                                    stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         check.expect(wait_for_temporary(folder, process),
                      label + ": no temporary file appeared while the command ran")

@@ -36,7 +36,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "CLI"))
 import make_hostile_corpus as corpus  # noqa: E402
 
-QUICK = ["--iterations", "1", "--width", "2", "--no-report", "-q"]
+QUICK = ["--preset", "paper", "--iterations", "1", "--width", "2", "--no-report", "-q"]
 SANITIZER_EXIT = 86
 SANITIZER_TEXT = ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:",
                   "ERROR: UndefinedBehaviorSanitizer")
