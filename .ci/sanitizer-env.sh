@@ -1,6 +1,6 @@
 # The sanitizer job's run-time options (sourced by .ci/test-all.sh; source it before running
 # ctest in a -DPOLYSMOOTH_SANITIZE=ON build by hand). Any sanitizer report ends the process with
-# exit code 86, which no test and no command accepts (the polysmooth command exits 0, 1 or 2;
+# exit code 86, which no test and no command accepts (the polysmooth command exits 0, 1, 2 or 3;
 # a test skip is 77): an abort cannot pass as a refusal. No suppressions: VTK 9.2's one report
 # (vtkSmoothPolyDataFilter's new[]/delete mismatch) cannot be suppressed by name with GCC 12's
 # ASan, so that check is off in the two test processes that run it (Filters/Testing/Cxx and

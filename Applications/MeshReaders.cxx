@@ -1519,8 +1519,8 @@ private:
   {
     static const std::pair<const char*, size_t> sizes[] = { { "bit", 1 },
       { "unsigned_char", 1 }, { "char", 1 }, { "signed_char", 1 }, { "short", 2 },
-      { "unsigned_short", 2 }, { "int", 4 }, { "unsigned_int", 4 }, { "long", 4 },
-      { "unsigned_long", 4 }, { "float", 4 }, { "double", 8 }, { "vtktypeint64", 8 },
+      { "unsigned_short", 2 }, { "int", 4 }, { "unsigned_int", 4 }, { "long", sizeof(long) },
+      { "unsigned_long", sizeof(unsigned long) }, { "float", 4 }, { "double", 8 }, { "vtktypeint64", 8 },
       { "vtktypeuint64", 8 }, { "vtkidtype", 4 } };
     for (const auto& entry : sizes)
     {
@@ -1884,7 +1884,7 @@ bool LegacyWalker::Run(std::string& error)
       this->SkipMetadata();
       continue;
     }
-    if (keyword == "edge_flags")
+    if (keyword == "edge_flags" || keyword == "extent" || keyword == "blanking")
     {
       this->Stopped = true; // an attribute this check does not walk: VTK's reader judges the rest
       continue;

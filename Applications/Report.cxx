@@ -1302,7 +1302,8 @@ AutoChoice ReadAutoChoice(vtkPolynomialSmoothingFilter* filter)
   AutoChoice choice;
   vtkPolyData* output = filter ? filter->GetOutput() : nullptr;
   vtkFieldData* fields = output ? output->GetFieldData() : nullptr;
-  if (!fields || !fields->GetArray("AutoBranch"))
+  if (!fields || !fields->GetArray("AutoBranch") ||
+    filter->GetPreset() != vtkPolynomialSmoothingFilter::AUTO)
   {
     return choice;
   }

@@ -1345,6 +1345,7 @@ const SettingUse SettingUses[] = {
   POLYSMOOTH_SETTING(AutoStrength, AutoMask),
   POLYSMOOTH_SETTING(AutoBoundarySmoothing, AutoMask),
   POLYSMOOTH_SETTING(ReportAutoChoices, AllPresets),
+  POLYSMOOTH_SETTING(WarnIgnoredSettings, AllPresets),
   POLYSMOOTH_SETTING(NormalFiltering, PaperMask | RobustMask),
   POLYSMOOTH_SETTING(NormalFilteringFirstPasses, PaperMask | RobustMask),
   POLYSMOOTH_SETTING(NormalFilteringPasses, PaperMask | RobustMask),
@@ -1581,7 +1582,7 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   input = distributed.Initialize(input, this, this->GetNumberOfRingsRead());
 
   const std::string ignored = this->GetIgnoredSettings();
-  if (!ignored.empty() && distributed.GetLocalProcessId() == 0)
+  if (this->WarnIgnoredSettings && !ignored.empty() && distributed.GetLocalProcessId() == 0)
   {
     if (this->Preset == AUTO)
     {
@@ -1601,6 +1602,14 @@ int vtkPolynomialSmoothingFilter::RequestData(vtkInformation* vtkNotUsed(request
   output->GetPointData()->PassData(input->GetPointData());
   output->GetCellData()->PassData(input->GetCellData());
   output->GetFieldData()->PassData(input->GetFieldData());
+  // What an earlier run wrote of its own (the input may be an earlier output) describes that
+  // run, not this one: this run writes its own where it has them.
+  for (const char* name : { "AutoChoices", "AutoBranch", "AutoKernelWidth", "AutoWidths",
+         "AutoStrength", "AutoOtherBranchWeight", "ResidualCovariance", "ResidualEnergy",
+         "EstimatedNoiseLevel" })
+  {
+    output->GetFieldData()->RemoveArray(name);
+  }
 
   const vtkIdType numPoints = input->GetNumberOfPoints();
   if (distributed.Everywhere(numPoints == 0))
@@ -2484,6 +2493,7 @@ void vtkPolynomialSmoothingFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutoBoundarySmoothing: " << (this->AutoBoundarySmoothing ? "On" : "Off")
      << "\n";
   os << indent << "ReportAutoChoices: " << (this->ReportAutoChoices ? "On" : "Off") << "\n";
+  os << indent << "WarnIgnoredSettings: " << (this->WarnIgnoredSettings ? "On" : "Off") << "\n";
   os << indent << "NormalFiltering: " << (this->NormalFiltering ? "On" : "Off") << "\n";
   os << indent << "NormalFilteringFirstPasses: " << this->NormalFilteringFirstPasses << "\n";
   os << indent << "NormalFilteringPasses: " << this->NormalFilteringPasses << "\n";

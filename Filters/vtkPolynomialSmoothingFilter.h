@@ -256,6 +256,16 @@ public:
   vtkBooleanMacro(ReportAutoChoices, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * Warn when a run has settings the preset does not use (GetIgnoredSettings(); default on); off
+   * for a caller that reports them itself or refuses them (as the polysmooth command does).
+   */
+  vtkSetMacro(WarnIgnoredSettings, vtkTypeBool);
+  vtkGetMacro(WarnIgnoredSettings, vtkTypeBool);
+  vtkBooleanMacro(WarnIgnoredSettings, vtkTypeBool);
+  ///@}
+
   /**
    * The presets that use the setting named @p name (as its setter, without "Set": "ErosionAngle",
    * "AutoStrength"), as a mask of 1 << PAPER, 1 << ROBUST and 1 << AUTO; 0 for a name that is not
@@ -519,6 +529,7 @@ protected:
   double AutoStrength = 1.0;
   vtkTypeBool AutoBoundarySmoothing = true;
   vtkTypeBool ReportAutoChoices = false;
+  vtkTypeBool WarnIgnoredSettings = true;
   std::string AutoChoices;
 
 private:

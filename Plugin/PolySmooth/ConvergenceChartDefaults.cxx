@@ -2,8 +2,8 @@
 // the displacement and move columns as the curves (Iteration, Width and UnmovedVertices, whose
 // values are tens of times larger, would flatten them). ParaView picks a chart's x array and
 // visible series from fixed lists of names; this file sets them for the representations of the
-// Convergence port when they are registered, after ParaView gave them its defaults, so a user's
-// later changes and a loaded state stay as they are.
+// Convergence port when they are registered, after ParaView gave them its defaults (not while a
+// state is loaded), so a user's later changes and a loaded state stay as they are.
 //
 // The plugin library is loaded into every ParaView process; where it is loaded with a proxy
 // manager (the client, pvpython, pvbatch), a static object watches the active session's proxy
@@ -78,8 +78,11 @@ public:
     this->OnRegister->SetClientData(this);
     this->OnRegister->SetCallback([](vtkObject*, unsigned long, void*, void* data) {
       const auto* info = static_cast<vtkSMProxyManager::RegisteredProxyInformation*>(data);
+      // A state being loaded has the chart as the user left it.
       if (info && info->Type == vtkSMProxyManager::RegisteredProxyInformation::PROXY &&
-        info->GroupName && std::strcmp(info->GroupName, "representations") == 0)
+        info->Proxy && info->GroupName && std::strcmp(info->GroupName, "representations") == 0 &&
+        !(info->Proxy->GetSessionProxyManager() &&
+          info->Proxy->GetSessionProxyManager()->GetInLoadXMLState()))
       {
         SetChartDefaults(info->Proxy);
       }

@@ -101,6 +101,19 @@
         </Hints>
       </IntVectorProperty>
 
+      <IntVectorProperty name="WarnIgnoredSettings"
+                         command="SetWarnIgnoredSettings"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="never">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Warn of settings the preset does not use that hold something other than their default
+          (a script's NumberOfIterations under Auto, a value left in a hidden setting by another
+          preset).
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="ReportAutoChoices"
                          command="SetReportAutoChoices"
                          number_of_elements="1"

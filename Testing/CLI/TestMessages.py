@@ -1,8 +1,8 @@
 """What the command says: the first line names the input and the output in full (the default
 output in polysmooth-output/ of the current folder), each warning comes once although the Auto
 preset runs a second filter on the same input (its sharp branch checks the mesh again), and the
-Auto preset's choices are printed from the output's field data: the noise, the branch kept, the
-widths of the convergence table, and every Auto* field array as name = value."""
+Auto preset's choices are printed in one line, the filter's own (GetAutoChoices()): the noise,
+the branch kept, the kernel, the strength, the border, and the widths of the convergence table."""
 import os
 import re
 

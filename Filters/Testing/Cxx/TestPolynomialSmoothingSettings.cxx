@@ -152,7 +152,8 @@ int TestPolynomialSmoothingSettings(int, char*[])
       std::string(change.Name) + ": used by the expected presets");
   }
   for (const char* common : { "Preset", "OutputPointsPrecision", "GenerateDisplacement",
-         "GenerateFitResidual", "GenerateNeighborhoodSize", "ReportAutoChoices" })
+         "GenerateFitResidual", "GenerateNeighborhoodSize", "ReportAutoChoices",
+         "WarnIgnoredSettings" })
   {
     check.Expect(F::GetPresetsUsingSetting(common) == 7, std::string(common) + ": every preset");
   }
@@ -182,6 +183,14 @@ int TestPolynomialSmoothingSettings(int, char*[])
     }
   }
   {
+    // WarnIgnoredSettings off (the ParaView filter's): the same settings, no warning.
+    const Run quiet = Smooth(small, F::AUTO, [](F* f) {
+      f->SetErosionAngle(12.0);
+      f->WarnIgnoredSettingsOff();
+    });
+    check.Expect(quiet.Unused.empty(), "WarnIgnoredSettings off: no warning");
+  }
+  {
     // Set before the preset, too: the warning reads the values of the run.
     vtkNew<F> filter;
     filter->SetErosionAngle(12.0);
@@ -194,8 +203,18 @@ int TestPolynomialSmoothingSettings(int, char*[])
   // AutoStrength: 1 is Auto as it chooses, to the bit; less smoothing leaves more of the noise on
   // a plane, more leaves less.
   const Run standard = Smooth(plane, F::AUTO, nullptr);
-  const Run one = Smooth(plane, F::AUTO, [](F* f) { f->SetAutoStrength(1.0); });
-  check.Expect(BitIdentical(standard.Output, one.Output), "AutoStrength 1 is the default run");
+  {
+    // A filter run at strength 2, then at 1 again: nothing of the first run stays.
+    vtkNew<F> filter;
+    filter->SetPresetToAuto();
+    filter->SetInputData(plane);
+    filter->SetAutoStrength(2.0);
+    filter->Update();
+    filter->SetAutoStrength(1.0);
+    filter->Update();
+    check.Expect(BitIdentical(standard.Output, filter->GetOutput()),
+      "AutoStrength back to 1 gives the default run to the bit");
+  }
   const Run weak = Smooth(plane, F::AUTO, [](F* f) { f->SetAutoStrength(0.5); });
   const Run strong = Smooth(plane, F::AUTO, [](F* f) { f->SetAutoStrength(2.0); });
   const double rmsInput = InteriorRMS(plane), rmsWeak = InteriorRMS(weak.Output),
