@@ -105,6 +105,35 @@ if (POLYSMOOTH_SANITIZE)
     ENVIRONMENT "${_polysmooth_cli_environment}" TIMEOUT 300)
 endif ()
 
+# The same readers under libFuzzer, by hand with clang (docs/testing.md): a harness, not a test.
+option(POLYSMOOTH_LIBFUZZER "Build polysmooth_reader_fuzzer, the readers under libFuzzer (clang)" OFF)
+if (POLYSMOOTH_LIBFUZZER)
+  if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "POLYSMOOTH_LIBFUZZER needs clang: configure with CC=clang CXX=clang++")
+  endif ()
+  set(_polysmooth_fuzz_app "${PROJECT_SOURCE_DIR}/Applications")
+  add_executable(polysmooth_reader_fuzzer Fuzz/ReaderFuzzer.cxx
+    "${_polysmooth_fuzz_app}/MeshIO.cxx" "${_polysmooth_fuzz_app}/MeshReaders.cxx"
+    "${_polysmooth_fuzz_app}/Console.cxx" "${_polysmooth_fuzz_app}/OutputFile.cxx")
+  target_include_directories(polysmooth_reader_fuzzer PRIVATE "${_polysmooth_fuzz_app}")
+  # The command's libraries and definitions but the filters, which the readers do not use.
+  get_target_property(_polysmooth_fuzz_libraries polysmooth LINK_LIBRARIES)
+  list(REMOVE_ITEM _polysmooth_fuzz_libraries PolySmooth::Filters)
+  get_target_property(_polysmooth_fuzz_definitions polysmooth COMPILE_DEFINITIONS)
+  target_link_libraries(polysmooth_reader_fuzzer PRIVATE ${_polysmooth_fuzz_libraries})
+  target_compile_definitions(polysmooth_reader_fuzzer PRIVATE ${_polysmooth_fuzz_definitions})
+  target_compile_options(polysmooth_reader_fuzzer PRIVATE
+    -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+  target_link_options(polysmooth_reader_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(_polysmooth_fuzz_modules)
+  foreach (library IN LISTS _polysmooth_fuzz_libraries)
+    if (library MATCHES "^VTK::")
+      list(APPEND _polysmooth_fuzz_modules "${library}")
+    endif ()
+  endforeach ()
+  vtk_module_autoinit(TARGETS polysmooth_reader_fuzzer MODULES ${_polysmooth_fuzz_modules})
+endif ()
+
 # The report's code path on meshes with invalid cells, which the command itself refuses to read:
 # the report's sources with a main of their own.
 set(_polysmooth_app "${PROJECT_SOURCE_DIR}/Applications")
