@@ -1362,30 +1362,4 @@ std::string DescribeWidths(const std::vector<int>& widths)
   return text;
 }
 
-std::string DescribeAutoChoice(const AutoChoice& choice)
-{
-  std::ostringstream text;
-  text << "noise " << Number(choice.NoiseLevel, 3) << " mean edge lengths; ";
-  const bool smooth = choice.Branch == vtkPolynomialSmoothingFilter::SMOOTH_BRANCH;
-  const bool sharp = choice.Branch == vtkPolynomialSmoothingFilter::SHARP_BRANCH;
-  if (!smooth && !sharp)
-  {
-    text << "no branch kept (no iteration run)";
-    return text.str();
-  }
-  text << (smooth ? "smooth" : "sharp (robust preset)") << " branch kept, "
-       << choice.Iterations << " iterations at widths " << DescribeWidths(choice.Widths);
-  if (std::isfinite(choice.KernelWidth) && choice.KernelWidth > 0.0)
-  {
-    text << "; smooth branch kernel sigma " << Number(choice.KernelWidth, 3)
-         << " mean edge lengths";
-  }
-  if (choice.OtherBranchWeight > 0.0)
-  {
-    text << "; " << Number(choice.OtherBranchWeight, 3) << " of the "
-         << (smooth ? "sharp" : "smooth") << " branch mixed in";
-  }
-  return text.str();
-}
-
 }

@@ -42,9 +42,6 @@ struct AutoChoice
 /// Reads what @p filter's last run of the Auto preset chose; Ran is false after another preset.
 AutoChoice ReadAutoChoice(vtkPolynomialSmoothingFilter* filter);
 
-/// The choice in one line: "noise 0.05 mean edge lengths; smooth branch kept: ...".
-std::string DescribeAutoChoice(const AutoChoice& choice);
-
 /// "9 x4, 2": the widths in order, repeats counted.
 std::string DescribeWidths(const std::vector<int>& widths);
 

@@ -611,15 +611,11 @@ int Run(int argc, char* argv[])
   }
   vtkTable* convergence = smoother->GetConvergenceTable();
   const polysmooth_cli::AutoChoice choice = polysmooth_cli::ReadAutoChoice(smoother);
-  if (choice.Ran)
+  // The filter's own line (GetAutoChoices(), "Auto: noise ..."); the report has the figures.
+  const std::string choices = smoother->GetAutoChoices();
+  if (choice.Ran && choices.rfind("Auto: ", 0) == 0)
   {
-    // The filter's own line (GetAutoChoices(), "Auto: noise ..."); the report has the figures.
-    std::string line = smoother->GetAutoChoices();
-    if (line.rfind("Auto: ", 0) == 0)
-    {
-      line = line.substr(6);
-    }
-    console.Print("auto: " + (line.empty() ? polysmooth_cli::DescribeAutoChoice(choice) : line));
+    console.Print("auto: " + choices.substr(6));
   }
   if (convergence && convergence->GetNumberOfRows() > 0)
   {
