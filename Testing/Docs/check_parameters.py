@@ -13,8 +13,12 @@ the proxy's default preset, its range domain and enumeration entries are the doc
 parameters.md has one "## vtkClass" section per filter with a table whose first columns are
 | parameter | meaning | range | and then one column per preset (named as in SetPresetToX) or a
 single "default" column. Range cells: "A to B" (clamped), "on/off" (booleans), "0 Label, 1
-Label" (enumerations, labels as in the proxy's entries), "any" (not clamped). Default cells: a
-number, on/off, an enumeration label, or "(x, y, z)" for vectors. A new parameter needs a new row.
+Label" (enumerations, labels as in the proxy's entries), "any" (not clamped); a bound may be a
+VTK constant by name ("0 to VTK_INT_MAX"). Default cells: a number, on/off, an enumeration
+label, or "(x, y, z)" for vectors; "not used (5)" where the preset does not use the parameter
+(vtkPolynomialSmoothingFilter::GetPresetsUsingSetting; the value it holds in parentheses),
+required exactly there; "off (ParaView: on)" where the proxy's default differs from the class's.
+A new parameter needs a new row.
 
     python3 check_parameters.py --source REPO   (with the build's polysmooth on PYTHONPATH)
 """
@@ -176,9 +180,12 @@ def parse_range(cell):
         return ("bool",)
     if cell.startswith("any"):
         return ("any",)
-    match = re.match(r"^(-?[0-9.e+]+) to (-?[0-9.e+]+)", cell)
+    # A bound is a number or one of VTK's constants by name ("0 to VTK_INT_MAX").
+    match = re.match(r"^(-?[0-9.e+]+|[A-Z_]+) to (-?[0-9.e+]+|[A-Z_]+)", cell)
     if match:
-        return ("range", number(match.group(1)), number(match.group(2)))
+        bounds = [KNOWN_CONSTANTS[b] if b in KNOWN_CONSTANTS else number(b)
+                  for b in match.groups()]
+        return ("range", bounds[0], bounds[1])
     entries = re.findall(r"(\d+) ([^,]+)", cell)
     if entries:
         return ("enum", [(int(value), label.strip()) for value, label in entries])
