@@ -105,54 +105,52 @@ if (POLYSMOOTH_SANITIZE)
     ENVIRONMENT "${_polysmooth_cli_environment}" TIMEOUT 300)
 endif ()
 
+# polysmooth_link_like_command(TARGET [WITHOUT library...]): TARGET, made of some of the command's
+# sources, gets the command's libraries (less those named), definitions and VTK factory overrides.
+function (polysmooth_link_like_command target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "WITHOUT")
+  get_target_property(libraries polysmooth LINK_LIBRARIES)
+  if (arg_WITHOUT)
+    list(REMOVE_ITEM libraries ${arg_WITHOUT})
+  endif ()
+  get_target_property(definitions polysmooth COMPILE_DEFINITIONS)
+  target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/Applications")
+  target_link_libraries(${target} PRIVATE ${libraries})
+  target_compile_definitions(${target} PRIVATE ${definitions})
+  set(modules)
+  foreach (library IN LISTS libraries)
+    if (library MATCHES "^VTK::")
+      list(APPEND modules "${library}")
+    endif ()
+  endforeach ()
+  vtk_module_autoinit(TARGETS ${target} MODULES ${modules})
+endfunction ()
+set(_polysmooth_app "${PROJECT_SOURCE_DIR}/Applications")
+
 # The same readers under libFuzzer, by hand with clang (docs/testing.md): a harness, not a test.
 option(POLYSMOOTH_LIBFUZZER "Build polysmooth_reader_fuzzer, the readers under libFuzzer (clang)" OFF)
 if (POLYSMOOTH_LIBFUZZER)
   if (NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "POLYSMOOTH_LIBFUZZER needs clang: configure with CC=clang CXX=clang++")
   endif ()
-  set(_polysmooth_fuzz_app "${PROJECT_SOURCE_DIR}/Applications")
   add_executable(polysmooth_reader_fuzzer Fuzz/ReaderFuzzer.cxx
-    "${_polysmooth_fuzz_app}/MeshIO.cxx" "${_polysmooth_fuzz_app}/MeshReaders.cxx"
-    "${_polysmooth_fuzz_app}/Console.cxx" "${_polysmooth_fuzz_app}/OutputFile.cxx")
-  target_include_directories(polysmooth_reader_fuzzer PRIVATE "${_polysmooth_fuzz_app}")
-  # The command's libraries and definitions but the filters, which the readers do not use.
-  get_target_property(_polysmooth_fuzz_libraries polysmooth LINK_LIBRARIES)
-  list(REMOVE_ITEM _polysmooth_fuzz_libraries PolySmooth::Filters)
-  get_target_property(_polysmooth_fuzz_definitions polysmooth COMPILE_DEFINITIONS)
-  target_link_libraries(polysmooth_reader_fuzzer PRIVATE ${_polysmooth_fuzz_libraries})
-  target_compile_definitions(polysmooth_reader_fuzzer PRIVATE ${_polysmooth_fuzz_definitions})
+    "${_polysmooth_app}/MeshIO.cxx" "${_polysmooth_app}/MeshReaders.cxx"
+    "${_polysmooth_app}/Console.cxx" "${_polysmooth_app}/OutputFile.cxx")
+  # The readers do not use the filters.
+  polysmooth_link_like_command(polysmooth_reader_fuzzer WITHOUT PolySmooth::Filters)
   target_compile_options(polysmooth_reader_fuzzer PRIVATE
     -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
   target_link_options(polysmooth_reader_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
-  set(_polysmooth_fuzz_modules)
-  foreach (library IN LISTS _polysmooth_fuzz_libraries)
-    if (library MATCHES "^VTK::")
-      list(APPEND _polysmooth_fuzz_modules "${library}")
-    endif ()
-  endforeach ()
-  vtk_module_autoinit(TARGETS polysmooth_reader_fuzzer MODULES ${_polysmooth_fuzz_modules})
 endif ()
 
 # The report's code path on meshes with invalid cells, which the command itself refuses to read:
 # the report's sources with a main of their own.
-set(_polysmooth_app "${PROJECT_SOURCE_DIR}/Applications")
-add_executable(TestReportInvalidCells CLI/TestReportInvalidCells.cxx
+set(_polysmooth_report_sources
   "${_polysmooth_app}/Report.cxx" "${_polysmooth_app}/Console.cxx"
   "${_polysmooth_app}/CommandLine.cxx" "${_polysmooth_app}/OutputFile.cxx"
   "${_polysmooth_app}/DisplayCheck.cxx")
-target_include_directories(TestReportInvalidCells PRIVATE "${_polysmooth_app}")
-get_target_property(_polysmooth_report_libraries polysmooth LINK_LIBRARIES)
-get_target_property(_polysmooth_report_definitions polysmooth COMPILE_DEFINITIONS)
-target_link_libraries(TestReportInvalidCells PRIVATE ${_polysmooth_report_libraries})
-target_compile_definitions(TestReportInvalidCells PRIVATE ${_polysmooth_report_definitions})
-set(_polysmooth_report_modules)
-foreach (library IN LISTS _polysmooth_report_libraries)
-  if (library MATCHES "^VTK::")
-    list(APPEND _polysmooth_report_modules "${library}")
-  endif ()
-endforeach ()
-vtk_module_autoinit(TARGETS TestReportInvalidCells MODULES ${_polysmooth_report_modules})
+add_executable(TestReportInvalidCells CLI/TestReportInvalidCells.cxx ${_polysmooth_report_sources})
+polysmooth_link_like_command(TestReportInvalidCells)
 add_test(NAME "PolySmooth::CLI::ReportInvalidCells"
   COMMAND ${_polysmooth_display} "$<TARGET_FILE:TestReportInvalidCells>"
     "${POLYSMOOTH_TEST_OUTPUT_DIR}/CLI/ReportInvalidCells")
@@ -162,14 +160,8 @@ set_tests_properties("PolySmooth::CLI::ReportInvalidCells" PROPERTIES
   FAIL_REGULAR_EXPRESSION "FAILED")
 
 # The report's automatic camera, a unit test on the report's sources (no display needed).
-add_executable(TestReportCamera CLI/TestReportCamera.cxx
-  "${_polysmooth_app}/Report.cxx" "${_polysmooth_app}/Console.cxx"
-  "${_polysmooth_app}/CommandLine.cxx" "${_polysmooth_app}/OutputFile.cxx"
-  "${_polysmooth_app}/DisplayCheck.cxx")
-target_include_directories(TestReportCamera PRIVATE "${_polysmooth_app}")
-target_link_libraries(TestReportCamera PRIVATE ${_polysmooth_report_libraries})
-target_compile_definitions(TestReportCamera PRIVATE ${_polysmooth_report_definitions})
-vtk_module_autoinit(TARGETS TestReportCamera MODULES ${_polysmooth_report_modules})
+add_executable(TestReportCamera CLI/TestReportCamera.cxx ${_polysmooth_report_sources})
+polysmooth_link_like_command(TestReportCamera)
 add_test(NAME "PolySmooth::CLI::ReportCamera" COMMAND "$<TARGET_FILE:TestReportCamera>")
 set_tests_properties("PolySmooth::CLI::ReportCamera" PROPERTIES
   PASS_REGULAR_EXPRESSION "camera checks passed"
