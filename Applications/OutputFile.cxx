@@ -62,6 +62,18 @@ void WriteText(const char* text)
   (void)ignored;
 }
 
+// " while VTK's ... reader read 'x.vtp'" (the file named) when a crash message is set.
+// Async-signal-safe.
+void WriteCrashMessage()
+{
+  if (CrashMessageSet)
+  {
+    WriteText(" ");
+    const ssize_t ignored = write(STDERR_FILENO, CrashMessage, CrashMessageLength);
+    (void)ignored;
+  }
+}
+
 void RemoveRegistered()
 {
   for (int slot = 0; slot < SlotCount; ++slot)
@@ -96,12 +108,7 @@ void OnSignal(int signalNumber)
                                                : "SIGABRT";
     WriteText("polysmooth: crash: ");
     WriteText(name);
-    if (CrashMessageSet)
-    {
-      WriteText(" ");
-      const ssize_t ignored = write(STDERR_FILENO, CrashMessage, CrashMessageLength);
-      (void)ignored;
-    }
+    WriteCrashMessage();
     WriteText(": a bug in polysmooth or VTK, not a verdict on the input (please report it with "
               "the input); the temporary output was removed\n");
     _exit(CrashExitStatus);
@@ -164,13 +171,7 @@ void ExitOutOfMemory()
 {
   RemoveRegistered();
   WriteText("polysmooth: error: out of memory");
-  if (CrashMessageSet)
-  {
-    // "while VTK's ... reader read 'x.vtp'": the file is named.
-    WriteText(" ");
-    const ssize_t ignored = write(STDERR_FILENO, CrashMessage, CrashMessageLength);
-    (void)ignored;
-  }
+  WriteCrashMessage();
   WriteText(" (the mesh is too large for this machine, or a file declares more data than it "
             "holds); an output not complete was removed\n");
   _exit(1);
