@@ -160,15 +160,40 @@ def wait_for_temporary(folder, process, seconds=60):
     return False
 
 
-def signals(check, args, panel):
-    """SIGTERM, SIGINT: the temporary file goes and the old file stays; SIGKILL: the old file
-    stays (the temporary file cannot be removed by a killed process)."""
-    folder = os.path.join(args.work, "signals")
+def signal_folder(args, name, panel):
+    """A folder of its own with the sample as panel.vtp and an old output out.vtp: (folder, the
+    old output's path)."""
+    folder = os.path.join(args.work, name)
     os.makedirs(folder)
     shutil.copy(panel, os.path.join(folder, "panel.vtp"))
     old = os.path.join(folder, "out.vtp")
     with open(old, "w") as stream:
         stream.write("the old output\n")
+    return folder, old
+
+
+def signalled(check, label, folder, command, number):
+    """Runs @p command in @p folder, sends it signal @p number once its temporary output exists,
+    and waits for it: (exit status, stderr as text)."""
+    process = subprocess.Popen(command, cwd=folder, stdout=subprocess.DEVNULL,
+                               stderr=subprocess.PIPE)
+    check.expect(wait_for_temporary(folder, process),
+                 label + ": no temporary file appeared while the command ran")
+    time.sleep(0.5)
+    process.send_signal(number)
+    try:
+        _, err = process.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        _, err = process.communicate()
+        check.expect(False, label + ": the command did not stop")
+    return process.returncode, err.decode("latin-1")
+
+
+def signals(check, args, panel):
+    """SIGTERM, SIGINT: the temporary file goes and the old file stays; SIGKILL: the old file
+    stays (the temporary file cannot be removed by a killed process)."""
+    folder, _ = signal_folder(args, "signals", panel)
     slow = ["--preset", "paper", "--iterations", "40", "--no-report", "-q"]
     for number, cases in ((signal.SIGTERM, (["-o", "out.vtp"], ["-o", "panel.vtp",
                                                                  "--overwrite-input"])),
@@ -179,21 +204,10 @@ def signals(check, args, panel):
             label = "%s with %s" % (signal.Signals(number).name, " ".join(case))
             target = os.path.join(folder, case[1])
             before = digest(target)
-            process = subprocess.Popen([args.polysmooth, "panel.vtp"] + case + slow, cwd=folder,
-                                       stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-            found = wait_for_temporary(folder, process)
-            check.expect(found, label + ": no temporary file appeared while the command ran")
-            time.sleep(0.5)
-            process.send_signal(number)
-            try:
-                process.communicate(timeout=60)
-            except subprocess.TimeoutExpired:
-                process.kill()
-                process.communicate()
-                check.expect(False, label + ": the command did not stop")
-            check.expect(process.returncode == -number,
-                         "%s: exit status %s, expected death by the signal"
-                         % (label, process.returncode))
+            code, _ = signalled(check, label, folder,
+                                [args.polysmooth, "panel.vtp"] + case + slow, number)
+            check.expect(code == -number,
+                         "%s: exit status %s, expected death by the signal" % (label, code))
             check.expect(digest(target) == before, label + ": " + case[1] + " was changed")
             left = temporaries(folder)
             if number == signal.SIGKILL:
@@ -208,35 +222,18 @@ def crash_signals(check, args, panel):
     """A crash (SIGSEGV or SIGBUS, sent from outside as a stand-in) is reported as one: one line
     saying so, exit status 3, the temporary file removed, the old output intact. In a sanitizer
     build the sanitizer reports it instead (exit status 86)."""
-    folder = os.path.join(args.work, "crash")
-    os.makedirs(folder)
-    shutil.copy(panel, os.path.join(folder, "panel.vtp"))
-    old = os.path.join(folder, "out.vtp")
-    with open(old, "w") as stream:
-        stream.write("the old output\n")
+    folder, old = signal_folder(args, "crash", panel)
     for number in (signal.SIGSEGV, signal.SIGBUS):
         label = signal.Signals(number).name
-        process = subprocess.Popen([args.polysmooth, "panel.vtp", "-o", "out.vtp", "--preset", "paper",
-                                    "--iterations", "40", "--no-report", "-q"], cwd=folder,
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-        check.expect(wait_for_temporary(folder, process),
-                     label + ": no temporary file appeared while the command ran")
-        time.sleep(0.5)
-        process.send_signal(number)
-        try:
-            _, err = process.communicate(timeout=60)
-        except subprocess.TimeoutExpired:
-            process.kill()
-            _, err = process.communicate()
-            check.expect(False, label + ": the command did not stop")
-        err = err.decode("latin-1")
-        if process.returncode == 86 and "Sanitizer" in err:
+        code, err = signalled(check, label, folder,
+                              [args.polysmooth, "panel.vtp", "-o", "out.vtp", "--preset", "paper",
+                               "--iterations", "40", "--no-report", "-q"], number)
+        if code == 86 and "Sanitizer" in err:
             for name in temporaries(folder):  # the sanitizer's handler does not remove it
                 os.remove(os.path.join(folder, name))
         else:
             lines = [line for line in err.splitlines() if line.startswith("polysmooth: crash: ")]
-            check.expect(process.returncode == 3, "%s: exit status %s, expected 3 (a crash)"
-                         % (label, process.returncode))
+            check.expect(code == 3, "%s: exit status %s, expected 3 (a crash)" % (label, code))
             check.expect(len(lines) == 1 and label in lines[0] and "not a verdict" in lines[0],
                          "%s: expected one crash line naming the signal: %r" % (label, err))
             check.expect(not temporaries(folder), "%s: temporary files left: %s"
